@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(mapfkc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MAPFKC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MAPFKC_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(MAPFKC_TESTS "Build the tests" ON)
+
+# Every dependency comes from Debian's packages; nothing is fetched.
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+if(MAPFKC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings are the project's own business: PRIVATE on each target.
+function(mapfkc_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null
+    # GCC 12 reports false -Wrestrict positives on std::string concatenation (GCC PR 105651).
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+endfunction()
+
+add_subdirectory(format)
+add_subdirectory(generate)
+add_subdirectory(planner)
+add_subdirectory(validator)
+add_subdirectory(render)
+add_subdirectory(cli)
+
+if(MAPFKC_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MAPFKC_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -1,0 +1,49 @@
+#include "cli_common.hpp"
+
+#include <unistd.h>
+
+#include <charconv>
+
+#include "mapfkc/format/input_error.hpp"
+
+namespace mapfkc::cli {
+
+std::pair<int, int> parse_size(const std::string& text, const std::string& flag) {
+  const std::size_t x = text.find('x');
+  int w = 0;
+  int h = 0;
+  bool ok = x != std::string::npos;
+  if (ok) {
+    auto [p1, e1] = std::from_chars(text.data(), text.data() + x, w);
+    auto [p2, e2] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
+    ok = e1 == std::errc() && e2 == std::errc() && p1 == text.data() + x && p2 == text.data() + text.size();
+  }
+  if (!ok || w <= 0 || h <= 0) {
+    throw InputError(flag, "", "expected WIDTHxHEIGHT with positive integers, found '" + text + "'");
+  }
+  return {w, h};
+}
+
+void ModelFlags::add_to(CLI::App& cmd) {
+  auto positive = CLI::PositiveNumber;
+  cmd.add_option("--v-max", v_max, "Maximum speed, m/s")->check(positive)->group("Model");
+  cmd.add_option("--a-max", a_max, "Maximum acceleration, m/s^2")->check(positive)->group("Model");
+  cmd.add_option("--d-max", d_max, "Maximum deceleration, m/s^2 (positive)")->check(positive)->group("Model");
+  cmd.add_option("--radius", radius, "Agent radius, m")->check(positive)->group("Model");
+  cmd.add_option("--turn-time", turn_time, "Seconds for a 90 degree turn in place")
+      ->check(CLI::NonNegativeNumber)
+      ->group("Model");
+}
+
+Model ModelFlags::apply(Model base) const {
+  if (v_max) base.v_max = *v_max;
+  if (a_max) base.a_max = *a_max;
+  if (d_max) base.d_max = *d_max;
+  if (radius) base.radius_m = *radius;
+  if (turn_time) base.turn_time_s = *turn_time;
+  return base;
+}
+
+bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) != 0; }
+
+}  // namespace mapfkc::cli

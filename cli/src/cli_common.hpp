@@ -1,0 +1,29 @@
+// Small pieces every subcommand uses: flag parsing helpers, the model flags,
+// and progress output on a terminal.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "mapfkc/format/model.hpp"
+
+namespace mapfkc::cli {
+
+/// "1280x720" -> {1280, 720}; InputError naming the flag otherwise.
+std::pair<int, int> parse_size(const std::string& text, const std::string& flag);
+
+/// The model flags --v-max --a-max --d-max --radius --turn-time, each
+/// optional; apply() overrides only what was given.
+struct ModelFlags {
+  std::optional<double> v_max, a_max, d_max, radius, turn_time;
+  void add_to(CLI::App& cmd);
+  Model apply(Model base) const;
+  bool any() const { return v_max || a_max || d_max || radius || turn_time; }
+};
+
+/// True when stderr is a terminal (progress bars go there only).
+bool stderr_is_terminal();
+
+}  // namespace mapfkc::cli

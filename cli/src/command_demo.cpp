@@ -1,0 +1,15 @@
+#include "commands.hpp"
+
+#include <iostream>
+
+namespace mapfkc::cli {
+
+void add_demo_command(CLI::App& app, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand("demo", "(not built yet)");
+  cmd->callback([&exit_code] {
+    std::cerr << "mapfkc demo: not built yet\n";
+    exit_code = 2;
+  });
+}
+
+}  // namespace mapfkc::cli

@@ -1,0 +1,57 @@
+// The `mapfkc` command line: one binary, one subcommand per job. Errors in
+// input become one line on stderr and exit code 2 (formats.md, "Exit codes").
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "mapfkc/format/input_error.hpp"
+
+#ifndef MAPFKC_VERSION
+#define MAPFKC_VERSION "unknown"
+#endif
+
+int main(int argc, char** argv) {
+  CLI::App app{"mapfkc: multi-agent path finding with kinematic constraints.\n"
+               "Plans that respect speed and acceleration limits, an independent\n"
+               "continuous-time validator, and replay videos and velocity charts.",
+               "mapfkc"};
+  app.set_version_flag("--version", std::string("mapfkc ") + MAPFKC_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+
+  int exit_code = 0;
+  mapfkc::cli::add_plan_command(app, exit_code);
+  mapfkc::cli::add_validate_command(app, exit_code);
+  mapfkc::cli::add_convert_command(app, exit_code);
+  mapfkc::cli::add_render_command(app, exit_code);
+  mapfkc::cli::add_chart_command(app, exit_code);
+  mapfkc::cli::add_generate_command(app, exit_code);
+  mapfkc::cli::add_bench_command(app, exit_code);
+  mapfkc::cli::add_demo_command(app, exit_code);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const mapfkc::InputError& e) {
+    std::cerr << "mapfkc: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "mapfkc: error: out of memory\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mapfkc: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return exit_code;
+}

@@ -1,0 +1,16 @@
+add_library(mapfkc_format
+  src/common_fields.cpp
+  src/file_io.cpp
+  src/grid.cpp
+  src/input_error.cpp
+  src/instance.cpp
+  src/json_cursor.cpp
+  src/movingai.cpp
+  src/plan.cpp
+  src/report.cpp
+  src/text_lines.cpp
+)
+add_library(mapfkc::format ALIAS mapfkc_format)
+target_include_directories(mapfkc_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mapfkc_format PUBLIC nlohmann_json::nlohmann_json)
+mapfkc_warnings(mapfkc_format)

@@ -1,0 +1,56 @@
+// A plan: every agent's motion as timed states (formats.md, "Plan:
+// mapfkc.plan v1"). Readers refuse malformed files only; a well-formed plan
+// that is physically wrong is read and left to the validator.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mapfkc/format/grid.hpp"
+#include "mapfkc/format/json_cursor.hpp"
+#include "mapfkc/format/map_ref.hpp"
+#include "mapfkc/format/model.hpp"
+
+namespace mapfkc {
+
+/// `[t, x, y, heading, v]`: between consecutive states the agent moves along
+/// the straight segment with constant acceleration, or waits/turns in place.
+struct State {
+  double t = 0.0;            // s
+  double x = 0.0;            // m
+  double y = 0.0;            // m
+  double heading_deg = 0.0;  // [0, 360)
+  double v = 0.0;            // m/s along the heading
+  friend bool operator==(const State&, const State&) = default;
+};
+
+struct PlanAgent {
+  int id = 0;
+  Point goal;
+  std::optional<Point> start;  // optional field; the first state must match it
+  std::optional<Model> model;  // overrides the plan's model
+  std::vector<State> states;   // at least one
+};
+
+struct Plan {
+  MapRef map;
+  Model model;
+  Json planner = Json::object();  // free-form metadata
+  std::vector<PlanAgent> agents;
+
+  const Model& model_of(const PlanAgent& agent) const { return agent.model ? *agent.model : model; }
+  std::size_t state_count() const;
+};
+
+inline constexpr std::string_view kPlanFormat = "mapfkc.plan";
+
+Plan read_plan(const std::filesystem::path& path);
+Plan parse_plan(std::string_view text, const std::filesystem::path& path);
+/// Byte-identical for the same plan and output path.
+std::string format_plan(const Plan& plan, const std::filesystem::path& out_path);
+void write_plan(const Plan& plan, const std::filesystem::path& out_path);
+
+}  // namespace mapfkc

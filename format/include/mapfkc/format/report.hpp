@@ -1,0 +1,67 @@
+// A validation report: the verdict, the limits used and every violation
+// found (formats.md, "Validation report: mapfkc.report v1").
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "mapfkc/format/grid.hpp"
+
+namespace mapfkc {
+
+/// The violation types of the spec, in the order they sort by.
+inline constexpr std::string_view kViolationTypes[] = {
+    "acceleration", "collision", "deceleration", "goal",      "heading",    "inconsistent_motion",
+    "obstacle",     "out_of_bounds", "speed",    "start",     "time_order", "turn_rate"};
+bool is_violation_type(std::string_view type);
+
+struct Violation {
+  std::string type;
+  std::vector<int> agents;    // one id ("agent") or a pair ("agents")
+  std::optional<int> state;   // index of the state that begins the faulty segment
+  double t = 0.0;             // when it happens (a collision: t_begin)
+  std::optional<double> value;  // the measured quantity
+  std::optional<double> limit;  // the limit it breaks
+  // Contact episodes (collision; obstacle where known):
+  std::optional<double> t_end;
+  std::optional<double> t_worst;
+  std::optional<double> min_distance;
+  std::optional<double> required;
+  std::optional<Point> at;     // where (the midpoint of the pair at t_worst)
+  std::optional<Cell> cell;    // the blocked cell hit (obstacle)
+  std::string detail;          // one line for people; may be empty
+
+  /// The spec's order: time, then type, then agent ids (then the rest, so
+  /// that the order is total and output stable).
+  friend bool operator<(const Violation& a, const Violation& b);
+};
+
+struct ReportLimits {
+  double radius_m = 0.0;
+  double v_max = 0.0;
+  std::optional<double> a_max;  // nullopt = unlimited
+  std::optional<double> d_max;
+  double turn_time_s = 0.0;
+  double tolerance = 1e-6;
+};
+
+struct Report {
+  bool valid = true;
+  ReportLimits limits;
+  std::vector<std::string> overridden;  // limits given on the command line
+  std::size_t agents = 0;
+  std::size_t states = 0;
+  std::vector<Violation> violations;  // sorted
+};
+
+inline constexpr std::string_view kReportFormat = "mapfkc.report";
+
+Report read_report(const std::filesystem::path& path);
+Report parse_report(std::string_view text, const std::string& file);
+std::string format_report(const Report& report);
+void write_report(const Report& report, const std::filesystem::path& out_path);
+
+}  // namespace mapfkc

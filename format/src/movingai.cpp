@@ -1,0 +1,115 @@
+#include "mapfkc/format/movingai.hpp"
+
+#include <charconv>
+#include <cmath>
+
+#include "mapfkc/format/file_io.hpp"
+#include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/text_lines.hpp"
+
+namespace mapfkc {
+
+Grid parse_movingai_map(std::string_view text, const std::string& file) {
+  TextLines lines(text, file);
+  auto header_value = [&](std::string_view key) {
+    TextLine line = lines.next_nonblank();
+    std::vector<std::string_view> words = split_words(line.text);
+    if (words.size() != 2 || words[0] != key) {
+      line.fail(1, "expected '" + std::string(key) + " <value>', found '" + std::string(line.text) + "'");
+    }
+    return std::pair{line, words[1]};
+  };
+  header_value("type");
+  auto [height_line, height_text] = header_value("height");
+  const int height = parse_int(height_line, height_text, "height");
+  auto [width_line, width_text] = header_value("width");
+  const int width = parse_int(width_line, width_text, "width");
+  if (height <= 0 || width <= 0) height_line.fail(1, "map must have a positive width and height");
+  if (height > limits::kMaxMapSide || width > limits::kMaxMapSide ||
+      static_cast<long long>(width) * height > limits::kMaxMapCells) {
+    height_line.fail(1, "map of " + std::to_string(width) + "x" + std::to_string(height) +
+                            " is larger than the limit of " + std::to_string(limits::kMaxMapSide) +
+                            " cells a side and " + std::to_string(limits::kMaxMapCells) + " cells");
+  }
+  TextLine map_line = lines.next_nonblank();
+  if (trim(map_line.text) != "map") map_line.fail(1, "expected 'map', found '" + std::string(map_line.text) + "'");
+
+  std::vector<std::string> rows;
+  rows.reserve(static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    if (lines.done()) {
+      lines.fail_at_end("map has " + std::to_string(y) + " rows, its header says height " +
+                        std::to_string(height));
+    }
+    TextLine row = lines.next();
+    if (static_cast<int>(row.text.size()) != width) {
+      row.fail(static_cast<int>(std::min<std::size_t>(row.text.size(), static_cast<std::size_t>(width))) + 1,
+               "row " + std::to_string(y) + " has " + std::to_string(row.text.size()) +
+                   " characters, the header says width " + std::to_string(width));
+    }
+    for (int x = 0; x < width; ++x) {
+      const unsigned char c = static_cast<unsigned char>(row.text[static_cast<std::size_t>(x)]);
+      if (c < 0x21 || c > 0x7e) row.fail(x + 1, "unexpected character in map row");
+    }
+    rows.emplace_back(row.text);
+  }
+  while (!lines.done()) {
+    TextLine extra = lines.next();
+    if (!trim(extra.text).empty()) extra.fail(1, "more rows than the header's height " + std::to_string(height));
+  }
+  return Grid(std::move(rows));
+}
+
+Grid read_movingai_map(const std::filesystem::path& path) {
+  return parse_movingai_map(read_text_file(path), path.string());
+}
+
+std::string format_movingai_map(const Grid& grid) {
+  std::string text = "type octile\nheight " + std::to_string(grid.height()) + "\nwidth " +
+                     std::to_string(grid.width()) + "\nmap\n";
+  for (const std::string& row : grid.rows()) text += row + "\n";
+  return text;
+}
+
+void write_movingai_map(const Grid& grid, const std::filesystem::path& path) {
+  write_text_file_atomic(path, format_movingai_map(grid));
+}
+
+std::vector<ScenEntry> parse_scen(std::string_view text, const std::string& file) {
+  TextLines lines(text, file);
+  std::vector<ScenEntry> entries;
+  bool first = true;
+  while (!lines.done()) {
+    TextLine line = lines.next();
+    if (trim(line.text).empty()) continue;
+    std::vector<std::string_view> words = split_words(line.text);
+    if (first && !words.empty() && words[0] == "version") {
+      first = false;
+      continue;
+    }
+    first = false;
+    if (words.size() != 9) {
+      line.fail(1, "expected 9 fields (bucket map width height start_x start_y goal_x goal_y length), found " +
+                       std::to_string(words.size()));
+    }
+    ScenEntry e;
+    e.bucket = parse_int(line, words[0], "bucket");
+    e.map_name = std::string(words[1]);
+    e.map_width = parse_int(line, words[2], "map width");
+    e.map_height = parse_int(line, words[3], "map height");
+    e.start = {parse_int(line, words[4], "start x"), parse_int(line, words[5], "start y")};
+    e.goal = {parse_int(line, words[6], "goal x"), parse_int(line, words[7], "goal y")};
+    e.optimal_length = parse_double(line, words[8], "optimal length");
+    entries.push_back(std::move(e));
+    if (entries.size() > limits::kMaxAgents) line.fail(1, "more entries than the limit of " + std::to_string(limits::kMaxAgents));
+  }
+  if (entries.empty()) lines.fail_at_end("scenario has no entries");
+  return entries;
+}
+
+std::vector<ScenEntry> read_scen(const std::filesystem::path& path) {
+  return parse_scen(read_text_file(path), path.string());
+}
+
+}  // namespace mapfkc

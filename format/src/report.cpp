@@ -1,0 +1,144 @@
+#include "mapfkc/format/report.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+#include "mapfkc/format/common_fields.hpp"
+#include "mapfkc/format/file_io.hpp"
+#include "mapfkc/format/json_cursor.hpp"
+
+namespace mapfkc {
+
+bool is_violation_type(std::string_view type) {
+  return std::find(std::begin(kViolationTypes), std::end(kViolationTypes), type) != std::end(kViolationTypes);
+}
+
+bool operator<(const Violation& a, const Violation& b) {
+  auto key = [](const Violation& v) {
+    return std::tie(v.t, v.type, v.agents, v.state);
+  };
+  return key(a) < key(b);
+}
+
+namespace {
+
+Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+Json violation_json(const Violation& v) {
+  Json j{{"type", v.type}};
+  if (v.agents.size() == 1) j["agent"] = v.agents[0];
+  else j["agents"] = v.agents;
+  if (v.state) j["state"] = *v.state;
+  if (v.t_end) {
+    j["t_begin"] = v.t;
+    j["t_end"] = *v.t_end;
+  } else {
+    j["t"] = v.t;
+  }
+  if (v.t_worst) j["t_worst"] = *v.t_worst;
+  if (v.min_distance) j["min_distance"] = *v.min_distance;
+  if (v.required) j["required"] = *v.required;
+  if (v.value) j["value"] = *v.value;
+  if (v.limit) j["limit"] = *v.limit;
+  if (v.at) j["at"] = Json::array({v.at->x, v.at->y});
+  if (v.cell) j["cell"] = Json::array({v.cell->x, v.cell->y});
+  if (!v.detail.empty()) j["detail"] = v.detail;
+  return j;
+}
+
+std::optional<double> optional_field(const JsonCursor& c, std::string_view key) {
+  if (auto f = c.find(key)) return f->number();
+  return std::nullopt;
+}
+
+Violation read_violation(const JsonCursor& c) {
+  c.expect_object();
+  Violation v;
+  const JsonCursor type = c["type"];
+  v.type = type.string();
+  if (!is_violation_type(v.type)) type.fail("unknown violation type \"" + v.type + "\"");
+  if (auto pair = c.find("agents")) {
+    if (pair->array_size(1) > 2) pair->fail("expected one or two agent ids");
+    for (std::size_t i = 0; i < pair->value().size(); ++i) v.agents.push_back((*pair)[i].integer());
+  } else {
+    v.agents.push_back(c["agent"].integer());
+  }
+  if (auto s = c.find("state")) v.state = s->integer();
+  if (auto begin = c.find("t_begin")) {
+    v.t = begin->number();
+    v.t_end = c["t_end"].number();
+  } else {
+    v.t = c["t"].number();
+  }
+  v.t_worst = optional_field(c, "t_worst");
+  v.min_distance = optional_field(c, "min_distance");
+  v.required = optional_field(c, "required");
+  v.value = optional_field(c, "value");
+  v.limit = optional_field(c, "limit");
+  if (auto at = c.find("at")) v.at = read_point(*at);
+  if (auto cell = c.find("cell")) v.cell = read_cell(*cell);
+  if (auto d = c.find("detail")) v.detail = d->string();
+  return v;
+}
+
+std::optional<double> limit_or_null(const JsonCursor& c) {
+  if (c.is_null()) return std::nullopt;
+  return c.number();
+}
+
+}  // namespace
+
+std::string format_report(const Report& r) {
+  Json violations = Json::array();
+  for (const Violation& v : r.violations) violations.push_back(violation_json(v));
+  const Json doc{{"format", kReportFormat},
+                 {"version", 1},
+                 {"valid", r.valid},
+                 {"limits",
+                  {{"radius", r.limits.radius_m},
+                   {"v_max", r.limits.v_max},
+                   {"a_max", optional_number(r.limits.a_max)},
+                   {"d_max", optional_number(r.limits.d_max)},
+                   {"turn_time", r.limits.turn_time_s},
+                   {"tolerance", r.limits.tolerance}}},
+                 {"overridden", r.overridden},
+                 {"summary", {{"agents", r.agents}, {"states", r.states}, {"violations", r.violations.size()}}},
+                 {"violations", std::move(violations)}};
+  return format_json_document(doc);
+}
+
+void write_report(const Report& report, const std::filesystem::path& out_path) {
+  write_text_file_atomic(out_path, format_report(report));
+}
+
+Report parse_report(std::string_view text, const std::string& file) {
+  const Json doc = parse_json_text(text, file);
+  const JsonCursor root(doc, file);
+  expect_format(root, kReportFormat, 1);
+  Report r;
+  const JsonCursor valid = root["valid"];
+  if (!valid.value().is_boolean()) valid.fail("expected true or false");
+  r.valid = valid.value().get<bool>();
+  const JsonCursor limits = root["limits"];
+  r.limits.radius_m = limits["radius"].number();
+  r.limits.v_max = limits["v_max"].number();
+  r.limits.a_max = limit_or_null(limits["a_max"]);
+  r.limits.d_max = limit_or_null(limits["d_max"]);
+  r.limits.turn_time_s = limits["turn_time"].number();
+  r.limits.tolerance = limits["tolerance"].number();
+  if (auto o = root.find("overridden")) {
+    for (std::size_t i = 0; i < o->array_size(); ++i) r.overridden.push_back((*o)[i].string());
+  }
+  const JsonCursor summary = root["summary"];
+  r.agents = static_cast<std::size_t>(std::max(0, summary["agents"].integer()));
+  r.states = static_cast<std::size_t>(std::max(0, summary["states"].integer()));
+  const JsonCursor violations = root["violations"];
+  for (std::size_t i = 0; i < violations.array_size(); ++i) r.violations.push_back(read_violation(violations[i]));
+  return r;
+}
+
+Report read_report(const std::filesystem::path& path) {
+  return parse_report(read_text_file(path), path.string());
+}
+
+}  // namespace mapfkc

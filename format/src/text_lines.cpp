@@ -1,0 +1,89 @@
+#include "mapfkc/format/text_lines.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+#include "mapfkc/format/input_error.hpp"
+
+namespace mapfkc {
+
+void TextLine::fail(int column, const std::string& message) const {
+  throw InputError(file ? *file : std::string(),
+                   "line " + std::to_string(number) + ", column " + std::to_string(column), message);
+}
+
+TextLine TextLines::next() {
+  const std::size_t end = text_.find('\n', position_);
+  const std::size_t stop = end == std::string_view::npos ? text_.size() : end;
+  std::string_view line = text_.substr(position_, stop - position_);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  position_ = stop + 1;
+  return TextLine{line, ++number_, &file_};
+}
+
+TextLine TextLines::next_nonblank() {
+  while (!done()) {
+    TextLine line = next();
+    if (!trim(line.text).empty()) return line;
+  }
+  fail_at_end("unexpected end of file");
+}
+
+void TextLines::fail_at_end(const std::string& message) const {
+  throw InputError(file_, "line " + std::to_string(number_ + 1), message);
+}
+
+std::string_view trim(std::string_view s) {
+  const char* spaces = " \t\r\n\v\f";
+  const std::size_t begin = s.find_first_not_of(spaces);
+  if (begin == std::string_view::npos) return {};
+  const std::size_t end = s.find_last_not_of(spaces);
+  return s.substr(begin, end - begin + 1);
+}
+
+std::vector<std::string_view> split_words(std::string_view s) {
+  std::vector<std::string_view> words;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\r')) ++i;
+    std::size_t j = i;
+    while (j < s.size() && s[j] != ' ' && s[j] != '\t' && s[j] != '\r') ++j;
+    if (j > i) words.push_back(s.substr(i, j - i));
+    i = j;
+  }
+  return words;
+}
+
+namespace {
+
+int column_of(const TextLine& line, std::string_view word) {
+  const char* begin = line.text.data();
+  if (word.data() >= begin && word.data() <= begin + line.text.size()) {
+    return static_cast<int>(word.data() - begin) + 1;
+  }
+  return 1;
+}
+
+}  // namespace
+
+int parse_int(const TextLine& line, std::string_view word, const std::string& field) {
+  int value = 0;
+  const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+  if (ec != std::errc() || ptr != word.data() + word.size()) {
+    line.fail(column_of(line, word), field + ": expected an integer, found '" + std::string(word) + "'");
+  }
+  return value;
+}
+
+double parse_double(const TextLine& line, std::string_view word, const std::string& field) {
+  const std::string copy(word);
+  char* end = nullptr;
+  const double value = std::strtod(copy.c_str(), &end);
+  if (copy.empty() || end != copy.c_str() + copy.size() || !std::isfinite(value)) {
+    line.fail(column_of(line, word), field + ": expected a finite number, found '" + copy + "'");
+  }
+  return value;
+}
+
+}  // namespace mapfkc

@@ -1,0 +1,3 @@
+mapfkc_test(test_generate
+  SOURCES test_warehouse_map.cpp test_instance_generator.cpp
+  LIBS mapfkc::generate)
