@@ -1,0 +1,26 @@
+// The independent judge: an exact, continuous-time feasibility check of a
+// plan against its agents' model (formats.md, "Feasibility"). It re-derives
+// every motion from the plan alone and shares no code with the planner.
+#pragma once
+
+#include <optional>
+
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/report.hpp"
+
+namespace mapfkc::validator {
+
+/// Limits given here override the plan's model (and every agent's own).
+struct ValidatorOptions {
+  std::optional<double> radius_m;
+  std::optional<double> v_max;
+  std::optional<double> a_max;
+  std::optional<double> d_max;
+  std::optional<double> turn_time_s;
+  double tolerance = 1e-6;
+};
+
+/// Every violation of the plan, sorted as the spec says; valid iff none.
+Report validate(const Plan& plan, const ValidatorOptions& options = {});
+
+}  // namespace mapfkc::validator
