@@ -51,6 +51,12 @@ Json parse_json_text(std::string_view text, const std::string& file) {
     if (colon != std::string::npos) message = message.substr(colon + 2);
     throw InputError(file, "line " + std::to_string(line) + ", column " + std::to_string(column),
                      "not valid JSON: " + message);
+  } catch (const Json::out_of_range& e) {
+    // A number too large for a double, e.g. 1e999: not finite, so refused.
+    std::string message = e.what();
+    const std::size_t bracket = message.find("] ");
+    if (bracket != std::string::npos) message = message.substr(bracket + 2);
+    throw InputError(file, "", "not a finite number: " + message);
   }
 }
 
@@ -139,12 +145,12 @@ constexpr std::size_t kInlineWidth = 96;
 
 bool is_scalar(const Json& v) { return !v.is_array() && !v.is_object(); }
 
+// Scalars, arrays of scalars, and objects of those.
 bool is_flat(const Json& v) {
   if (is_scalar(v)) return true;
   for (const auto& item : v) {
-    if (!is_scalar(item) && !(item.is_array() && std::all_of(item.begin(), item.end(), is_scalar))) {
-      return false;
-    }
+    const bool scalar_list = item.is_array() && std::all_of(item.begin(), item.end(), is_scalar);
+    if (!is_scalar(item) && !(v.is_object() && scalar_list)) return false;
   }
   return true;
 }
@@ -166,10 +172,12 @@ std::string inline_text(const Json& v) {
 }
 
 void append_value(const Json& v, int indent, std::string& out) {
-  if (is_flat(v)) {
+  // A flat value (a state, a model, a violation) stays on one line; a list
+  // of strings (map rows) only while it fits.
+  if (is_flat(v) && indent > 0) {
     std::string text = inline_text(v);
-    const bool numbers = v.is_array() && std::all_of(v.begin(), v.end(), [](const Json& e) { return e.is_number(); });
-    if (numbers || text.size() + static_cast<std::size_t>(indent) <= kInlineWidth) {
+    const bool strings = v.is_array() && !v.empty() && v[0].is_string();
+    if (!strings || text.size() + static_cast<std::size_t>(indent) <= kInlineWidth) {
       out += text;
       return;
     }
