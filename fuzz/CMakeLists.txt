@@ -1,0 +1,13 @@
+# libFuzzer targets, one per reader (clang only: make fuzz).
+set(MAPFKC_FUZZERS map scen instance plan report)
+if(EXISTS ${PROJECT_SOURCE_DIR}/format/src/lacam_import.cpp)
+  list(APPEND MAPFKC_FUZZERS lacam)
+endif()
+add_custom_target(fuzz_targets)
+foreach(name ${MAPFKC_FUZZERS})
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE mapfkc::format)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  mapfkc_warnings(fuzz_${name})
+  add_dependencies(fuzz_targets fuzz_${name})
+endforeach()
