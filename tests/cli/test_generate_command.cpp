@@ -1,0 +1,54 @@
+#include "mapfkc/format/instance.hpp"
+#include "mapfkc/format/movingai.hpp"
+#include "run_command.hpp"
+#include "test_support.hpp"
+
+using mapfkc::test::run_mapfkc;
+using mapfkc::test::ScratchDir;
+
+TEST_CASE("generate map writes the presets and the general form") {
+  ScratchDir dir;
+  auto r = run_mapfkc("generate map --preset map2 -o m2.map", dir.path());
+  REQUIRE(r.exit_code == 0);
+  const mapfkc::Grid g = mapfkc::read_movingai_map(dir / "m2.map");
+  CHECK(g.width() == 142);
+  CHECK(g.height() == 46);
+  CHECK(mapfkc::test::slurp(dir / "m2.map") == mapfkc::test::slurp(mapfkc::test::samples("maps/map2.map")));
+  r = run_mapfkc("generate map --blocks 3x2 --block-size 4x2 --aisle 2 -o g.map", dir.path());
+  REQUIRE(r.exit_code == 0);
+  CHECK(mapfkc::read_movingai_map(dir / "g.map").width() == 21);
+  r = run_mapfkc("generate map --blocks 30x2 --block-size 4x2 --size 20x10 -o bad.map", dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("do not fit") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "bad.map"));
+}
+
+TEST_CASE("generate instance writes distinct starts and goals, the same bytes for the same seed") {
+  ScratchDir dir;
+  const std::string map = (std::filesystem::path(MAPFKC_SAMPLES) / "maps" / "map2.map").string();
+  auto r = run_mapfkc("generate instance --map " + map + " --agents 60 --seed 3 -o a.json", dir.path());
+  REQUIRE(r.exit_code == 0);
+  r = run_mapfkc("generate instance --map " + map + " --agents 60 --seed 3 -o b.json", dir.path());
+  REQUIRE(r.exit_code == 0);
+  CHECK(mapfkc::test::slurp(dir / "a.json") == mapfkc::test::slurp(dir / "b.json"));
+  const mapfkc::Instance i = mapfkc::read_instance(dir / "a.json");
+  CHECK(i.agents.size() == 60);  // read_instance refuses shared starts or goals
+  r = run_mapfkc("generate instance --map " + map + " --agents 5 --v-max 3 --a-max 1.5 --d-max 1.5 -o c.json", dir.path());
+  REQUIRE(r.exit_code == 0);
+  CHECK(mapfkc::read_instance(dir / "c.json").model.v_max == 3.0);
+}
+
+TEST_CASE("generate refuses bad input with exit 2 and leaves no file") {
+  ScratchDir dir;
+  auto r = run_mapfkc("generate instance --map missing.map --agents 3 -o x.json", dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("missing.map") != std::string::npos);
+  r = run_mapfkc("generate instance --map " + mapfkc::test::samples("maps/map1.map").string() +
+                     " --agents 3 --radius -1 -o x.json",
+                 dir.path());
+  CHECK(r.exit_code == 2);
+  r = run_mapfkc("generate map --preset map1 -o no/such/folder/m.map", dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("no/such/folder/m.map") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "x.json"));
+}
