@@ -5,6 +5,7 @@ add_library(mapfkc_format
   src/input_error.cpp
   src/instance.cpp
   src/json_cursor.cpp
+  src/lacam_import.cpp
   src/movingai.cpp
   src/plan.cpp
   src/report.cpp

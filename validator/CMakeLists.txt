@@ -1,3 +1,15 @@
-add_library(mapfkc_validator INTERFACE)
+# The independent judge: it links the format layer only, never the planner.
+add_library(mapfkc_validator STATIC
+  src/collisions.cpp
+  src/contact.cpp
+  src/kinematics.cpp
+  src/motion.cpp
+  src/obstacles.cpp
+  src/polynomial.cpp
+  src/report_text.cpp
+  src/validator.cpp
+)
 add_library(mapfkc::validator ALIAS mapfkc_validator)
-target_link_libraries(mapfkc_validator INTERFACE mapfkc::format)
+target_include_directories(mapfkc_validator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mapfkc_validator PUBLIC mapfkc::format)
+mapfkc_warnings(mapfkc_validator)

@@ -1,14 +1,107 @@
-#include "commands.hpp"
-
+// `mapfkc validate`: the independent feasibility check of a plan — ours or,
+// imported, a classical MAPF solution — with a human summary or the
+// mapfkc.report JSON (formats.md, "Validation report", "Exit codes").
 #include <iostream>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/lacam_import.hpp"
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/report.hpp"
+#include "mapfkc/validator/report_text.hpp"
+#include "mapfkc/validator/validator.hpp"
 
 namespace mapfkc::cli {
+namespace {
+
+struct ValidateFlags {
+  std::string input;
+  std::string import_format;
+  std::string map;
+  std::optional<double> dt;
+  std::string report;
+  std::string format = "text";
+  double tolerance = 1e-6;
+  ModelFlags model;
+};
+
+Plan load_plan(const ValidateFlags& f) {
+  if (f.import_format.empty()) {
+    if (!f.map.empty() || f.dt) {
+      throw InputError(f.map.empty() ? "--dt" : "--map", "",
+                       "only for an imported solution (with --import lacam)");
+    }
+    return read_plan(f.input);
+  }
+  if (f.map.empty() || !f.dt) {
+    throw InputError("--import", "", "an imported solution needs --map FILE.map and --dt SECONDS");
+  }
+  return read_lacam_solution(f.input, map_ref_from_file(f.map), *f.dt);
+}
+
+validator::ValidatorOptions options_from(const ValidateFlags& f) {
+  validator::ValidatorOptions o;
+  o.radius_m = f.model.radius;
+  o.v_max = f.model.v_max;
+  o.a_max = f.model.a_max;
+  o.d_max = f.model.d_max;
+  o.turn_time_s = f.model.turn_time;
+  o.tolerance = f.tolerance;
+  return o;
+}
+
+}  // namespace
 
 void add_validate_command(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("validate", "(not built yet)");
-  cmd->callback([&exit_code] {
-    std::cerr << "mapfkc validate: not built yet\n";
-    exit_code = 2;
+  auto flags = std::make_shared<ValidateFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "validate",
+      "Check a plan for feasibility in continuous time: speed, acceleration, turning,\n"
+      "consistency of every segment, start and goal, obstacles, the map's border and\n"
+      "collisions between agents. Exit 0 feasible, 1 infeasible, 2 bad input.\n"
+      "  mapfkc validate PLAN.json [--report R.json] [--format text|json]\n"
+      "  mapfkc validate --import lacam SOLUTION.txt --map FILE.map --dt S [--a-max A …]");
+  cmd->add_option("input", flags->input,
+                  "The plan (mapfkc.plan JSON); with --import, the foreign solution file")
+      ->required();
+  cmd->add_option(
+         "--import", flags->import_format,
+         "Read a classical MAPF solution instead of a plan: lacam (lacam, lacam3 and pibt2\n"
+         "output). Each timestep lasts --dt seconds, moves run at 1/dt with instant starts,\n"
+         "stops and turns; give the real robot's limits with the model flags")
+      ->check(CLI::IsMember({"lacam"}));
+  cmd->add_option("--map", flags->map, "The .map file of an imported solution");
+  cmd->add_option("--dt", flags->dt, "Seconds per timestep of an imported solution")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--report", flags->report,
+                  "Also write the mapfkc.report JSON to this file (written whole or not at all)");
+  cmd->add_option(
+         "--format", flags->format,
+         "What to print: text (one line per violation, then the verdict) or json (the report)")
+      ->check(CLI::IsMember({"text", "json"}))
+      ->capture_default_str();
+  cmd->add_option("--tolerance", flags->tolerance,
+                  "Tolerance in the unit of each quantity (m, s, m/s, m/s^2, degrees)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  flags->model.add_to(*cmd);
+  cmd->footer(
+      "Limits come from the plan's model (and each agent's own) unless a model flag gives\n"
+      "them; the report lists the flags that overrode the plan under \"overridden\".\n");
+  cmd->callback([flags, &exit_code] {
+    const Plan plan = load_plan(*flags);
+    const Report report = validator::validate(plan, options_from(*flags));
+    if (!flags->report.empty()) write_report(report, flags->report);
+    if (flags->format == "json") {
+      std::cout << format_report(report);
+    } else {
+      for (const Violation& v : report.violations)
+        std::cout << validator::violation_line(v) << "\n";
+      std::cout << validator::verdict_line(report) << "\n";
+    }
+    exit_code = report.valid ? 0 : 1;
   });
 }
 

@@ -1,0 +1,29 @@
+// Reading the solution files of Kei18's lacam / lacam3 / pibt2 (`key=value`
+// lines, then `solution=`, then one `t:(x,y),(x,y),…` line per timestep; x the
+// column, y the row) and writing them as a mapfkc plan: each timestep lasts
+// dt seconds, moves run at 1/dt with speed jumps at starts and stops and
+// instant turns (formats.md, "Speed jump" and "Instant turn").
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "mapfkc/format/map_ref.hpp"
+#include "mapfkc/format/plan.hpp"
+
+namespace mapfkc {
+
+/// The classical plan as a mapfkc plan. Its model is the classical one:
+/// radius 0.5, v_max 1/dt, a_max and d_max unlimited, turn_time 0, so that
+/// the validator judges it against the real limits given on its command line.
+/// A turn falls in the wait before the next move when there is one (the
+/// robot may turn while it waits); otherwise it is instant.
+/// InputError ("line L, column C") on unknown line shapes, an agent count
+/// that differs between lines, a jump of more than one cell between
+/// consecutive timesteps, or a position outside the map.
+Plan parse_lacam_solution(std::string_view text, const std::string& file, const MapRef& map,
+                          double dt_s);
+Plan read_lacam_solution(const std::filesystem::path& path, const MapRef& map, double dt_s);
+
+}  // namespace mapfkc

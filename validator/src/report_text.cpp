@@ -1,0 +1,74 @@
+#include "mapfkc/validator/report_text.hpp"
+
+#include "violation_fields.hpp"
+
+namespace mapfkc::validator {
+namespace {
+
+std::string unit_of(const std::string& type) {
+  if (type == "speed") return " m/s";
+  if (type == "acceleration" || type == "deceleration") return " m/s^2";
+  if (type == "turn_rate") return " deg/s";
+  return "";
+}
+
+std::string count(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+std::string collision_body(const Violation& v) {
+  std::string text = "agents " + std::to_string(v.agents.at(0)) + "," +
+                     std::to_string(v.agents.at(1)) + ": distance " +
+                     fixed(v.min_distance.value_or(0.0), 3) + " < " +
+                     fixed(v.required.value_or(0.0), 3);
+  if (v.at) text += " at " + point_text(*v.at);
+  if (v.t_worst) text += ", deepest at t=" + fixed(*v.t_worst, 3);
+  if (v.t_end) text += ", until t=" + fixed(*v.t_end, 3);
+  if (!v.detail.empty()) text += " (" + v.detail + ")";
+  return text;
+}
+
+std::string agent_body(const Violation& v) {
+  if (v.type == "obstacle") {
+    std::string text = "cell ";
+    if (v.cell) text += "(" + std::to_string(v.cell->x) + ", " + std::to_string(v.cell->y) + ") ";
+    text += "at distance " + fixed(v.min_distance.value_or(0.0), 3) + " < " +
+            fixed(v.required.value_or(0.0), 3);
+    if (v.at) text += ", centre at " + point_text(*v.at);
+    return text;
+  }
+  const std::string unit = unit_of(v.type);
+  if (!unit.empty() && v.value && v.limit) {
+    const char* relation = *v.value < *v.limit ? " < " : " > ";
+    std::string text = fixed(*v.value, 3) + relation + fixed(*v.limit, 3) + unit;
+    if (!v.detail.empty()) text += " (" + v.detail + ")";
+    return text;
+  }
+  if (!v.detail.empty()) {
+    std::string text = v.detail;
+    if (!unit.empty() && v.limit) text += ", limit " + fixed(*v.limit, 3) + unit;
+    if (v.type == "out_of_bounds" && v.at) text += ", centre at " + point_text(*v.at);
+    return text;
+  }
+  std::string text;
+  if (v.value) text += "value " + fixed(*v.value, 3);
+  if (v.limit) text += (text.empty() ? "limit " : ", limit ") + fixed(*v.limit, 3);
+  return text;
+}
+
+}  // namespace
+
+std::string violation_line(const Violation& v) {
+  std::string line = "t=" + fixed(v.t, 3) + " " + v.type + " ";
+  if (v.agents.size() == 2) return line + collision_body(v);
+  line += "agent " + (v.agents.empty() ? std::string("?") : std::to_string(v.agents[0]));
+  if (v.state) line += " state " + std::to_string(*v.state);
+  return line + ": " + agent_body(v);
+}
+
+std::string verdict_line(const Report& report) {
+  return std::string(report.valid ? "feasible: " : "infeasible: ") + count(report.agents, "agent") +
+         ", " + count(report.states, "state") + ", " + count(report.violations.size(), "violation");
+}
+
+}  // namespace mapfkc::validator

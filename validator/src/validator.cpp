@@ -1,0 +1,124 @@
+#include "mapfkc/validator/validator.hpp"
+
+#include <algorithm>
+
+#include "mapfkc/validator/collisions.hpp"
+#include "mapfkc/validator/kinematics.hpp"
+#include "mapfkc/validator/motion.hpp"
+#include "mapfkc/validator/obstacles.hpp"
+#include "violation_fields.hpp"
+
+namespace mapfkc::validator {
+namespace {
+
+Model with_overrides(Model model, const ValidatorOptions& o) {
+  if (o.radius_m) model.radius_m = *o.radius_m;
+  if (o.v_max) model.v_max = *o.v_max;
+  if (o.a_max) model.a_max = *o.a_max;
+  if (o.d_max) model.d_max = *o.d_max;
+  if (o.turn_time_s) model.turn_time_s = *o.turn_time_s;
+  return model;
+}
+
+std::vector<std::string> overridden_names(const ValidatorOptions& o) {
+  std::vector<std::string> names;
+  if (o.radius_m) names.emplace_back("radius");
+  if (o.v_max) names.emplace_back("v_max");
+  if (o.a_max) names.emplace_back("a_max");
+  if (o.d_max) names.emplace_back("d_max");
+  if (o.turn_time_s) names.emplace_back("turn_time");
+  return names;
+}
+
+/// One violation per agent and episode: consecutive pieces in contact with
+/// obstacles (or outside the map) are reported at their first contact only.
+void check_obstacles(const Plan& plan, const std::vector<Piece>& pieces, double tolerance,
+                     std::vector<Violation>& out) {
+  const Grid& grid = plan.map.grid;
+  int previous_agent = -1;
+  bool hitting = false;
+  bool outside = false;
+  for (const Piece& piece : pieces) {
+    if (piece.agent != previous_agent) {
+      previous_agent = piece.agent;
+      hitting = outside = false;
+    }
+    const int id = plan.agents[static_cast<std::size_t>(piece.agent)].id;
+    const auto hit = first_obstacle_hit(piece, grid, tolerance);
+    if (hit && !hitting) {
+      Violation& v = out.emplace_back(agent_violation("obstacle", id, piece.state, hit->t));
+      v.cell = hit->cell;
+      v.min_distance = reported(hit->min_distance);
+      v.required = piece.radius_m;
+      v.at = reported(hit->at);
+    }
+    hitting = hit.has_value();
+    const auto border = first_border_hit(piece, grid, tolerance);
+    if (border && !outside) {
+      Violation& v = out.emplace_back(agent_violation("out_of_bounds", id, piece.state, border->t));
+      v.value = reported(border->overshoot);
+      v.limit = 0.0;
+      v.at = reported(border->at);
+      v.detail = "the disk reaches " + fixed(border->overshoot, 3) + " m beyond the map's border";
+    }
+    outside = border.has_value();
+  }
+}
+
+void check_collisions(const Plan& plan, const std::vector<AgentLimits>& limits,
+                      const std::vector<Piece>& pieces, double tolerance,
+                      std::vector<Violation>& out) {
+  const Grid& grid = plan.map.grid;
+  const Box area{-0.5, -0.5, grid.width() - 0.5, grid.height() - 0.5};
+  double horizon = 0.0;
+  for (const PlanAgent& a : plan.agents) {
+    for (const State& s : a.states) horizon = std::max(horizon, s.t);
+  }
+  const CollisionSearch search = find_collisions(pieces, area, tolerance);
+  for (const PairContact& e : search.episodes) {
+    const PlanAgent& a = plan.agents[static_cast<std::size_t>(e.agent_a)];
+    const PlanAgent& b = plan.agents[static_cast<std::size_t>(e.agent_b)];
+    Violation v;
+    v.type = "collision";
+    v.agents = {std::min(a.id, b.id), std::max(a.id, b.id)};
+    v.t = reported(e.contact.t_begin);
+    v.t_end = reported(e.contact.t_end == kForever ? std::max(horizon, e.contact.t_begin)
+                                                   : e.contact.t_end);
+    if (e.contact.t_end == kForever) v.detail = "both parked: the contact never ends";
+    v.t_worst = reported(e.contact.t_worst);
+    v.min_distance = reported(e.contact.min_distance);
+    v.required = limits[static_cast<std::size_t>(e.agent_a)].model.radius_m +
+                 limits[static_cast<std::size_t>(e.agent_b)].model.radius_m;
+    v.at = reported(e.contact.at);
+    out.push_back(std::move(v));
+  }
+}
+
+}  // namespace
+
+Report validate(const Plan& plan, const ValidatorOptions& options) {
+  Report report;
+  const Model file_model = with_overrides(plan.model, options);
+  report.limits = {file_model.radius_m, file_model.v_max,       file_model.a_max,
+                   file_model.d_max,    file_model.turn_time_s, options.tolerance};
+  report.overridden = overridden_names(options);
+  report.agents = plan.agents.size();
+  report.states = plan.state_count();
+
+  std::vector<AgentLimits> limits;
+  limits.reserve(plan.agents.size());
+  for (const PlanAgent& agent : plan.agents) {
+    limits.push_back({with_overrides(plan.model_of(agent), options), options.tolerance});
+  }
+  std::vector<Violation>& out = report.violations;
+  for (std::size_t i = 0; i < plan.agents.size(); ++i)
+    check_kinematics(plan.agents[i], limits[i], out);
+  const std::vector<Piece> pieces = build_pieces(plan, limits);
+  check_obstacles(plan, pieces, options.tolerance, out);
+  check_collisions(plan, limits, pieces, options.tolerance, out);
+  std::stable_sort(out.begin(), out.end());
+  report.valid = out.empty();
+  return report;
+}
+
+}  // namespace mapfkc::validator
