@@ -1,3 +1,16 @@
-add_library(mapfkc_planner INTERFACE)
+add_library(mapfkc_planner STATIC
+  src/free_space.cpp
+  src/goal_heuristic.cpp
+  src/grid_domain.cpp
+  src/planner.cpp
+  src/reservation_table.cpp
+  src/sipp.cpp
+  src/speed_transitions.cpp
+  src/straight_run_costs.cpp
+  src/sweep.cpp
+  src/trajectory.cpp
+)
 add_library(mapfkc::planner ALIAS mapfkc_planner)
-target_link_libraries(mapfkc_planner INTERFACE mapfkc::format)
+target_include_directories(mapfkc_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mapfkc_planner PUBLIC mapfkc::format)
+mapfkc_warnings(mapfkc_planner)

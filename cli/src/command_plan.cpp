@@ -1,14 +1,165 @@
-#include "commands.hpp"
-
+// `mapfkc plan`: prioritized SIPP-MAPFKC (or the fixed-speed baseline) on an
+// instance; writes the plan and prints one summary line (formats.md, "Plan",
+// "Exit codes": 0 all solved, 1 some agents unsolved, 2 bad input).
+#include <chrono>
+#include <cstdio>
 #include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/instance.hpp"
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/planner/planner.hpp"
 
 namespace mapfkc::cli {
+namespace {
+
+struct PlanFlags {
+  std::string instance;
+  std::string out;
+  double speed_step = 0.5;
+  std::string heuristic = "h2";
+  std::optional<double> fixed_speed;
+  std::string order = "given";
+  std::uint64_t seed = 1;
+  double time_limit = 0.0;
+  bool stats = false;
+  ModelFlags model;
+};
+
+planner::PlannerOptions options_from(const PlanFlags& f) {
+  planner::PlannerOptions o;
+  o.speed_step = f.speed_step;
+  o.heuristic = f.heuristic == "h1"   ? planner::Heuristic::h1
+                : f.heuristic == "h3" ? planner::Heuristic::h3
+                                      : planner::Heuristic::h2;
+  o.fixed_speed = f.fixed_speed;
+  o.order = f.order == "random" ? planner::Order::random : planner::Order::given;
+  o.seed = f.seed;
+  o.time_limit_s = f.time_limit;
+  o.stats_in_plan = f.stats;
+  return o;
+}
+
+Instance load_instance(const PlanFlags& f) {
+  ScenOptions scen;
+  scen.model = f.model.apply(Model{});
+  Instance instance = read_any_instance(f.instance, scen);
+  instance.model = f.model.apply(instance.model);
+  for (InstanceAgent& a : instance.agents) {
+    if (a.model) a.model = f.model.apply(*a.model);
+  }
+  return instance;
+}
+
+// A progress line on a terminal, redrawn at most a few times a second and
+// only once the run has taken a moment.
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled) {}
+  ~ProgressLine() { clear(); }
+
+  void update(const planner::Progress& p) {
+    if (!enabled_ || p.elapsed_s < 0.5 || p.elapsed_s - last_s_ < 0.2) return;
+    last_s_ = p.elapsed_s;
+    std::fprintf(stderr, "\rplanning: %zu/%zu agents, %.1f s ", p.planned, p.total, p.elapsed_s);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void clear() {
+    if (!shown_) return;
+    std::fprintf(stderr, "\r\033[K");
+    std::fflush(stderr);
+    shown_ = false;
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+  double last_s_ = 0.0;
+};
+
+std::string summary_line(const planner::PlanStats& s) {
+  std::ostringstream line;
+  line.setf(std::ios::fixed);
+  line.precision(3);
+  line << "solved " << s.solved << "/" << s.agents << " agents, sum of costs " << s.sum_of_costs
+       << " s, makespan " << s.makespan << " s, runtime " << s.runtime_s << " s, expansions "
+       << s.expansions;
+  return line.str();
+}
+
+}  // namespace
 
 void add_plan_command(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("plan", "(not built yet)");
-  cmd->callback([&exit_code] {
-    std::cerr << "mapfkc plan: not built yet\n";
-    exit_code = 2;
+  auto flags = std::make_shared<PlanFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan",
+      "Plan collision-free trajectories that respect the agents' speed, acceleration and\n"
+      "turning limits: prioritized SIPP-MAPFKC (Ali and Yakovlev, ICR 2021), or with\n"
+      "--fixed-speed the classical baseline (one speed, instant starts and stops).\n"
+      "Exit 0 all agents solved, 1 some unsolved (listed), 2 bad input.\n"
+      "  mapfkc plan --instance I.json -o plan.json [--speed-step 0.5] [--heuristic h2]");
+  cmd->add_option("--instance", flags->instance,
+                  "The instance: a mapfkc.instance JSON, or a MovingAI .scen (headings east,\n"
+                  "model from the model flags)")
+      ->required();
+  cmd->add_option("-o,--output", flags->out,
+                  "Where to write the mapfkc.plan (atomically); without it the plan goes to\n"
+                  "stdout and the summary to stderr");
+  cmd->add_option("--speed-step", flags->speed_step,
+                  "Speed discretization stp in m/s: the speed levels are 0, stp, 2 stp, ...\n"
+                  "up to v_max (must be in (0, v_max])")
+      ->capture_default_str();
+  cmd->add_option("--heuristic", flags->heuristic,
+                  "h1: time of each straight segment of a Manhattan path under the continuous\n"
+                  "limits; h2: the same over the speed levels (usually the fastest); h3: reverse\n"
+                  "Dijkstra on the static map at v_max")
+      ->check(CLI::IsMember({"h1", "h2", "h3"}))
+      ->capture_default_str();
+  cmd->add_option("--fixed-speed", flags->fixed_speed,
+                  "The baseline: move at this speed (m/s, at most v_max) with instant starts and\n"
+                  "stops; the plan's a_max and d_max are null");
+  cmd->add_option("--order", flags->order,
+                  "Priority order: given (the instance's, first is highest) or random")
+      ->check(CLI::IsMember({"given", "random"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", flags->seed, "Seed of --order random")->capture_default_str();
+  cmd->add_option("--time-limit", flags->time_limit,
+                  "Seconds for the whole run; agents not planned by then are listed as\n"
+                  "unsolved and left out of the plan (0 = no limit)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_flag("--stats", flags->stats,
+                "Also record runtime and expansions in the plan's \"planner\" field (the plan's\n"
+                "bytes then depend on the machine)");
+  flags->model.add_to(*cmd);
+  cmd->footer(
+      "Model flags override the instance's model (and every agent's own). Defaults of a\n"
+      ".scen: v_max 2 m/s, a_max = d_max = 1 m/s^2, radius 0.5 m, turn_time 1 s.");
+  cmd->callback([flags, &exit_code] {
+    const Instance instance = load_instance(*flags);
+    planner::PlannerOptions options = options_from(*flags);
+    ProgressLine progress(stderr_is_terminal());
+    options.on_progress = [&progress](const planner::Progress& p) { progress.update(p); };
+    const planner::PlanResult result = planner::plan_instance(instance, options);
+    progress.clear();
+    std::ostream& report = flags->out.empty() ? std::cerr : std::cout;
+    if (flags->out.empty()) {
+      std::cout << format_plan(result.plan, std::filesystem::current_path() / "plan.json");
+    } else {
+      write_plan(result.plan, flags->out);
+    }
+    report << summary_line(result.stats) << "\n";
+    if (!result.unsolved_ids.empty()) {
+      report << "unsolved agents:";
+      for (int id : result.unsolved_ids) report << " " << id;
+      report << "\n";
+    }
+    exit_code = result.unsolved_ids.empty() ? 0 : 1;
   });
 }
 

@@ -1,0 +1,82 @@
+// The search domain of SIPP-MAPFKC (Section 4, getSuccessors): states are
+// (cell, heading, speed level) and the loop keeps their safe-interval time
+// windows. At rest the agent may wait, turn in place and start a move into
+// any neighbour with a speed reachable from 0; moving, it must go straight
+// on with a reachable speed. Every cell a move sweeps must stay inside a
+// safe interval of that cell for the whole sweep. With the fixed-speed
+// table this is the baseline's domain.
+#pragma once
+
+#include <vector>
+
+#include "mapfkc/format/grid.hpp"
+#include "mapfkc/planner/free_space.hpp"
+#include "mapfkc/planner/goal_heuristic.hpp"
+#include "mapfkc/planner/reservation_table.hpp"
+#include "mapfkc/planner/search_domain.hpp"
+#include "mapfkc/planner/sipp.hpp"
+#include "mapfkc/planner/speed_transitions.hpp"
+#include "mapfkc/planner/sweep.hpp"
+#include "mapfkc/planner/trajectory.hpp"
+
+namespace mapfkc::planner {
+
+class GridDomain final : public SearchDomain {
+ public:
+  /// Everything is borrowed and must outlive the domain; the reservations
+  /// may change between searches, not during one.
+  GridDomain(const Grid& grid, const FreeSpace& free_space, const SpeedTransitions& table,
+             const TransitionSweeps& sweeps, const ReservationTable& reservations,
+             double turn_time_s);
+
+  /// The agent to plan next; `heuristic` must already aim at `goal`.
+  void set_agent(Cell start, int start_dir, Cell goal, const GoalHeuristic& heuristic);
+
+  std::size_t state_count() const override;
+  bool start(Successor& out) const override;
+  void successors(const SearchNode& node, std::vector<Successor>& out) override;
+  bool is_goal(const SearchNode& node) const override;
+
+  std::uint32_t state_id(int cell, int dir, int level) const {
+    return static_cast<std::uint32_t>((cell * kDirs + dir) * levels_ + level);
+  }
+  int cell_of(std::uint32_t state) const { return static_cast<int>(state) / levels_ / kDirs; }
+  int dir_of(std::uint32_t state) const { return static_cast<int>(state) / levels_ % kDirs; }
+  int level_of(std::uint32_t state) const { return static_cast<int>(state) % levels_; }
+
+  /// The motion of a path this domain's search found.
+  Trajectory trajectory(const std::vector<PathStep>& path) const;
+
+ private:
+  static constexpr int kDirs = 4;
+  struct WorldSweep {
+    int dx, dy;  // cell offset from the move's source
+    double t_begin, t_end;
+  };
+
+  void expand_move(int cell, int dir, int transition, double lo, double hi,
+                   std::vector<Successor>& out);
+  /// Departure times in [lo, hi] at which the move's whole sweep fits the
+  /// safe intervals, into pieces_.
+  void feasible_departures(int cell, int dir, int transition, double lo, double hi);
+
+  const Grid& grid_;
+  const FreeSpace& free_;
+  const SpeedTransitions& table_;
+  const ReservationTable& reservations_;
+  double turn_s_;
+  int levels_;
+  std::vector<std::vector<WorldSweep>> sweeps_;  // [transition * 4 + dir]
+
+  Cell start_;
+  int start_dir_ = 0;
+  Cell goal_;
+  int goal_cell_ = 0;
+  const GoalHeuristic* heuristic_ = nullptr;
+
+  std::vector<TimeInterval> pieces_;   // scratch
+  std::vector<TimeInterval> allowed_;  // scratch
+  std::vector<TimeInterval> merged_;   // scratch
+};
+
+}  // namespace mapfkc::planner

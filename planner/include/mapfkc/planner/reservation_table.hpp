@@ -1,0 +1,64 @@
+// The reservation table of prioritized planning (Section 3, rsrvTable): per
+// cell, the sorted, disjoint open intervals during which planned agents
+// sweep it, and the cells reserved for all time at the start and goal of
+// agents not planned yet. Safe intervals are the gaps between reservations.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "mapfkc/planner/sweep.hpp"
+#include "mapfkc/planner/time_interval.hpp"
+
+namespace mapfkc::planner {
+
+class ReservationTable {
+ public:
+  /// `reach_m` is 2r: the sweep distance of the collision model.
+  ReservationTable(int width, int height, double reach_m);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  /// Cells a disk at rest sweeps around its own (just (0, 0) for r <= 0.5).
+  const std::vector<CellOffset>& footprint() const { return footprint_; }
+
+  /// Marks `cell` swept during the open interval; merges with what touches it.
+  void reserve(int cell, TimeInterval interval);
+  /// Reserves the sweep of a disk resting at `cell` for all time (+1) or
+  /// releases it (-1): an endpoint of an agent that is not planned yet.
+  void hold_endpoint(int cell, int delta);
+
+  /// Swept intervals of planned agents at this cell, sorted and disjoint.
+  std::span<const TimeInterval> reserved(int cell) const {
+    return sweep_[static_cast<std::size_t>(cell)];
+  }
+  /// Reserved for all time (an unplanned agent's endpoint sweeps it).
+  bool held(int cell) const { return held_sweep_[static_cast<std::size_t>(cell)] > 0; }
+
+  /// The same for an agent at rest at `cell`: the union over its footprint.
+  std::span<const TimeInterval> rest_reserved(int cell) const {
+    return trivial_footprint_ ? reserved(cell) : rest_[static_cast<std::size_t>(cell)];
+  }
+  bool rest_held(int cell) const {
+    return trivial_footprint_ ? held(cell) : held_rest_[static_cast<std::size_t>(cell)] > 0;
+  }
+
+ private:
+  static void insert(std::vector<TimeInterval>& list, TimeInterval interval);
+  bool in_map(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
+
+  int width_;
+  int height_;
+  std::vector<CellOffset> footprint_;
+  bool trivial_footprint_;
+  std::vector<std::vector<TimeInterval>> sweep_;
+  std::vector<std::vector<TimeInterval>> rest_;  // only with a wider footprint
+  std::vector<int> held_sweep_;
+  std::vector<int> held_rest_;
+};
+
+/// The safe interval of a sorted reservation list that contains time t
+/// (closed, between two reservations), or nullopt-like {1, 0} if t is reserved.
+TimeInterval safe_interval_at(std::span<const TimeInterval> reserved, double t);
+
+}  // namespace mapfkc::planner

@@ -1,0 +1,47 @@
+// What the SIPP loop knows of a domain (libMultiRobotPlanning's Environment
+// idea): dense state ids, successors with the times at which they can be
+// reached, a heuristic, a goal test. The kinematic planner and the
+// fixed-speed baseline are the same loop over different domains' tables.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace mapfkc::planner {
+
+/// A set of times at which the agent can be in one state. A state where the
+/// agent can wait (at rest) is reachable at every time in [lo, limit]; the
+/// node covers [lo, hi] of it and leaves later times to nodes that reached
+/// them first. A moving agent cannot wait: a moving state is reachable
+/// exactly at the times in [lo, hi] (each by departing at a different time
+/// from the last rest). Section 3's SIPP keeps one node per safe interval;
+/// this is the same for states at rest and exact for moving ones.
+struct SearchNode {
+  double lo = 0.0;        // s, earliest time: the node's g
+  double hi = 0.0;        // s
+  double limit = 0.0;     // s, end of the safe interval (== hi when moving)
+  double duration = 0.0;  // s, from the parent's departure to the arrival here
+  std::int32_t parent = -1;
+  std::uint32_t state = 0;
+  std::uint32_t action = 0;  // the domain's name for how the parent got here
+  bool can_wait = false;
+};
+
+struct Successor {
+  SearchNode node;  // parent is filled in by the loop
+  double h = 0.0;   // s, admissible estimate of the time to the goal
+};
+
+class SearchDomain {
+ public:
+  virtual ~SearchDomain() = default;
+  virtual std::size_t state_count() const = 0;
+  /// The start node; false when the agent cannot even stay at its start.
+  virtual bool start(Successor& out) const = 0;
+  /// Appends the successors of `node` to `out`.
+  virtual void successors(const SearchNode& node, std::vector<Successor>& out) = 0;
+  virtual bool is_goal(const SearchNode& node) const = 0;
+};
+
+}  // namespace mapfkc::planner

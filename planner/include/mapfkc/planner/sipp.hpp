@@ -1,0 +1,66 @@
+// The SIPP search loop (Section 3, Algorithm 1 "Function SIPP"): A* over
+// (state, time window) nodes, ordered by f = earliest time + h, with
+// duplicates detected by the time windows already reached per state rather
+// than by exact times. Domain-agnostic; buffers are reused between agents.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "mapfkc/planner/search_domain.hpp"
+
+namespace mapfkc::planner {
+
+/// One state of a found path, with when the agent gets there and leaves.
+struct PathStep {
+  std::uint32_t state = 0;
+  std::uint32_t action = 0;  // how it was reached (unused for the first)
+  double arrival_s = 0.0;
+  double departure_s = 0.0;  // the last step: its arrival
+};
+
+enum class SearchStatus { found, no_path, timed_out };
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::no_path;
+  std::vector<PathStep> path;  // start to goal when found
+  std::uint64_t expansions = 0;
+};
+
+class Sipp {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// Earliest arrival at a goal node; optimal for an admissible heuristic.
+  SearchResult search(SearchDomain& domain,
+                      std::optional<Clock::time_point> deadline = std::nullopt);
+
+ private:
+  struct Window {
+    double lo, hi;
+    std::int32_t next;  // next window of the same state, -1 at the end
+  };
+  struct OpenEntry {
+    double f;
+    double g;
+    std::int32_t node;
+  };
+
+  void reset(std::size_t state_count);
+  void push(const Successor& s, std::int32_t parent);
+  std::vector<PathStep> path_to(std::int32_t goal) const;
+
+  std::vector<SearchNode> nodes_;
+  std::vector<OpenEntry> open_;
+  std::vector<Successor> successors_;
+  // Windows reached per state, valid where stamp_ == search_.
+  std::vector<std::uint32_t> stamp_;
+  std::vector<std::int32_t> first_window_;
+  std::vector<Window> windows_;
+  std::vector<Window> pieces_, kept_;  // scratch of push()
+  std::uint32_t search_ = 0;
+};
+
+}  // namespace mapfkc::planner
