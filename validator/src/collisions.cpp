@@ -92,42 +92,55 @@ CollisionSearch find_collisions(const std::vector<Piece>& pieces, Box area, doub
   if (pieces.empty()) return search;
   double max_radius = 0.0;
   for (const Piece& p : pieces) max_radius = std::max(max_radius, p.radius_m);
-  // Cells about one agent across: a piece covers few cells and a cell holds
-  // few agents at a time.
-  const double cell_size = std::max(1.0, 2.0 * max_radius);
+  // Cells about two agents across: a piece covers few cells and a cell holds
+  // few pieces at a time.
+  const double cell_size = std::max(1.0, 4.0 * max_radius);
   SweepGrid grid(area, cell_size, std::max<std::size_t>(1 << 16, 4 * pieces.size()));
 
+  // The sweep visits pieces by start time; keeping what it reads in that
+  // order keeps the pieces in progress close together in memory.
   std::vector<std::uint32_t> order(pieces.size());
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return pieces[a].t_begin < pieces[b].t_begin;
   });
+  struct Entry {
+    double t_end;
+    Box box;
+    int agent;
+    std::uint32_t seen_by;  // the last sweep position that met it (dedupes cells)
+  };
   constexpr std::uint32_t kUnseen = UINT32_MAX;
-  std::vector<std::uint32_t> seen_by(pieces.size(), kUnseen);
+  std::vector<Entry> entries(pieces.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const Piece& p = pieces[order[k]];
+    entries[k] = {p.t_end, p.box, p.agent, kUnseen};
+  }
   std::vector<PairContact> raw;
 
-  for (const std::uint32_t i : order) {
-    const Piece& piece = pieces[i];
-    const SweepGrid::Range r = grid.range(piece.box);
+  for (std::uint32_t k = 0; k < entries.size(); ++k) {
+    const Piece& piece = pieces[order[k]];
+    const Entry& entry = entries[k];
+    const SweepGrid::Range r = grid.range(entry.box);
     for (int y = r.y0; y <= r.y1; ++y) {
       for (int x = r.x0; x <= r.x1; ++x) {
         std::vector<std::uint32_t>& bucket = grid.bucket(x, y);
         // Pieces that ended by now cannot share a window with this or any later piece.
-        std::erase_if(bucket, [&](std::uint32_t j) { return pieces[j].t_end <= piece.t_begin; });
+        std::erase_if(bucket, [&](std::uint32_t j) { return entries[j].t_end <= piece.t_begin; });
         for (const std::uint32_t j : bucket) {
-          if (seen_by[j] == i) continue;
-          seen_by[j] = i;
-          const Piece& other = pieces[j];
-          if (other.agent == piece.agent) continue;
+          Entry& other = entries[j];
+          if (other.seen_by == k) continue;
+          other.seen_by = k;
+          if (other.agent == entry.agent) continue;
           ++search.candidate_pairs;
-          if (!boxes_overlap(other.box, piece.box)) continue;
+          if (!boxes_overlap(other.box, entry.box)) continue;
           ++search.exact_tests;
-          for (const Contact& c : contacts(other, piece, tolerance)) {
+          for (const Contact& c : contacts(pieces[order[j]], piece, tolerance)) {
             raw.push_back(
-                {std::min(other.agent, piece.agent), std::max(other.agent, piece.agent), c});
+                {std::min(other.agent, entry.agent), std::max(other.agent, entry.agent), c});
           }
         }
-        bucket.push_back(i);
+        bucket.push_back(k);
       }
     }
   }
