@@ -1,3 +1,33 @@
-add_library(mapfkc_render INTERFACE)
+# Headless replay videos (OSMesa offscreen OpenGL, encoded by OpenCV) and
+# velocity-profile charts (OpenCV drawing).
+find_package(Threads REQUIRED)
+
+add_library(mapfkc_render STATIC
+  src/chart.cpp
+  src/chart_axes.cpp
+  src/chart_series.cpp
+  src/colour_map.cpp
+  src/frame_layout.cpp
+  src/frame_overlay.cpp
+  src/gl_program.cpp
+  src/grid_raster.cpp
+  src/motion_sampler.cpp
+  src/osmesa_context.cpp
+  src/output_file.cpp
+  src/replay_frames.cpp
+  src/scene_renderer.cpp
+  src/text_drawing.cpp
+  src/video.cpp
+  src/video_encoder.cpp
+  src/violation_timeline.cpp
+)
 add_library(mapfkc::render ALIAS mapfkc_render)
-target_link_libraries(mapfkc_render INTERFACE mapfkc::format)
+target_include_directories(mapfkc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# libOSMesa carries the whole GL API itself; linking libGL beside it would
+# bring in the GLVND dispatcher, which needs a display.
+target_compile_definitions(mapfkc_render PRIVATE GL_GLEXT_PROTOTYPES)
+target_link_libraries(mapfkc_render PUBLIC mapfkc::format
+  PRIVATE ${OpenCV_LIBS} PkgConfig::OSMESA Threads::Threads)
+target_include_directories(mapfkc_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+mapfkc_warnings(mapfkc_render)

@@ -1,15 +1,141 @@
-#include "commands.hpp"
-
+// `mapfkc render`: a replay video of a plan (H.264 MP4), or one frame of it
+// as a PNG with --at. A progress bar on a terminal, one summary line at the end.
+#include <cstdio>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/report.hpp"
+#include "mapfkc/render/video.hpp"
 
 namespace mapfkc::cli {
+namespace {
+
+struct RenderFlags {
+  std::string plan;
+  std::string out;
+  std::string size = "1280x720";
+  double fps = 30;
+  double speed = 1;
+  std::optional<double> from;
+  std::optional<double> to;
+  std::optional<double> at;
+  std::string labels = "on";
+  double trails = 0;
+  std::string report;
+};
+
+/// "[=========>          ]  45%  123/270 frames" on stderr, redrawn in place
+/// when the percentage changes.
+class ProgressBar {
+ public:
+  void update(std::size_t done, std::size_t total) {
+    const int percent = total == 0 ? 100 : static_cast<int>(done * 100 / total);
+    if (percent == shown_) return;
+    shown_ = percent;
+    constexpr int kWidth = 30;
+    const int filled = percent * kWidth / 100;
+    std::string bar(static_cast<std::size_t>(filled), '=');
+    if (filled < kWidth)
+      bar += '>' + std::string(static_cast<std::size_t>(kWidth - filled - 1), ' ');
+    std::fprintf(stderr, "\rrendering [%s] %3d%%  %zu/%zu frames", bar.c_str(), percent, done,
+                 total);
+    std::fflush(stderr);
+  }
+  void clear() const {
+    if (shown_ >= 0) std::fprintf(stderr, "\r\033[K");
+  }
+
+ private:
+  int shown_ = -1;
+};
+
+render::VideoOptions video_options(const RenderFlags& f) {
+  render::VideoOptions options;
+  std::tie(options.width, options.height) = parse_size(f.size, "--size");
+  options.fps = f.fps;
+  options.speed = f.speed;
+  options.from_s = f.from;
+  options.to_s = f.to;
+  options.labels = f.labels == "on";
+  options.trails_s = f.trails;
+  return options;
+}
+
+std::string fixed(double value, int decimals) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+int run_render(const RenderFlags& f) {
+  const render::VideoOptions options = video_options(f);
+  const Plan plan = read_plan(f.plan);
+  std::optional<Report> report;
+  if (!f.report.empty()) report = read_report(f.report);
+  const Report* judged = report ? &*report : nullptr;
+
+  if (f.at) {
+    render::render_frame_png(plan, judged, options, *f.at, f.out);
+    std::cout << "wrote " << f.out << ": the frame at t = " << fixed(*f.at, 2) << " s, "
+              << options.width << "x" << options.height << "\n";
+    return 0;
+  }
+  ProgressBar bar;
+  std::function<void(std::size_t, std::size_t)> progress;
+  if (stderr_is_terminal())
+    progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
+  const render::VideoStats stats = render::render_video(plan, judged, options, f.out, progress);
+  bar.clear();
+  for (const std::string& warning : stats.warnings)
+    std::cerr << "mapfkc render: warning: " << warning << "\n";
+  const std::string codec =
+      stats.codec == "avc1" ? "H.264 (avc1)" : "MPEG-4 Part 2 (" + stats.codec + ")";
+  std::cout << "wrote " << f.out << ": " << stats.frames << " frames, "
+            << fixed(stats.plan_seconds, 2) << " s of plan at "
+            << fixed(options.fps, options.fps == static_cast<int>(options.fps) ? 0 : 2) << " fps, "
+            << options.width << "x" << options.height << ", " << codec << "; "
+            << fixed(stats.wall_s, 2) << " s wall ("
+            << fixed(stats.frames / std::max(stats.wall_s, 1e-9), 1) << " frames/s, "
+            << fixed(stats.encode_s, 2) << " s encoding)\n";
+  return 0;
+}
+
+}  // namespace
 
 void add_render_command(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("render", "(not built yet)");
-  cmd->callback([&exit_code] {
-    std::cerr << "mapfkc render: not built yet\n";
-    exit_code = 2;
-  });
+  auto flags = std::make_shared<RenderFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Replay a plan as an H.264 MP4 video, drawn headless (no display needed);\n"
+      "with --at T, write the single frame at plan time T as a PNG");
+  cmd->add_option("plan", flags->plan, "The plan (mapfkc.plan)")->required();
+  cmd->add_option("-o,--output", flags->out, "Output .mp4 (or .png with --at)")->required();
+  cmd->add_option("--size", flags->size, "Frame size WxH in pixels (default 1280x720)");
+  cmd->add_option("--fps", flags->fps, "Video frames per second (default 30)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--speed", flags->speed, "Plan seconds per video second (default 1)")
+      ->check(CLI::PositiveNumber);
+  CLI::Option* from =
+      cmd->add_option("--from", flags->from, "First plan time shown, s (default 0)");
+  CLI::Option* to =
+      cmd->add_option("--to", flags->to, "Last plan time shown, s (default the plan's end)");
+  cmd->add_option("--at", flags->at, "Write only the frame at this plan time, s, as a PNG")
+      ->excludes(from)
+      ->excludes(to);
+  cmd->add_option("--labels", flags->labels, "Agent id labels where they fit: on (default) or off")
+      ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--trails", flags->trails,
+                  "Trail behind each agent, plan seconds (default 0: none)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option(
+      "--report", flags->report,
+      "A validation report (mapfkc.report): ring and describe each violation while it lasts");
+  cmd->callback([flags, &exit_code] { exit_code = run_render(*flags); });
 }
 
 }  // namespace mapfkc::cli

@@ -1,0 +1,54 @@
+// Replay videos and single frames of a plan, drawn headless through OSMesa
+// (offscreen OpenGL, no display) and encoded as H.264 in MP4 by OpenCV.
+// Agents are drawn at their exact continuous-time positions (formats.md, "Plan").
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/report.hpp"
+
+namespace mapfkc::render {
+
+struct VideoOptions {
+  int width = 1280;              // px
+  int height = 720;              // px
+  double fps = 30;               // video frames per second
+  double speed = 1;              // plan seconds per video second
+  std::optional<double> from_s;  // first plan time shown; default 0
+  std::optional<double> to_s;    // last plan time shown; default the plan's end
+  bool labels = true;            // id labels where they fit inside the disks
+  double trails_s = 0;           // length of the trail behind each agent, plan s; 0 = none
+};
+
+struct VideoStats {
+  std::size_t frames = 0;
+  double plan_seconds = 0;  // plan time covered
+  double wall_s = 0;        // the whole call
+  double encode_s = 0;      // of which spent in the encoder
+  std::string codec;        // "avc1" (H.264) or "mp4v" (MPEG-4 Part 2)
+  std::vector<std::string> warnings;
+};
+
+/// Writes an MP4 replay of `plan` to `out` (which must end in .mp4). With a
+/// `report`, agents in a violation get a red ring while it lasts and its text
+/// is shown. Frames are encoded as they are drawn. InputError for bad options
+/// or an unwritable `out`; a failure leaves no file at `out`. `progress` is
+/// called after each frame.
+VideoStats render_video(
+    const Plan& plan, const Report* report, const VideoOptions& options,
+    const std::filesystem::path& out,
+    const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+
+/// Writes the frame at plan time `t` as a PNG (`out` must end in .png); the
+/// same pixels as the video's frame at `t`, before compression. Byte-identical
+/// for the same input. `from_s`/`to_s` are not used.
+void render_frame_png(const Plan& plan, const Report* report, const VideoOptions& options, double t,
+                      const std::filesystem::path& out);
+
+}  // namespace mapfkc::render

@@ -1,0 +1,54 @@
+#include "colour_map.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace mapfkc::render {
+namespace {
+
+// Key colours of viridis at fractions 0, 1/6, …, 1, interpolated linearly.
+constexpr std::array<Rgb, 7> kSpeedKeys{{{68, 1, 84},
+                                         {68, 57, 131},
+                                         {49, 104, 142},
+                                         {33, 145, 140},
+                                         {53, 183, 121},
+                                         {144, 215, 67},
+                                         {253, 231, 37}}};
+
+// Saturated, mutually distinct colours that read on white and in print.
+constexpr std::array<Rgb, 12> kSeries{{{31, 119, 180},
+                                       {255, 127, 14},
+                                       {44, 160, 44},
+                                       {148, 103, 189},
+                                       {214, 39, 40},
+                                       {23, 190, 207},
+                                       {140, 86, 75},
+                                       {227, 119, 194},
+                                       {188, 189, 34},
+                                       {0, 90, 60},
+                                       {100, 60, 200},
+                                       {200, 100, 0}}};
+
+std::uint8_t mix(std::uint8_t a, std::uint8_t b, double w) {
+  return static_cast<std::uint8_t>(std::lround(a + (b - a) * w));
+}
+
+}  // namespace
+
+Rgb speed_colour(double f) {
+  if (!(f > 0.0)) return kSpeedKeys.front();  // also NaN
+  if (f >= 1.0) return kSpeedKeys.back();
+  const double scaled = f * static_cast<double>(kSpeedKeys.size() - 1);
+  const auto i = static_cast<std::size_t>(scaled);
+  const double w = scaled - static_cast<double>(i);
+  const Rgb& a = kSpeedKeys[i];
+  const Rgb& b = kSpeedKeys[i + 1];
+  return {mix(a.r, b.r, w), mix(a.g, b.g, w), mix(a.b, b.b, w)};
+}
+
+Rgb series_colour(std::size_t index) { return kSeries[index % kSeries.size()]; }
+
+double luminance(Rgb c) { return (0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b) / 255.0; }
+
+}  // namespace mapfkc::render

@@ -1,0 +1,38 @@
+// The text and legend of a replay frame, drawn with OpenCV onto the image
+// read back from GL: the status bar (plan time, playback speed, the speed
+// colour legend), agents' id labels, and the notes of violations.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "frame_layout.hpp"
+#include "mapfkc/format/report.hpp"
+#include "text_drawing.hpp"
+
+namespace mapfkc::render {
+
+/// Paints the status bar's fixed part (background and speed legend, 0 to
+/// `v_max`) into the static background image.
+void draw_status_bar(cv::Mat& image, const FrameLayout& layout, double v_max);
+
+/// Writes the plan time and the playback speed at the left of the bar.
+void draw_status_text(cv::Mat& image, const FrameLayout& layout, double t, double speed);
+
+/// An id label that fits inside a disk of a given radius, or none.
+struct AgentLabel {
+  std::string text;
+  TextStyle style;
+  bool fits = false;
+};
+AgentLabel fit_label(int id, double radius_px);
+
+/// The label centred on a disk at (x, y), black or white against `fill`.
+void draw_label(cv::Mat& image, const AgentLabel& label, double x, double y, Rgb fill);
+
+/// The lines describing the violations showing, in a box at the top left.
+void draw_violation_notes(cv::Mat& image, const FrameLayout& layout,
+                          const std::vector<const Violation*>& violations);
+
+}  // namespace mapfkc::render

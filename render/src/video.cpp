@@ -1,0 +1,110 @@
+#include "mapfkc/render/video.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
+
+#include "mapfkc/format/file_io.hpp"
+#include "mapfkc/format/input_error.hpp"
+#include "motion_sampler.hpp"
+#include "output_file.hpp"
+#include "replay_frames.hpp"
+#include "video_encoder.hpp"
+
+namespace mapfkc::render {
+namespace {
+
+constexpr int kMinSide = 16;        // px
+constexpr int kMaxSide = 8192;      // px
+constexpr double kMaxFrames = 1e6;  // over nine hours at 30 fps
+const std::string kOptions = "render options";
+
+void check_options(const VideoOptions& o) {
+  if (o.width < kMinSide || o.height < kMinSide || o.width > kMaxSide || o.height > kMaxSide) {
+    throw InputError(kOptions, "size",
+                     "must be between 16 and 8192 px a side, found " + std::to_string(o.width) +
+                         "x" + std::to_string(o.height));
+  }
+  if (!std::isfinite(o.fps) || o.fps <= 0 || o.fps > 1000) {
+    throw InputError(kOptions, "fps", "must be a number in (0, 1000]");
+  }
+  if (!std::isfinite(o.speed) || o.speed <= 0) {
+    throw InputError(kOptions, "speed", "must be a positive number");
+  }
+  if (!std::isfinite(o.trails_s) || o.trails_s < 0) {
+    throw InputError(kOptions, "trails", "must be a non-negative number of seconds");
+  }
+  if ((o.from_s && !std::isfinite(*o.from_s)) || (o.to_s && !std::isfinite(*o.to_s))) {
+    throw InputError(kOptions, "from/to", "must be finite times");
+  }
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+VideoStats render_video(const Plan& plan, const Report* report, const VideoOptions& options,
+                        const std::filesystem::path& out,
+                        const std::function<void(std::size_t, std::size_t)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  check_options(options);
+  if (!has_extension(out, ".mp4"))
+    throw InputError(out.string(), "", "a video must be an .mp4 file");
+  if (options.width % 2 != 0 || options.height % 2 != 0) {
+    throw InputError(kOptions, "size",
+                     "H.264 needs an even width and height, found " +
+                         std::to_string(options.width) + "x" + std::to_string(options.height));
+  }
+  const double from = options.from_s.value_or(0.0);
+  const double to = options.to_s.value_or(std::max(from, plan_end_s(plan)));
+  if (to < from) throw InputError(kOptions, "to", "must not be before from");
+  const double step = options.speed / options.fps;  // plan seconds per frame
+  const double count = std::floor((to - from) / step + 1e-9) + 1;
+  if (count > kMaxFrames) {
+    throw InputError(kOptions, "speed",
+                     "the video would have " + std::to_string(count) +
+                         " frames, more than the limit of 1000000: raise the "
+                         "speed or shorten the time range");
+  }
+  const auto frames = static_cast<std::size_t>(count);
+
+  VideoStats stats;
+  TemporaryOutput temporary(out);
+  ReplayFrames replay(plan, report, options);
+  VideoEncoder encoder(temporary.path(), out, {options.width, options.height}, options.fps,
+                       stats.warnings);
+  cv::Mat frame;
+  for (std::size_t i = 0; i < frames; ++i) {
+    replay.frame(from + static_cast<double>(i) * step, frame);
+    encoder.write(frame);
+    if (progress) progress(i + 1, frames);
+  }
+  encoder.close();
+  temporary.commit();
+
+  stats.frames = frames;
+  stats.plan_seconds = to - from;
+  stats.codec = encoder.codec();
+  stats.encode_s = encoder.encode_s();
+  stats.wall_s = seconds_since(start);
+  return stats;
+}
+
+void render_frame_png(const Plan& plan, const Report* report, const VideoOptions& options, double t,
+                      const std::filesystem::path& out) {
+  check_options(options);
+  if (!std::isfinite(t)) throw InputError(kOptions, "at", "must be a finite time");
+  if (!has_extension(out, ".png"))
+    throw InputError(out.string(), "", "a frame must be a .png file");
+  TemporaryOutput temporary(out);  // checks the folder before the work
+  ReplayFrames replay(plan, report, options);
+  cv::Mat frame;
+  replay.frame(t, frame);
+  write_png(frame, temporary.path(), out);
+  temporary.commit();
+}
+
+}  // namespace mapfkc::render

@@ -1,0 +1,96 @@
+// The renderer's benchmark (not a test): renders a plan at 1280x720, 30 fps,
+// and reports frames per second of wall time, drawing and encoding together,
+// beside the encoder alone on the same frames. Without a plan file it makes
+// the synthetic 300-agent aisle plan on samples/maps/map3.map.
+//
+//   bench_render [PLAN.json] [--frames N] [--write-plan OUT.json] [--keep OUT.mp4]
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <opencv2/videoio.hpp>
+#include <string>
+#include <vector>
+
+#include "mapfkc/format/map_ref.hpp"
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/render/video.hpp"
+#include "replay_frames.hpp"
+#include "synthetic_plan.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string plan_file;
+  std::string write_plan_to;
+  std::string keep;
+  std::size_t encoder_frames = 150;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--frames") && i + 1 < argc) {
+      encoder_frames = std::stoul(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--write-plan") && i + 1 < argc) {
+      write_plan_to = argv[++i];
+    } else if (!std::strcmp(argv[i], "--keep") && i + 1 < argc) {
+      keep = argv[++i];
+    } else {
+      plan_file = argv[i];
+    }
+  }
+  const mapfkc::Plan plan =
+      plan_file.empty()
+          ? mapfkc::test::aisle_plan(
+                mapfkc::map_ref_from_file(std::filesystem::path(MAPFKC_SAMPLES) / "maps/map3.map"),
+                300, 20.0)
+          : mapfkc::read_plan(plan_file);
+  if (!write_plan_to.empty()) mapfkc::write_plan(plan, write_plan_to);
+  std::printf("plan: %zu agents, %zu states, map %dx%d\n", plan.agents.size(), plan.state_count(),
+              plan.map.grid.width(), plan.map.grid.height());
+
+  const mapfkc::render::VideoOptions options;  // 1280x720, 30 fps, speed 1
+  const std::filesystem::path out =
+      keep.empty() ? std::filesystem::temp_directory_path() / "mapfkc-bench-render.mp4"
+                   : std::filesystem::path(keep);
+  const mapfkc::render::VideoStats stats =
+      mapfkc::render::render_video(plan, nullptr, options, out);
+  std::printf(
+      "render_video: %zu frames (%.1f s of plan) in %.2f s = %.1f frames/s; %.2f s in the "
+      "encoder (%s); drawing %.2f s\n",
+      stats.frames, stats.plan_seconds, stats.wall_s, stats.frames / stats.wall_s, stats.encode_s,
+      stats.codec.c_str(), stats.wall_s - stats.encode_s);
+
+  // The encoder alone, on the same frames: draw them first, keep them, encode.
+  const std::size_t n = std::min(encoder_frames, stats.frames);
+  std::vector<cv::Mat> frames(n);
+  {
+    const auto setup = Clock::now();
+    mapfkc::render::ReplayFrames replay(plan, nullptr, options);
+    const double setup_s = since(setup);
+    const auto start = Clock::now();
+    for (std::size_t i = 0; i < n; ++i)
+      replay.frame(static_cast<double>(i) / options.fps, frames[i]);
+    const double s = since(start);
+    std::printf("drawing alone: %zu frames in %.2f s = %.1f frames/s (after %.2f s of setup)\n", n,
+                s, n / s, setup_s);
+  }
+  const std::filesystem::path encoded =
+      std::filesystem::temp_directory_path() / "mapfkc-bench-encoder.mp4";
+  const auto start = Clock::now();
+  cv::VideoWriter writer(encoded.string(), cv::VideoWriter::fourcc('a', 'v', 'c', '1'), options.fps,
+                         {options.width, options.height});
+  for (const cv::Mat& frame : frames) writer.write(frame);
+  writer.release();
+  const double s = since(start);
+  std::printf("encoder alone (avc1): %zu frames in %.2f s = %.1f frames/s\n", n, s, n / s);
+  std::printf("file: %s, %.1f MB\n", out.c_str(), std::filesystem::file_size(out) / 1e6);
+  std::filesystem::remove(encoded);
+  if (keep.empty()) std::filesystem::remove(out);
+  return 0;
+}

@@ -1,0 +1,99 @@
+// The `mapfkc render` and `mapfkc chart` subcommands, run as a user would.
+#include <sys/wait.h>
+
+#include <cstdlib>
+
+#include "render_test_support.hpp"
+
+using mapfkc::test::ScratchDir;
+
+namespace {
+
+struct Run {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+/// Runs mapfkc with `args` (already quoted), no display, output captured.
+Run run(const ScratchDir& dir, const std::string& args) {
+  const std::string out = (dir / "stdout.txt").string();
+  const std::string err = (dir / "stderr.txt").string();
+  const std::string command =
+      "env -u DISPLAY '" MAPFKC_BINARY "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int status = std::system(command.c_str());
+  Run r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = mapfkc::test::file_bytes(out);
+  r.err = mapfkc::test::file_bytes(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+const std::string kPlan = quoted(mapfkc::test::data("render/small_plan.json"));
+const std::string kReport = quoted(mapfkc::test::data("render/small_report.json"));
+
+}  // namespace
+
+TEST_CASE("mapfkc render writes a video and says what it wrote") {
+  ScratchDir dir;
+  const Run r =
+      run(dir, "render " + kPlan + " -o " + quoted(dir / "v.mp4") +
+                   " --size 320x180 --fps 10 --to 1 --trails 2 --labels off --report " + kReport);
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(std::filesystem::file_size(dir / "v.mp4") > 0);
+  CHECK(r.out.find("11 frames") != std::string::npos);
+  CHECK(r.out.find("H.264") != std::string::npos);
+  CHECK(r.err.empty());  // no terminal: no progress bar
+}
+
+TEST_CASE("mapfkc render --at writes one frame") {
+  ScratchDir dir;
+  const Run r =
+      run(dir, "render " + kPlan + " --at 2.6 -o " + quoted(dir / "f.png") + " --size 320x180");
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  const cv::Mat image = cv::imread((dir / "f.png").string());
+  CHECK(image.cols == 320);
+  CHECK(image.rows == 180);
+}
+
+TEST_CASE("mapfkc render refuses bad input with exit code 2 and no file") {
+  ScratchDir dir;
+  CHECK(
+      run(dir, "render " + kPlan + " -o " + quoted(dir / "v.mp4") + " --labels maybe").exit_code ==
+      2);
+  CHECK(run(dir, "render " + kPlan + " -o " + quoted(dir / "v.mp4") + " --size 12by4").exit_code ==
+        2);
+  CHECK(
+      run(dir, "render " + kPlan + " -o " + quoted(dir / "v.mp4") + " --at 1 --from 0").exit_code ==
+      2);
+  mapfkc::test::write_file(dir / "broken.json", "{\"format\": \"mapfkc.plan\"");
+  CHECK(run(dir, "render " + quoted(dir / "broken.json") + " -o " + quoted(dir / "v.mp4"))
+            .exit_code == 2);
+  const Run missing = run(dir, "render " + kPlan + " -o " + quoted(dir / "no" / "v.mp4"));
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.err.find((dir / "no" / "v.mp4").string()) != std::string::npos);
+  std::filesystem::remove(dir / "broken.json");
+  CHECK(std::filesystem::is_empty(dir.path()));
+}
+
+TEST_CASE("mapfkc chart writes a chart, and refuses unknown agents") {
+  ScratchDir dir;
+  const Run r = run(dir, "chart " + kPlan + " -o " + quoted(dir / "c.png") +
+                             " --agents 0,13 --accel --report " + kReport + " --size 800x500");
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("agents 0, 13") != std::string::npos);
+  CHECK(cv::imread((dir / "c.png").string()).cols == 800);
+  const Run bad = run(dir, "chart " + kPlan + " -o " + quoted(dir / "d.png") + " --agents 0,99");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("99") != std::string::npos);
+  CHECK(run(dir, "chart " + kPlan + " -o " + quoted(dir / "d.png") + " --agents 0,x").exit_code ==
+        2);
+  CHECK_FALSE(std::filesystem::exists(dir / "d.png"));
+}
