@@ -2,7 +2,8 @@
 // map3 (agents running back and forth in their own stretch of a free row,
 // with staggered starts, waits and 180-degree turns), times the validator
 // on it and can write it out for timing `mapfkc validate` end to end.
-//   bench_validator [--agents N] [--runs R] [--per-cell] [--write plan.json]
+//   bench_validator [--agents N] [--runs R] [--per-cell] [--convoy] [--write plan.json] [--plan
+//   plan.json]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,7 +24,9 @@ struct BenchOptions {
   int agents = 300;
   int runs = 20;          // runs per agent
   bool per_cell = false;  // a state at every cell while cruising
+  bool convoy = false;    // the agents of a row run together, 1.2 m apart
   std::string write;
+  std::string plan;  // time an existing plan instead
 };
 
 /// Appends a rest-to-rest run of `distance` m along the current heading
@@ -64,13 +67,14 @@ Plan synthetic_plan(const BenchOptions& o) {
   const int per_row =
       (o.agents + static_cast<int>(free_rows.size()) - 1) / static_cast<int>(free_rows.size());
   const int stretch = grid.width() / per_row;  // each agent's own part of its row
-  std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> pause(0.0, 3.0);
   for (int i = 0; i < o.agents; ++i) {
     const int row = free_rows[static_cast<std::size_t>(i) % free_rows.size()];
     const int slot = i / static_cast<int>(free_rows.size());
-    const double x0 = slot * stretch + 1.0;
-    const double length = stretch - 3.0;
+    // In a convoy the agents of a row share their pauses, so they keep their distance.
+    std::mt19937_64 rng(o.convoy ? static_cast<std::uint64_t>(row) : static_cast<std::uint64_t>(i));
+    const double x0 = o.convoy ? 1.0 + 1.2 * slot : slot * stretch + 1.0;
+    const double length = o.convoy ? grid.width() - 3.0 - 1.2 * per_row : stretch - 3.0;
     std::vector<State> s{{pause(rng), x0, static_cast<double>(row), 0, 0}};
     for (int r = 0; r < o.runs; ++r) {
       append_run(s, length, plan.model, o.per_cell);
@@ -104,17 +108,23 @@ int main(int argc, char** argv) {
       o.runs = std::atoi(argv[++i]);
     } else if (arg == "--per-cell") {
       o.per_cell = true;
+    } else if (arg == "--convoy") {
+      o.convoy = true;
+    } else if (arg == "--plan" && i + 1 < argc) {
+      o.plan = argv[++i];
     } else if (arg == "--write" && i + 1 < argc) {
       o.write = argv[++i];
     } else {
-      std::fprintf(
-          stderr,
-          "usage: bench_validator [--agents N] [--runs R] [--per-cell] [--write plan.json]\n");
+      std::fprintf(stderr,
+                   "usage: bench_validator [--agents N] [--runs R] [--per-cell] [--convoy] "
+                   "[--write plan.json] [--plan plan.json]\n");
       return 2;
     }
   }
   if (o.agents < 1 || o.runs < 1) return 2;
-  const Plan plan = synthetic_plan(o);
+  auto read_start = std::chrono::steady_clock::now();
+  const Plan plan = o.plan.empty() ? synthetic_plan(o) : read_plan(o.plan);
+  if (!o.plan.empty()) std::printf("read_plan: %.3f s\n", seconds_since(read_start));
   if (!o.write.empty()) write_plan(plan, o.write);
 
   auto start = std::chrono::steady_clock::now();
@@ -126,9 +136,14 @@ int main(int argc, char** argv) {
   const auto pieces = validator::build_pieces(plan, limits);
   const double building = seconds_since(start);
   start = std::chrono::steady_clock::now();
+  std::vector<validator::AgentPieces> agents;
+  for (std::size_t i = 0; i < plan.agents.size(); ++i) {
+    agents.emplace_back(plan.agents[i], static_cast<int>(i), plan.model.radius_m);
+  }
   const Grid& g = plan.map.grid;
   const auto search =
-      validator::find_collisions(pieces, {-0.5, -0.5, g.width() - 0.5, g.height() - 0.5}, 1e-6);
+      validator::find_collisions(std::move(agents), {-0.5, -0.5, g.width() - 0.5, g.height() - 0.5},
+                                 plan.model.radius_m, 1e-6);
   const double collisions = seconds_since(start);
 
   const double states = static_cast<double>(plan.state_count());
@@ -136,7 +151,7 @@ int main(int argc, char** argv) {
               plan.state_count(), pieces.size(), report.violations.size());
   std::printf("validate: %.3f s, %.2f million states/s\n", total, states / total / 1e6);
   std::printf(
-      "pieces: %.3f s; broad phase and exact tests: %.3f s (%zu candidate pairs, %zu exact "
+      "all pieces at once: %.3f s; sweep and exact tests: %.3f s (%zu candidate pairs, %zu exact "
       "tests)\n",
       building, collisions, search.candidate_pairs, search.exact_tests);
   return report.valid ? 0 : 1;

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <numeric>
+#include <functional>
+#include <queue>
 #include <tuple>
 
 #include "mapfkc/validator/obstacles.hpp"
@@ -87,60 +88,77 @@ std::vector<PairContact> merge_episodes(std::vector<PairContact> raw) {
 
 }  // namespace
 
-CollisionSearch find_collisions(const std::vector<Piece>& pieces, Box area, double tolerance) {
+CollisionSearch find_collisions(std::vector<AgentPieces> agents, Box area, double max_radius_m,
+                                double tolerance) {
   CollisionSearch search;
-  if (pieces.empty()) return search;
-  double max_radius = 0.0;
-  for (const Piece& p : pieces) max_radius = std::max(max_radius, p.radius_m);
   // Cells about two agents across: a piece covers few cells and a cell holds
   // few pieces at a time.
-  const double cell_size = std::max(1.0, 4.0 * max_radius);
-  SweepGrid grid(area, cell_size, std::max<std::size_t>(1 << 16, 4 * pieces.size()));
+  const double cell_size = std::max(1.0, 4.0 * max_radius_m);
+  std::size_t piece_bound = 0;
+  for (const AgentPieces& a : agents) piece_bound += a.done() ? 0 : 1;
+  SweepGrid grid(area, cell_size, std::max<std::size_t>(1 << 16, 16 * piece_bound));
 
-  // The sweep visits pieces by start time; keeping what it reads in that
-  // order keeps the pieces in progress close together in memory.
-  std::vector<std::uint32_t> order(pieces.size());
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return pieces[a].t_begin < pieces[b].t_begin;
-  });
-  struct Entry {
-    double t_end;
-    Box box;
-    int agent;
-    std::uint32_t seen_by;  // the last sweep position that met it (dedupes cells)
+  // The pieces in progress live in a pool; a slot is free again once no cell
+  // refers to it.
+  struct Active {
+    Piece piece;
+    std::uint64_t seen_by;  // the sweep step that last met it (dedupes cells)
+    int cells;              // how many cells still list it
   };
-  constexpr std::uint32_t kUnseen = UINT32_MAX;
-  std::vector<Entry> entries(pieces.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const Piece& p = pieces[order[k]];
-    entries[k] = {p.t_end, p.box, p.agent, kUnseen};
+  std::vector<Active> pool;
+  std::vector<std::uint32_t> free_slots;
+  auto release = [&](std::uint32_t slot) {
+    if (--pool[slot].cells == 0) free_slots.push_back(slot);
+  };
+
+  // Merge the agents' streams by start time (ties by agent, so the order is fixed).
+  using Next = std::pair<double, std::uint32_t>;
+  std::priority_queue<Next, std::vector<Next>, std::greater<>> queue;
+  for (std::uint32_t i = 0; i < agents.size(); ++i) {
+    if (!agents[i].done()) queue.emplace(agents[i].current().t_begin, i);
   }
   std::vector<PairContact> raw;
+  for (std::uint64_t step = 0; !queue.empty(); ++step) {
+    const std::uint32_t agent = queue.top().second;
+    queue.pop();
+    const Piece piece = agents[agent].current();
+    agents[agent].advance();
+    if (!agents[agent].done()) queue.emplace(agents[agent].current().t_begin, agent);
 
-  for (std::uint32_t k = 0; k < entries.size(); ++k) {
-    const Piece& piece = pieces[order[k]];
-    const Entry& entry = entries[k];
-    const SweepGrid::Range r = grid.range(entry.box);
+    std::uint32_t slot = 0;
+    if (free_slots.empty()) {
+      slot = static_cast<std::uint32_t>(pool.size());
+      pool.push_back({piece, UINT64_MAX, 0});
+    } else {
+      slot = free_slots.back();
+      free_slots.pop_back();
+      pool[slot] = {piece, UINT64_MAX, 0};
+    }
+    const SweepGrid::Range r = grid.range(piece.box);
     for (int y = r.y0; y <= r.y1; ++y) {
       for (int x = r.x0; x <= r.x1; ++x) {
         std::vector<std::uint32_t>& bucket = grid.bucket(x, y);
         // Pieces that ended by now cannot share a window with this or any later piece.
-        std::erase_if(bucket, [&](std::uint32_t j) { return entries[j].t_end <= piece.t_begin; });
+        std::erase_if(bucket, [&](std::uint32_t j) {
+          if (pool[j].piece.t_end > piece.t_begin) return false;
+          release(j);
+          return true;
+        });
         for (const std::uint32_t j : bucket) {
-          Entry& other = entries[j];
-          if (other.seen_by == k) continue;
-          other.seen_by = k;
-          if (other.agent == entry.agent) continue;
+          Active& other = pool[j];
+          if (other.seen_by == step) continue;
+          other.seen_by = step;
+          if (other.piece.agent == piece.agent) continue;
           ++search.candidate_pairs;
-          if (!boxes_overlap(other.box, entry.box)) continue;
+          if (!boxes_overlap(other.piece.box, piece.box)) continue;
           ++search.exact_tests;
-          for (const Contact& c : contacts(pieces[order[j]], piece, tolerance)) {
-            raw.push_back(
-                {std::min(other.agent, entry.agent), std::max(other.agent, entry.agent), c});
+          for (const Contact& c : contacts(other.piece, piece, tolerance)) {
+            raw.push_back({std::min(other.piece.agent, piece.agent),
+                           std::max(other.piece.agent, piece.agent), c});
           }
         }
-        bucket.push_back(k);
+        bucket.push_back(slot);
+        ++pool[slot].cells;
       }
     }
   }

@@ -125,7 +125,7 @@ class AgentChecker {
       v.detail = "time goes back from " + fixed(a.t, 3) + " s to " + fixed(b.t, 3) + " s";
       return;  // no motion to judge
     }
-    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    const double length = length_of(b.x - a.x, b.y - a.y);
     if (length > tol_) {
       check_move(k, length);
     } else {

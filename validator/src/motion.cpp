@@ -47,7 +47,7 @@ Piece segment_piece(const State& a, const State& b) {
   piece.origin = {a.x, a.y};
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
-  const double length = std::hypot(dx, dy);
+  const double length = length_of(dx, dy);
   if (length == 0.0) return piece;
   piece.dir_x = dx / length;
   piece.dir_y = dy / length;
@@ -66,28 +66,79 @@ Piece segment_piece(const State& a, const State& b) {
 
 }  // namespace
 
+AgentPieces::AgentPieces(const PlanAgent& agent, int agent_index, double radius_m)
+    : states_(&agent.states), agent_(agent_index), radius_(radius_m) {
+  const std::vector<State>& states = *states_;
+  if (states.empty()) {
+    done_ = true;
+    return;
+  }
+  // The pieces start at t_k for the forward segments and at the last state;
+  // only if time goes backwards can that sequence decrease.
+  bool increasing = true;
+  double last_begin = states.front().t;
+  for (std::size_t k = 0; k + 1 < states.size() && increasing; ++k) {
+    if (states[k + 1].t > states[k].t) {
+      increasing = states[k].t >= last_begin;
+      last_begin = states[k].t;
+    }
+  }
+  if (increasing && states.back().t >= last_begin) {
+    if (!next_from_states(current_)) done_ = true;
+    return;
+  }
+  use_sorted_ = true;
+  Piece piece;
+  while (next_from_states(piece)) sorted_.push_back(piece);
+  std::stable_sort(sorted_.begin(), sorted_.end(),
+                   [](const Piece& a, const Piece& b) { return a.t_begin < b.t_begin; });
+  advance();
+}
+
+void AgentPieces::advance() {
+  if (done_) return;
+  if (use_sorted_) {
+    if (sorted_next_ == sorted_.size()) {
+      done_ = true;
+    } else {
+      current_ = sorted_[sorted_next_++];
+    }
+    return;
+  }
+  if (!next_from_states(current_)) done_ = true;
+}
+
+bool AgentPieces::next_from_states(Piece& out) {
+  const std::vector<State>& states = *states_;
+  while (segment_ + 1 < states.size() && !(states[segment_ + 1].t > states[segment_].t)) ++segment_;
+  Piece piece;
+  std::size_t first_state = segment_;
+  if (segment_ + 1 < states.size()) {
+    piece = segment_piece(states[segment_], states[segment_ + 1]);
+    ++segment_;
+  } else if (!parked_given_) {
+    parked_given_ = true;
+    first_state = states.size() - 1;
+    piece.t_begin = states.back().t;
+    piece.t_end = kForever;
+    piece.origin = {states.back().x, states.back().y};
+  } else {
+    return false;
+  }
+  piece.radius_m = radius_;
+  piece.agent = agent_;
+  piece.state = static_cast<int>(first_state);
+  set_box(piece);
+  out = piece;
+  return true;
+}
+
 std::vector<Piece> build_pieces(const Plan& plan, const std::vector<AgentLimits>& limits) {
   std::vector<Piece> pieces;
   pieces.reserve(plan.state_count() + plan.agents.size());
   for (std::size_t i = 0; i < plan.agents.size(); ++i) {
-    const std::vector<State>& states = plan.agents[i].states;
-    const double radius = limits[i].model.radius_m;
-    auto add = [&](Piece piece, std::size_t k) {
-      piece.radius_m = radius;
-      piece.agent = static_cast<int>(i);
-      piece.state = static_cast<int>(k);
-      set_box(piece);
-      pieces.push_back(piece);
-    };
-    for (std::size_t k = 0; k + 1 < states.size(); ++k) {
-      if (states[k + 1].t > states[k].t) add(segment_piece(states[k], states[k + 1]), k);
-    }
-    if (states.empty()) continue;
-    Piece parked;
-    parked.t_begin = states.back().t;
-    parked.t_end = kForever;
-    parked.origin = {states.back().x, states.back().y};
-    add(parked, states.size() - 1);
+    AgentPieces agent(plan.agents[i], static_cast<int>(i), limits[i].model.radius_m);
+    for (; !agent.done(); agent.advance()) pieces.push_back(agent.current());
   }
   return pieces;
 }

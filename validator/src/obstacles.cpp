@@ -18,7 +18,7 @@ namespace {
 double point_square_distance(Point p, Cell cell) {
   const double dx = std::max(std::abs(p.x - cell.x) - 0.5, 0.0);
   const double dy = std::max(std::abs(p.y - cell.y) - 0.5, 0.0);
-  return std::hypot(dx, dy);
+  return length_of(dx, dy);
 }
 
 Point along(Point from, double dir_x, double dir_y, double s) {
@@ -117,23 +117,50 @@ std::optional<ObstacleHit> first_obstacle_hit(const Piece& piece, const Grid& gr
                                               double tolerance) {
   const double rho = piece.radius_m - tolerance;
   if (!(rho > 0.0) || grid.width() == 0) return std::nullopt;
-  const int x_lo = clamped_int(std::floor(piece.box.x_min - 0.5), 0, grid.width() - 1);
-  const int x_hi = clamped_int(std::ceil(piece.box.x_max + 0.5), -1, grid.width() - 1);
-  const int y_lo = clamped_int(std::floor(piece.box.y_min - 0.5), 0, grid.height() - 1);
-  const int y_hi = clamped_int(std::ceil(piece.box.y_max + 0.5), -1, grid.height() - 1);
   const auto [s_lo, s_hi] = piece.arc_range();
+  // Blocked cells exist only on the map: clip the path to it, grown by the radius.
+  const double margin = piece.radius_m + 1.0;
+  double lo = s_lo;
+  double hi = s_hi;
+  if (!clip(piece.origin.x, piece.dir_x, -0.5 - margin, grid.width() - 0.5 + margin, lo, hi) ||
+      !clip(piece.origin.y, piece.dir_y, -0.5 - margin, grid.height() - 0.5 + margin, lo, hi)) {
+    return std::nullopt;
+  }
+  // Along an axis the bounding box of the path holds only cells near it; a
+  // slanted path is cut into short chunks so that its boxes stay close too.
+  constexpr double kChunk = 2.0;
+  const bool axis_aligned = piece.dir_x == 0.0 || piece.dir_y == 0.0;
+  const int chunks = axis_aligned ? 1 : clamped_int(std::ceil((hi - lo) / kChunk), 1, 1 << 20);
   const bool moving = !piece.in_place() && piece.t_end != kForever;
   std::optional<ObstacleHit> first;
-  for (int y = y_lo; y <= y_hi; ++y) {
-    for (int x = x_lo; x <= x_hi; ++x) {
-      if (grid.passable(x, y)) continue;
-      const Cell cell{x, y};
-      const SquareDistance sd =
-          segment_square_distance(piece.origin, piece.dir_x, piece.dir_y, s_lo, s_hi, cell);
-      if (!(sd.distance < rho)) continue;
-      const double tau = moving ? first_cell_contact(piece, cell, sd, rho) : 0.0;
-      const double t = piece.t_begin + tau;
-      if (!first || t < first->t) first = ObstacleHit{t, cell, sd.distance, piece.at(t)};
+  for (int c = 0; c < chunks; ++c) {
+    const double a = lo + (hi - lo) * c / chunks;
+    const double b = c + 1 == chunks ? hi : lo + (hi - lo) * (c + 1) / chunks;
+    const Point p = along(piece.origin, piece.dir_x, piece.dir_y, a);
+    const Point q = along(piece.origin, piece.dir_x, piece.dir_y, b);
+    const double r = piece.radius_m;
+    const int x_lo = clamped_int(std::floor(std::min(p.x, q.x) - r - 0.5), 0, grid.width() - 1);
+    const int x_hi = clamped_int(std::ceil(std::max(p.x, q.x) + r + 0.5), -1, grid.width() - 1);
+    const int y_lo = clamped_int(std::floor(std::min(p.y, q.y) - r - 0.5), 0, grid.height() - 1);
+    const int y_hi = clamped_int(std::ceil(std::max(p.y, q.y) + r + 0.5), -1, grid.height() - 1);
+    for (int y = y_lo; y <= y_hi; ++y) {
+      for (int x = x_lo; x <= x_hi; ++x) {
+        if (grid.passable(x, y)) continue;
+        // Cheap and exact rejection: the chunk's box misses the square grown by rho.
+        if (x - 0.5 - rho >= std::max(p.x, q.x) || x + 0.5 + rho <= std::min(p.x, q.x) ||
+            y - 0.5 - rho >= std::max(p.y, q.y) || y + 0.5 + rho <= std::min(p.y, q.y)) {
+          continue;
+        }
+        const Cell cell{x, y};
+        const SquareDistance near =
+            segment_square_distance(piece.origin, piece.dir_x, piece.dir_y, a, b, cell);
+        if (!(near.distance < rho)) continue;
+        const SquareDistance sd =
+            segment_square_distance(piece.origin, piece.dir_x, piece.dir_y, s_lo, s_hi, cell);
+        const double tau = moving ? first_cell_contact(piece, cell, sd, rho) : 0.0;
+        const double t = piece.t_begin + tau;
+        if (!first || t < first->t) first = ObstacleHit{t, cell, sd.distance, piece.at(t)};
+      }
     }
   }
   return first;

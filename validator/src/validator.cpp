@@ -32,49 +32,53 @@ std::vector<std::string> overridden_names(const ValidatorOptions& o) {
 
 /// One violation per agent and episode: consecutive pieces in contact with
 /// obstacles (or outside the map) are reported at their first contact only.
-void check_obstacles(const Plan& plan, const std::vector<Piece>& pieces, double tolerance,
+void check_obstacles(const Plan& plan, const std::vector<AgentLimits>& limits, double tolerance,
                      std::vector<Violation>& out) {
   const Grid& grid = plan.map.grid;
-  int previous_agent = -1;
-  bool hitting = false;
-  bool outside = false;
-  for (const Piece& piece : pieces) {
-    if (piece.agent != previous_agent) {
-      previous_agent = piece.agent;
-      hitting = outside = false;
+  for (std::size_t i = 0; i < plan.agents.size(); ++i) {
+    const int id = plan.agents[i].id;
+    bool hitting = false;
+    bool outside = false;
+    AgentPieces pieces(plan.agents[i], static_cast<int>(i), limits[i].model.radius_m);
+    for (; !pieces.done(); pieces.advance()) {
+      const Piece& piece = pieces.current();
+      const auto hit = first_obstacle_hit(piece, grid, tolerance);
+      if (hit && !hitting) {
+        Violation& v = out.emplace_back(agent_violation("obstacle", id, piece.state, hit->t));
+        v.cell = hit->cell;
+        v.min_distance = reported(hit->min_distance);
+        v.required = piece.radius_m;
+        v.at = reported(hit->at);
+      }
+      hitting = hit.has_value();
+      const auto border = first_border_hit(piece, grid, tolerance);
+      if (border && !outside) {
+        Violation& v =
+            out.emplace_back(agent_violation("out_of_bounds", id, piece.state, border->t));
+        v.value = reported(border->overshoot);
+        v.limit = 0.0;
+        v.at = reported(border->at);
+        v.detail = "the disk reaches " + fixed(border->overshoot, 3) + " m beyond the map's border";
+      }
+      outside = border.has_value();
     }
-    const int id = plan.agents[static_cast<std::size_t>(piece.agent)].id;
-    const auto hit = first_obstacle_hit(piece, grid, tolerance);
-    if (hit && !hitting) {
-      Violation& v = out.emplace_back(agent_violation("obstacle", id, piece.state, hit->t));
-      v.cell = hit->cell;
-      v.min_distance = reported(hit->min_distance);
-      v.required = piece.radius_m;
-      v.at = reported(hit->at);
-    }
-    hitting = hit.has_value();
-    const auto border = first_border_hit(piece, grid, tolerance);
-    if (border && !outside) {
-      Violation& v = out.emplace_back(agent_violation("out_of_bounds", id, piece.state, border->t));
-      v.value = reported(border->overshoot);
-      v.limit = 0.0;
-      v.at = reported(border->at);
-      v.detail = "the disk reaches " + fixed(border->overshoot, 3) + " m beyond the map's border";
-    }
-    outside = border.has_value();
   }
 }
 
-void check_collisions(const Plan& plan, const std::vector<AgentLimits>& limits,
-                      const std::vector<Piece>& pieces, double tolerance,
+void check_collisions(const Plan& plan, const std::vector<AgentLimits>& limits, double tolerance,
                       std::vector<Violation>& out) {
   const Grid& grid = plan.map.grid;
   const Box area{-0.5, -0.5, grid.width() - 0.5, grid.height() - 0.5};
   double horizon = 0.0;
-  for (const PlanAgent& a : plan.agents) {
-    for (const State& s : a.states) horizon = std::max(horizon, s.t);
+  double max_radius = 0.0;
+  std::vector<AgentPieces> agents;
+  agents.reserve(plan.agents.size());
+  for (std::size_t i = 0; i < plan.agents.size(); ++i) {
+    for (const State& s : plan.agents[i].states) horizon = std::max(horizon, s.t);
+    max_radius = std::max(max_radius, limits[i].model.radius_m);
+    agents.emplace_back(plan.agents[i], static_cast<int>(i), limits[i].model.radius_m);
   }
-  const CollisionSearch search = find_collisions(pieces, area, tolerance);
+  const CollisionSearch search = find_collisions(std::move(agents), area, max_radius, tolerance);
   for (const PairContact& e : search.episodes) {
     const PlanAgent& a = plan.agents[static_cast<std::size_t>(e.agent_a)];
     const PlanAgent& b = plan.agents[static_cast<std::size_t>(e.agent_b)];
@@ -113,9 +117,8 @@ Report validate(const Plan& plan, const ValidatorOptions& options) {
   std::vector<Violation>& out = report.violations;
   for (std::size_t i = 0; i < plan.agents.size(); ++i)
     check_kinematics(plan.agents[i], limits[i], out);
-  const std::vector<Piece> pieces = build_pieces(plan, limits);
-  check_obstacles(plan, pieces, options.tolerance, out);
-  check_collisions(plan, limits, pieces, options.tolerance, out);
+  check_obstacles(plan, limits, options.tolerance, out);
+  check_collisions(plan, limits, options.tolerance, out);
   std::stable_sort(out.begin(), out.end());
   report.valid = out.empty();
   return report;

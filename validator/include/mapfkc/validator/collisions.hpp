@@ -1,7 +1,8 @@
-// The broad phase of the agent–agent check: a sweep over time with a uniform
-// spatial grid of the pieces still in progress, so that only pieces that
-// overlap in time and come near in space reach the exact test (contact.hpp).
-// Cost about n log n in the number of pieces; memory linear.
+// The broad phase of the agent–agent check: a sweep over time (the agents'
+// piece streams merged by start time) with a uniform spatial grid of the
+// pieces still in progress, so that only pieces that overlap in time and come
+// near in space reach the exact test (contact.hpp). Cost about n log n in the
+// number of pieces; memory for the pieces in progress only.
 #pragma once
 
 #include <cstddef>
@@ -27,7 +28,9 @@ struct CollisionSearch {
 };
 
 /// `area` is where the agents are expected (the map); pieces outside it are
-/// still checked, in the grid's border cells.
-CollisionSearch find_collisions(const std::vector<Piece>& pieces, Box area, double tolerance);
+/// still checked, in the grid's border cells. `max_radius_m` bounds every
+/// agent's radius (it sizes the grid).
+CollisionSearch find_collisions(std::vector<AgentPieces> agents, Box area, double max_radius_m,
+                                double tolerance);
 
 }  // namespace mapfkc::validator

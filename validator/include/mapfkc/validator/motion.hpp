@@ -4,6 +4,7 @@
 // these pieces only.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -15,6 +16,10 @@
 namespace mapfkc::validator {
 
 inline constexpr double kForever = std::numeric_limits<double>::infinity();
+
+/// The length of (dx, dy); plain sqrt, which is much faster than std::hypot
+/// and exact enough for coordinates of any map.
+inline double length_of(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }
 
 struct Box {
   double x_min = 0.0, y_min = 0.0, x_max = 0.0, y_max = 0.0;
@@ -48,11 +53,40 @@ struct AgentLimits {
   double tolerance = 1e-6;
 };
 
-/// The pieces of every agent in plan order, each agent's in time order, ending
-/// with its parked piece. Segments of no duration (speed jumps, instant turns)
-/// and segments with time going backwards give no piece. A segment whose
-/// length does not match its speeds is stretched to join its two states, so
-/// that the path stays continuous for the geometric checks.
+/// One agent's pieces in order of start time, computed from its states as
+/// they are needed, so that a sweep over a long plan holds only the pieces
+/// in progress. Segments of no duration (speed jumps, instant turns) and
+/// segments with time going backwards give no piece; the last piece is the
+/// parked one. A segment whose length does not match its speeds is
+/// stretched to join its two states, so that the path stays continuous for
+/// the geometric checks.
+class AgentPieces {
+ public:
+  AgentPieces(const PlanAgent& agent, int agent_index, double radius_m);
+
+  bool done() const { return done_; }
+  const Piece& current() const { return current_; }
+  void advance();
+
+ private:
+  /// The next piece by state order; false after the parked one.
+  bool next_from_states(Piece& out);
+
+  const std::vector<State>* states_;
+  int agent_;
+  double radius_;
+  std::size_t segment_ = 0;  // the next segment to look at
+  bool parked_given_ = false;
+  // Only where time goes backwards: the pieces made up front, sorted by start.
+  std::vector<Piece> sorted_;
+  std::size_t sorted_next_ = 0;
+  bool use_sorted_ = false;
+  bool done_ = false;
+  Piece current_;
+};
+
+/// Every agent's pieces, in plan order (for tests and tools; the validator
+/// itself walks AgentPieces).
 std::vector<Piece> build_pieces(const Plan& plan, const std::vector<AgentLimits>& limits);
 
 }  // namespace mapfkc::validator
