@@ -5,6 +5,7 @@ find_package(Threads REQUIRED)
 add_library(mapfkc_render STATIC
   src/chart.cpp
   src/chart_axes.cpp
+  src/chart_legend.cpp
   src/chart_series.cpp
   src/colour_map.cpp
   src/frame_layout.cpp

@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <string>
 #include <unordered_map>
 
 #include "chart_axes.hpp"
+#include "chart_legend.hpp"
+#include "chart_metrics.hpp"
 #include "chart_series.hpp"
 #include "colour_map.hpp"
 #include "mapfkc/format/file_io.hpp"
@@ -19,8 +20,7 @@
 namespace mapfkc::render {
 namespace {
 
-constexpr std::size_t kDefaultAgents = 5;   // "a few with the longest plans"
-constexpr std::size_t kLegendEntries = 12;  // more are counted, not listed
+constexpr std::size_t kDefaultAgents = 5;  // "a few with the longest plans"
 const std::string kOptions = "chart options";
 
 /// The limits to draw: the report's (what the plan was judged by) or the plan's model.
@@ -33,6 +33,20 @@ struct Limits {
 Limits limits_of(const Plan& plan, const Report* report) {
   if (report != nullptr) return {report->limits.v_max, report->limits.a_max, report->limits.d_max};
   return {plan.model.v_max, plan.model.a_max, plan.model.d_max};
+}
+
+void check_options(const ChartOptions& options, const std::filesystem::path& out_png,
+                   const Plan& plan) {
+  if (options.width < 200 || options.height < 150 || options.width > 8192 ||
+      options.height > 8192) {
+    throw InputError(kOptions, "size",
+                     "must be between 200x150 and 8192x8192 px, found " +
+                         std::to_string(options.width) + "x" + std::to_string(options.height));
+  }
+  if (!has_extension(out_png, ".png")) {
+    throw InputError(out_png.string(), "", "a chart must be a .png file");
+  }
+  if (plan.agents.empty()) throw InputError(kOptions, "agents", "the plan has no agents to chart");
 }
 
 std::vector<std::size_t> chosen_agents(const Plan& plan, const ChartOptions& options) {
@@ -52,43 +66,114 @@ std::vector<std::size_t> chosen_agents(const Plan& plan, const ChartOptions& opt
   return chosen;
 }
 
+/// "2", "2.5", "0.25": at most two decimals, no trailing zeros.
 std::string number_text(double value) {
   std::string s = tick_label(value, 2);
-  while (s.find('.') != std::string::npos && (s.back() == '0' || s.back() == '.')) {
-    const bool dot = s.back() == '.';
-    s.pop_back();
-    if (dot) break;
-  }
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
   return s;
 }
 
-/// Sizes of the chart's parts, all derived from the image size.
-struct ChartMetrics {
-  double text_px = 12;  // digit height
-  int line_px = 2;      // data lines
-  TextStyle text;
-  TextStyle small;
-  AxesStyle axes;
+/// What the data spans, limits included.
+struct DataRanges {
+  double t_lo = 0.0, t_hi = 1.0;  // s
+  double v_hi = 0.0;              // m/s
+  double a_lo = 0.0, a_hi = 0.0;  // m/s^2, finite values only
 };
 
-ChartMetrics metrics_for(int width, int height) {
-  ChartMetrics m;
-  m.text_px = std::clamp(std::min(height / 48.0, width / 80.0), 7.0, 40.0);
-  m.line_px = std::max(2, static_cast<int>(std::lround(m.text_px / 7.0)));
-  m.text = text_style(m.text_px);
-  m.small = text_style(m.text_px * 0.85);
-  m.axes.text = m.small;
-  m.axes.line_px = std::max(1, m.line_px / 2);
-  m.axes.tick_px = static_cast<int>(std::lround(m.text_px * 0.4));
-  return m;
+DataRanges data_ranges(const Plan& plan, const std::vector<std::size_t>& chosen,
+                       const Limits& limits) {
+  DataRanges r;
+  r.t_hi = 0.0;
+  r.v_hi = limits.v_max;
+  r.a_lo = limits.d_max ? -*limits.d_max : 0.0;
+  r.a_hi = limits.a_max ? *limits.a_max : 0.0;
+  for (std::size_t i : chosen) {
+    const std::vector<State>& states = plan.agents[i].states;
+    r.t_lo = std::min(r.t_lo, states.front().t);
+    r.t_hi = std::max(r.t_hi, states.back().t);
+    for (const State& s : states) r.v_hi = std::max(r.v_hi, s.v);
+    for (const SeriesPoint& p : acceleration_series(plan.agents[i], states.back().t).steps) {
+      r.a_lo = std::min(r.a_lo, p.value);
+      r.a_hi = std::max(r.a_hi, p.value);
+    }
+  }
+  if (!(r.t_hi > r.t_lo)) r.t_hi = r.t_lo + 1.0;
+  return r;
 }
 
-struct Legend {
-  std::vector<std::string> header;  // lines above the entries
-  std::vector<std::string> entries;
-  bool violations = false;  // add a "violation" entry
-  int width = 0;
+/// A violation to mark on an agent's curve.
+struct Mark {
+  std::size_t slot = 0;  // index into the chosen agents
+  const Violation* violation = nullptr;
 };
+
+std::vector<Mark> violation_marks(const Report* report, const Plan& plan,
+                                  const std::vector<std::size_t>& chosen) {
+  std::vector<Mark> marks;
+  if (report == nullptr) return marks;
+  for (const Violation& v : report->violations) {
+    if (v.type != "speed" && v.type != "acceleration" && v.type != "deceleration") continue;
+    for (std::size_t slot = 0; slot < chosen.size(); ++slot) {
+      const int id = plan.agents[chosen[slot]].id;
+      if (std::find(v.agents.begin(), v.agents.end(), id) != v.agents.end()) {
+        marks.push_back({slot, &v});
+      }
+    }
+  }
+  return marks;
+}
+
+/// [lo, hi] widened by the fractions `pad_lo` and `pad_hi` of its range.
+std::pair<double, double> padded(double lo, double hi, double pad_lo, double pad_hi) {
+  if (!(hi > lo)) {
+    lo -= 1;
+    hi += 1;
+  }
+  const double range = hi - lo;
+  return {lo - range * pad_lo, hi + range * pad_hi};
+}
+
+/// The panels: speed on top, acceleration below it (3 : 2) when asked for;
+/// the legend takes a column at the right.
+void lay_out_panels(ChartInfo& info, const ChartOptions& options, const DataRanges& r,
+                    int legend_width, const ChartMetrics& m) {
+  auto px = [&](double k) { return static_cast<int>(std::lround(m.text_px * k)); };
+  const int left = px(7.0);
+  const int top = px(3.2);
+  const int width = std::max(20, options.width - left - legend_width - px(2.5));
+  const int height = std::max(20, options.height - top - px(4.6));
+  info.speed = {left, top, width, height, r.t_lo, r.t_hi, 0, 1};
+  std::tie(info.speed.value_min, info.speed.value_max) = padded(0.0, r.v_hi, 0.03, 0.1);
+  if (!options.accel) return;
+  const int gap = px(1.6);
+  info.speed.height = (height - gap) * 3 / 5;
+  ChartPanel accel = info.speed;
+  accel.top = top + info.speed.height + gap;
+  accel.height = height - info.speed.height - gap;
+  std::tie(accel.value_min, accel.value_max) = padded(r.a_lo, r.a_hi, 0.12, 0.12);
+  info.accel = accel;
+}
+
+struct PanelTicks {
+  Ticks time;
+  Ticks speed;
+  Ticks accel;
+};
+
+PanelTicks panel_ticks(const ChartInfo& info, const ChartMetrics& m) {
+  const int text = static_cast<int>(m.text_px);
+  PanelTicks ticks;
+  ticks.time =
+      nice_ticks(info.speed.t_min, info.speed.t_max, std::max(3, info.speed.width / (7 * text)));
+  ticks.speed = nice_ticks(info.speed.value_min, info.speed.value_max,
+                           std::max(2, info.speed.height / (4 * text)));
+  if (info.accel) {
+    ticks.accel = nice_ticks(info.accel->value_min, info.accel->value_max,
+                             std::max(2, info.accel->height / (4 * text)));
+  }
+  return ticks;
+}
 
 void draw_series_line(cv::Mat& image, const ChartPanel& panel,
                       const std::vector<SeriesPoint>& points, Rgb colour, int line_px) {
@@ -105,6 +190,7 @@ void draw_series_line(cv::Mat& image, const ChartPanel& panel,
   cv::polylines(area, fixed, false, bgr(colour), line_px, cv::LINE_AA, kShift);
 }
 
+/// Speed jumps as spikes from 0 to the panel's edge: infinite acceleration.
 void draw_jumps(cv::Mat& image, const ChartPanel& panel, const std::vector<Jump>& jumps, Rgb colour,
                 int line_px) {
   for (const Jump& jump : jumps) {
@@ -116,7 +202,7 @@ void draw_jumps(cv::Mat& image, const ChartPanel& panel, const std::vector<Jump>
   }
 }
 
-void draw_marker(cv::Mat& image, const ChartPanel& panel, double t, double value, int radius_px,
+void draw_marker(cv::Mat& image, const ChartPanel& panel, double t, double value, double radius_px,
                  int line_px) {
   const double y = panel.y_of(value);
   if (y < panel.top || y > panel.top + panel.height) return;
@@ -124,205 +210,73 @@ void draw_marker(cv::Mat& image, const ChartPanel& panel, double t, double value
              bgr(palette::kViolation), line_px, cv::LINE_AA, kShift);
 }
 
-void draw_legend(cv::Mat& image, const Legend& legend, const std::vector<Rgb>& colours, int left,
-                 int top, const ChartMetrics& m) {
-  const int line_height = static_cast<int>(std::lround(m.text_px * 1.9));
-  const int sample = static_cast<int>(std::lround(m.text_px * 2.2));
-  int baseline = top + static_cast<int>(m.text_px);
-  for (const std::string& line : legend.header) {
-    draw_text(image, line, left, baseline, m.small, palette::kChartText);
-    baseline += line_height;
-  }
-  for (std::size_t i = 0; i < legend.entries.size(); ++i) {
-    const double y = baseline - m.text_px / 2.0;
-    if (i < colours.size()) {
-      cv::line(image, fixed_point(left, y), fixed_point(left + sample, y), bgr(colours[i]),
-               m.line_px + 1, cv::LINE_AA, kShift);
-    }
-    draw_text(image, legend.entries[i], left + sample + line_height / 3, baseline, m.small,
-              palette::kChartText);
-    baseline += line_height;
-  }
-  if (legend.violations) {
-    cv::circle(image, fixed_point(left + sample / 2.0, baseline - m.text_px / 2.0),
-               fixed_length(m.text_px * 0.45), bgr(palette::kViolation), m.line_px, cv::LINE_AA,
-               kShift);
-    draw_text(image, "violation", left + sample + line_height / 3, baseline, m.small,
-              palette::kChartText);
-  }
+/// Grid lines and limit lines, under the data.
+void draw_underlay(cv::Mat& image, const ChartInfo& info, const PanelTicks& ticks,
+                   const Limits& limits, const ChartMetrics& m) {
+  const int dash_px = m.axes.line_px + 1;
+  draw_grid_lines(image, info.speed, ticks.time, ticks.speed);
+  draw_limit_line(image, info.speed, limits.v_max, dash_px);
+  if (!info.accel) return;
+  draw_grid_lines(image, *info.accel, ticks.time, ticks.accel);
+  if (limits.a_max) draw_limit_line(image, *info.accel, *limits.a_max, dash_px);
+  if (limits.d_max) draw_limit_line(image, *info.accel, -*limits.d_max, dash_px);
 }
 
-Legend make_legend(const Plan& plan, const std::vector<std::size_t>& chosen, bool defaulted,
-                   bool violations, const ChartMetrics& m) {
-  Legend legend;
-  if (defaulted && chosen.size() == plan.agents.size()) {
-    legend.header = {"all " + std::to_string(chosen.size()) + " agents"};
-  } else if (defaulted) {
-    legend.header = {"the " + std::to_string(chosen.size()) + " longest",
-                     "of " + std::to_string(plan.agents.size()) + " agents"};
-  }
-  const std::size_t listed = chosen.size() > kLegendEntries ? kLegendEntries - 1 : chosen.size();
-  for (std::size_t i = 0; i < listed; ++i) {
-    legend.entries.push_back("agent " + std::to_string(plan.agents[chosen[i]].id));
-  }
-  if (listed < chosen.size())
-    legend.entries.push_back(std::to_string(chosen.size() - listed) + " more");
-  legend.violations = violations;
-  const int sample = static_cast<int>(std::lround(m.text_px * 2.2 + m.text_px * 0.7));
-  for (const std::string& line : legend.header)
-    legend.width = std::max(legend.width, text_size(line, m.small).width);
-  for (const std::string& line : legend.entries) {
-    legend.width = std::max(legend.width, sample + text_size(line, m.small).width);
-  }
-  legend.width = std::max(legend.width, sample + text_size("violation", m.small).width);
-  return legend;
-}
-
-/// Values in [lo, hi] padded by `pad` of the range on each side.
-std::pair<double, double> padded(double lo, double hi, double pad_lo, double pad_hi) {
-  if (!(hi > lo)) {
-    lo -= 1;
-    hi += 1;
-  }
-  const double range = hi - lo;
-  return {lo - range * pad_lo, hi + range * pad_hi};
-}
-
-}  // namespace
-
-ChartInfo render_chart(const Plan& plan, const Report* report, const ChartOptions& options,
-                       const std::filesystem::path& out_png) {
-  if (options.width < 200 || options.height < 150 || options.width > 8192 ||
-      options.height > 8192) {
-    throw InputError(kOptions, "size",
-                     "must be between 200x150 and 8192x8192 px, found " +
-                         std::to_string(options.width) + "x" + std::to_string(options.height));
-  }
-  if (!has_extension(out_png, ".png"))
-    throw InputError(out_png.string(), "", "a chart must be a .png file");
-  if (plan.agents.empty()) throw InputError(kOptions, "agents", "the plan has no agents to chart");
-  TemporaryOutput temporary(out_png);  // checks the folder before the work
-
-  const std::vector<std::size_t> chosen = chosen_agents(plan, options);
-  const bool defaulted = options.agents.empty();
-  const Limits limits = limits_of(plan, report);
-
-  // Time and value ranges over the chosen agents.
-  double t_lo = 0.0;
-  double t_hi = 0.0;
-  double v_hi = limits.v_max;
-  double a_lo = limits.d_max ? -*limits.d_max : 0.0;
-  double a_hi = limits.a_max ? *limits.a_max : 0.0;
-  for (std::size_t i : chosen) {
-    const std::vector<State>& states = plan.agents[i].states;
-    t_lo = std::min(t_lo, states.front().t);
-    t_hi = std::max(t_hi, states.back().t);
-    for (const State& s : states) v_hi = std::max(v_hi, s.v);
-    for (const SeriesPoint& p : acceleration_series(plan.agents[i], states.back().t).steps) {
-      a_lo = std::min(a_lo, p.value);
-      a_hi = std::max(a_hi, p.value);
-    }
-  }
-  if (!(t_hi > t_lo)) t_hi = t_lo + 1.0;
-
-  // Violations of the chosen agents that a speed chart can show.
-  std::vector<std::pair<std::size_t, const Violation*>> marks;  // (slot in chosen, violation)
-  if (report != nullptr) {
-    for (const Violation& v : report->violations) {
-      if (v.type != "speed" && v.type != "acceleration" && v.type != "deceleration") continue;
-      for (std::size_t slot = 0; slot < chosen.size(); ++slot) {
-        if (std::find(v.agents.begin(), v.agents.end(), plan.agents[chosen[slot]].id) !=
-            v.agents.end()) {
-          marks.push_back({slot, &v});
-        }
-      }
-    }
-  }
-
-  const ChartMetrics m = metrics_for(options.width, options.height);
-  const Legend legend = make_legend(plan, chosen, defaulted, !marks.empty(), m);
-  const int margin_left = static_cast<int>(std::lround(m.text_px * 7.0));
-  const int margin_right = legend.width + static_cast<int>(std::lround(m.text_px * 2.5));
-  const int margin_top = static_cast<int>(std::lround(m.text_px * 3.2));
-  const int margin_bottom = static_cast<int>(std::lround(m.text_px * 4.6));
-  const int gap = static_cast<int>(std::lround(m.text_px * 1.6));
-  const int plot_width = std::max(20, options.width - margin_left - margin_right);
-  const int plot_height = std::max(20, options.height - margin_top - margin_bottom);
-
-  ChartInfo info;
-  for (std::size_t i : chosen) info.agents.push_back(plan.agents[i].id);
-  info.speed = {margin_left, margin_top, plot_width, plot_height, t_lo, t_hi, 0, 1};
-  if (options.accel) {
-    const int speed_height = (plot_height - gap) * 3 / 5;
-    info.speed.height = speed_height;
-    ChartPanel accel = info.speed;
-    accel.top = margin_top + speed_height + gap;
-    accel.height = plot_height - speed_height - gap;
-    std::tie(accel.value_min, accel.value_max) = padded(a_lo, a_hi, 0.12, 0.12);
-    info.accel = accel;
-  }
-  std::tie(info.speed.value_min, info.speed.value_max) = padded(0.0, v_hi, 0.03, 0.1);
-
-  cv::Mat image(options.height, options.width, CV_8UC3, bgr(palette::kWhite));
-  const Ticks time_ticks =
-      nice_ticks(t_lo, t_hi, std::max(3, plot_width / static_cast<int>(m.text_px * 7)));
-  const Ticks speed_ticks =
-      nice_ticks(info.speed.value_min, info.speed.value_max,
-                 std::max(2, info.speed.height / static_cast<int>(m.text_px * 4)));
-  draw_grid_lines(image, info.speed, time_ticks, speed_ticks);
-  draw_limit_line(image, info.speed, limits.v_max, "v_max " + number_text(limits.v_max) + " m/s",
-                  m.small, m.axes.line_px + 1);
-  Ticks accel_ticks;
-  if (info.accel) {
-    const ChartPanel& accel = *info.accel;
-    accel_ticks = nice_ticks(accel.value_min, accel.value_max,
-                             std::max(2, accel.height / static_cast<int>(m.text_px * 4)));
-    draw_grid_lines(image, accel, time_ticks, accel_ticks);
-    if (limits.a_max) {
-      draw_limit_line(image, accel, *limits.a_max, "a_max " + number_text(*limits.a_max) + " m/s^2",
-                      m.small, m.axes.line_px + 1);
-    }
-    if (limits.d_max) {
-      draw_limit_line(image, accel, -*limits.d_max,
-                      "-d_max -" + number_text(*limits.d_max) + " m/s^2", m.small,
-                      m.axes.line_px + 1);
-    }
-  }
-
+/// Each agent's curves in its colour, then the violation marks; returns the colours.
+std::vector<Rgb> draw_data(cv::Mat& image, const Plan& plan, const std::vector<std::size_t>& chosen,
+                           const ChartInfo& info, const std::vector<Mark>& marks,
+                           const ChartMetrics& m) {
   std::vector<Rgb> colours;
+  const double t_end = info.speed.t_max;
   for (std::size_t slot = 0; slot < chosen.size(); ++slot) {
     const PlanAgent& agent = plan.agents[chosen[slot]];
-    const Rgb colour = series_colour(slot);
-    colours.push_back(colour);
-    draw_series_line(image, info.speed, speed_series(agent, t_hi), colour, m.line_px);
+    colours.push_back(series_colour(slot));
+    draw_series_line(image, info.speed, speed_series(agent, t_end), colours.back(), m.line_px);
     if (info.accel) {
-      const AccelerationSeries series = acceleration_series(agent, t_hi);
-      draw_series_line(image, *info.accel, series.steps, colour, m.line_px);
-      draw_jumps(image, *info.accel, series.jumps, colour, m.line_px);
+      const AccelerationSeries series = acceleration_series(agent, t_end);
+      draw_series_line(image, *info.accel, series.steps, colours.back(), m.line_px);
+      draw_jumps(image, *info.accel, series.jumps, colours.back(), m.line_px);
     }
   }
-  const int marker_px = static_cast<int>(std::lround(m.text_px * 0.6));
-  for (const auto& [slot, v] : marks) {
-    const PlanAgent& agent = plan.agents[chosen[slot]];
-    draw_marker(image, info.speed, v->t, speed_at(agent, v->t), marker_px, m.line_px);
-    if (info.accel && v->type != "speed") {
-      draw_marker(image, *info.accel, v->t, acceleration_at(agent, v->t), marker_px, m.line_px);
+  const double radius = m.text_px * 0.6;
+  for (const Mark& mark : marks) {
+    const PlanAgent& agent = plan.agents[chosen[mark.slot]];
+    const double t = mark.violation->t;
+    draw_marker(image, info.speed, t, speed_at(agent, t), radius, m.line_px);
+    if (info.accel && mark.violation->type != "speed") {
+      draw_marker(image, *info.accel, t, acceleration_at(agent, t), radius, m.line_px);
     }
   }
+  return colours;
+}
 
-  draw_axes(image, info.speed, time_ticks, speed_ticks, !info.accel, m.axes);
-  if (info.accel) draw_axes(image, *info.accel, time_ticks, accel_ticks, true, m.axes);
-
-  // Titles and axis names.
+/// Over the data: limit names, frames with ticks, titles, axis names.
+void draw_overlay(cv::Mat& image, const ChartInfo& info, const PanelTicks& ticks,
+                  const Limits& limits, const ChartMetrics& m) {
+  const int dash_px = m.axes.line_px + 1;
+  draw_limit_label(image, info.speed, limits.v_max, "v_max " + number_text(limits.v_max) + " m/s",
+                   m.small, dash_px);
+  draw_axes(image, info.speed, ticks.time, ticks.speed, !info.accel, m.axes);
+  if (info.accel) {
+    if (limits.a_max) {
+      draw_limit_label(image, *info.accel, *limits.a_max,
+                       "a_max " + number_text(*limits.a_max) + " m/s^2", m.small, dash_px);
+    }
+    if (limits.d_max) {
+      draw_limit_label(image, *info.accel, -*limits.d_max,
+                       "-d_max -" + number_text(*limits.d_max) + " m/s^2", m.small, dash_px);
+    }
+    draw_axes(image, *info.accel, ticks.time, ticks.accel, true, m.axes);
+  }
+  const ChartPanel& lowest = info.accel ? *info.accel : info.speed;
   const std::string title =
-      options.accel ? "Speed and acceleration against time" : "Speed against time";
-  draw_text(image, title, margin_left, static_cast<int>(std::lround(m.text_px * 1.9)), m.text,
+      info.accel ? "Speed and acceleration against time" : "Speed against time";
+  draw_text(image, title, info.speed.left, static_cast<int>(std::lround(m.text_px * 1.9)), m.text,
             palette::kChartText);
-  const int bottom =
-      (info.accel ? info.accel->top + info.accel->height : info.speed.top + info.speed.height);
   const std::string time_name = "time (s)";
-  draw_text(image, time_name, margin_left + (plot_width - text_size(time_name, m.text).width) / 2,
-            bottom + static_cast<int>(std::lround(m.text_px * 3.9)), m.text, palette::kChartText);
+  draw_text(image, time_name, lowest.left + (lowest.width - text_size(time_name, m.text).width) / 2,
+            lowest.top + lowest.height + static_cast<int>(std::lround(m.text_px * 3.9)), m.text,
+            palette::kChartText);
   const double name_x = m.text_px * 1.3;
   draw_text_upwards(image, "speed (m/s)", name_x, info.speed.top + info.speed.height / 2.0, m.text,
                     palette::kChartText, palette::kWhite);
@@ -330,9 +284,32 @@ ChartInfo render_chart(const Plan& plan, const Report* report, const ChartOption
     draw_text_upwards(image, "accel. (m/s^2)", name_x, info.accel->top + info.accel->height / 2.0,
                       m.text, palette::kChartText, palette::kWhite);
   }
-  // The legend, beside (no over) the data.
-  const int legend_left = margin_left + plot_width + static_cast<int>(std::lround(m.text_px * 1.5));
-  draw_legend(image, legend, colours, legend_left, margin_top, m);
+}
+
+}  // namespace
+
+ChartInfo render_chart(const Plan& plan, const Report* report, const ChartOptions& options,
+                       const std::filesystem::path& out_png) {
+  check_options(options, out_png, plan);
+  TemporaryOutput temporary(out_png);  // checks the folder before the work
+  const std::vector<std::size_t> chosen = chosen_agents(plan, options);
+  const Limits limits = limits_of(plan, report);
+  const std::vector<Mark> marks = violation_marks(report, plan, chosen);
+  const ChartMetrics m = chart_metrics(options.width, options.height);
+  const Legend legend = make_legend(plan, chosen, options.agents.empty(), !marks.empty(), m);
+
+  ChartInfo info;
+  for (std::size_t i : chosen) info.agents.push_back(plan.agents[i].id);
+  lay_out_panels(info, options, data_ranges(plan, chosen, limits), legend.width, m);
+  const PanelTicks ticks = panel_ticks(info, m);
+
+  cv::Mat image(options.height, options.width, CV_8UC3, bgr(palette::kWhite));
+  draw_underlay(image, info, ticks, limits, m);
+  const std::vector<Rgb> colours = draw_data(image, plan, chosen, info, marks, m);
+  draw_overlay(image, info, ticks, limits, m);
+  const int legend_left =
+      info.speed.left + info.speed.width + static_cast<int>(std::lround(m.text_px * 1.5));
+  draw_legend(image, legend, colours, legend_left, info.speed.top, m);
 
   write_png(image, temporary.path(), out_png);
   temporary.commit();

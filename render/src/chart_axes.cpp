@@ -89,8 +89,7 @@ void draw_axes(cv::Mat& image, const ChartPanel& panel, const Ticks& time, const
   }
 }
 
-void draw_limit_line(cv::Mat& image, const ChartPanel& panel, double value,
-                     const std::string& label, const TextStyle& text, int line_px) {
+void draw_limit_line(cv::Mat& image, const ChartPanel& panel, double value, int line_px) {
   const double y = panel.y_of(value);
   if (y < panel.top || y > panel.top + panel.height) return;
   const cv::Scalar colour = bgr(palette::kChartLimit);
@@ -101,13 +100,18 @@ void draw_limit_line(cv::Mat& image, const ChartPanel& panel, double value,
     cv::line(image, fixed_point(x, y), fixed_point(std::min(right, x + dash), y), colour, line_px,
              cv::LINE_AA, kShift);
   }
+}
+
+void draw_limit_label(cv::Mat& image, const ChartPanel& panel, double value,
+                      const std::string& label, const TextStyle& text, int line_px) {
+  const double y = panel.y_of(value);
+  if (y < panel.top || y > panel.top + panel.height) return;
   const cv::Size size = text_size(label, text);
   const int x = panel.left + panel.width - size.width - size.height / 2;
   // Above the line, or below it where the panel's top is too close.
   int baseline = static_cast<int>(std::lround(y)) - size.height / 2 - line_px;
   if (baseline - size.height * 3 / 2 < panel.top) baseline += size.height * 2 + 2 * line_px;
-  // Paint under the label so that grid lines and dashes do not cross it.
-  const int pad = 2;
+  const int pad = std::max(2, size.height / 4);
   const cv::Rect box =
       cv::Rect(x - pad, baseline - size.height - pad, size.width + 2 * pad, size.height + 2 * pad) &
       cv::Rect(0, 0, image.cols, image.rows);

@@ -39,8 +39,12 @@ void draw_grid_lines(cv::Mat& image, const ChartPanel& panel, const Ticks& time,
 void draw_axes(cv::Mat& image, const ChartPanel& panel, const Ticks& time, const Ticks& value,
                bool time_labels, const AxesStyle& style);
 
-/// A dashed horizontal line across the panel at `value`, with `label` at its right end.
-void draw_limit_line(cv::Mat& image, const ChartPanel& panel, double value,
-                     const std::string& label, const TextStyle& text, int line_px);
+/// A dashed horizontal line across the panel at `value` (drawn under the data).
+void draw_limit_line(cv::Mat& image, const ChartPanel& panel, double value, int line_px);
+
+/// The name of a limit line at its right end, on a white patch (drawn over
+/// the data so that it stays readable).
+void draw_limit_label(cv::Mat& image, const ChartPanel& panel, double value,
+                      const std::string& label, const TextStyle& text, int line_px);
 
 }  // namespace mapfkc::render

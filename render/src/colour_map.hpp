@@ -30,7 +30,7 @@ inline constexpr Rgb kFree{246, 246, 242};      // passable cell
 inline constexpr Rgb kBlocked{112, 118, 128};   // blocked cell
 inline constexpr Rgb kStation{206, 226, 247};   // passable cell of the station column x = 0
 inline constexpr Rgb kGridLine{222, 222, 216};  // cell borders, when cells are large
-inline constexpr Rgb kGoal{70, 70, 70};         // goal marks
+inline constexpr Rgb kGoal{120, 120, 120};      // goal marks
 inline constexpr Rgb kTrail{60, 90, 140};       // trails behind agents
 inline constexpr Rgb kViolation{224, 32, 32};   // rings and text of violations
 inline constexpr Rgb kBar{36, 39, 46};          // status bar

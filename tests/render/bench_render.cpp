@@ -1,6 +1,7 @@
 // The renderer's benchmark (not a test): renders a plan at 1280x720, 30 fps,
 // and reports frames per second of wall time, drawing and encoding together,
-// beside the encoder alone on the same frames. Without a plan file it makes
+// beside the drawing alone (every frame) and the encoder alone (on --frames
+// consecutive frames of the same video, kept in memory: 2.7 MB each). Without a plan file it makes
 // the synthetic 300-agent aisle plan on samples/maps/map3.map.
 //
 //   bench_render [PLAN.json] [--frames N] [--write-plan OUT.json] [--keep OUT.mp4]
@@ -66,19 +67,29 @@ int main(int argc, char** argv) {
       stats.frames, stats.plan_seconds, stats.wall_s, stats.frames / stats.wall_s, stats.encode_s,
       stats.codec.c_str(), stats.wall_s - stats.encode_s);
 
-  // The encoder alone, on the same frames: draw them first, keep them, encode.
+  // Drawing alone, every frame of the video, into one reused image.
+  const double step = options.speed / options.fps;
+  {
+    mapfkc::render::ReplayFrames replay(plan, nullptr, options);
+    cv::Mat frame;
+    replay.frame(0.0, frame);  // warm up: llvmpipe compiles its shaders on first use
+    const auto start = Clock::now();
+    for (std::size_t i = 0; i < stats.frames; ++i) replay.frame(static_cast<double>(i) * step, frame);
+    const double s = since(start);
+    std::printf("drawing alone: %zu frames in %.2f s = %.1f frames/s\n", stats.frames, s,
+                stats.frames / s);
+  }
+
+  // The encoder alone on the same frames: a run of consecutive frames from
+  // the middle of the video, drawn beforehand and kept in memory.
   const std::size_t n = std::min(encoder_frames, stats.frames);
+  const std::size_t first = (stats.frames - n) / 2;
   std::vector<cv::Mat> frames(n);
   {
-    const auto setup = Clock::now();
     mapfkc::render::ReplayFrames replay(plan, nullptr, options);
-    const double setup_s = since(setup);
-    const auto start = Clock::now();
-    for (std::size_t i = 0; i < n; ++i)
-      replay.frame(static_cast<double>(i) / options.fps, frames[i]);
-    const double s = since(start);
-    std::printf("drawing alone: %zu frames in %.2f s = %.1f frames/s (after %.2f s of setup)\n", n,
-                s, n / s, setup_s);
+    for (std::size_t i = 0; i < n; ++i) {
+      replay.frame(static_cast<double>(first + i) * step, frames[i]);
+    }
   }
   const std::filesystem::path encoded =
       std::filesystem::temp_directory_path() / "mapfkc-bench-encoder.mp4";
@@ -88,7 +99,8 @@ int main(int argc, char** argv) {
   for (const cv::Mat& frame : frames) writer.write(frame);
   writer.release();
   const double s = since(start);
-  std::printf("encoder alone (avc1): %zu frames in %.2f s = %.1f frames/s\n", n, s, n / s);
+  std::printf("encoder alone (avc1): frames %zu..%zu in %.2f s = %.1f frames/s\n", first,
+              first + n - 1, s, n / s);
   std::printf("file: %s, %.1f MB\n", out.c_str(), std::filesystem::file_size(out) / 1e6);
   std::filesystem::remove(encoded);
   if (keep.empty()) std::filesystem::remove(out);
