@@ -66,14 +66,6 @@ std::vector<std::size_t> chosen_agents(const Plan& plan, const ChartOptions& opt
   return chosen;
 }
 
-/// "2", "2.5", "0.25": at most two decimals, no trailing zeros.
-std::string number_text(double value) {
-  std::string s = tick_label(value, 2);
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s;
-}
-
 /// What the data spans, limits included.
 struct DataRanges {
   double t_lo = 0.0, t_hi = 1.0;  // s
@@ -254,17 +246,17 @@ std::vector<Rgb> draw_data(cv::Mat& image, const Plan& plan, const std::vector<s
 void draw_overlay(cv::Mat& image, const ChartInfo& info, const PanelTicks& ticks,
                   const Limits& limits, const ChartMetrics& m) {
   const int dash_px = m.axes.line_px + 1;
-  draw_limit_label(image, info.speed, limits.v_max, "v_max " + number_text(limits.v_max) + " m/s",
+  draw_limit_label(image, info.speed, limits.v_max, "v_max " + short_number(limits.v_max) + " m/s",
                    m.small, dash_px);
   draw_axes(image, info.speed, ticks.time, ticks.speed, !info.accel, m.axes);
   if (info.accel) {
     if (limits.a_max) {
       draw_limit_label(image, *info.accel, *limits.a_max,
-                       "a_max " + number_text(*limits.a_max) + " m/s^2", m.small, dash_px);
+                       "a_max " + short_number(*limits.a_max) + " m/s^2", m.small, dash_px);
     }
     if (limits.d_max) {
       draw_limit_label(image, *info.accel, -*limits.d_max,
-                       "-d_max -" + number_text(*limits.d_max) + " m/s^2", m.small, dash_px);
+                       "-d_max -" + short_number(*limits.d_max) + " m/s^2", m.small, dash_px);
     }
     draw_axes(image, *info.accel, ticks.time, ticks.accel, true, m.axes);
   }

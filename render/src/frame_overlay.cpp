@@ -15,16 +15,6 @@ constexpr std::size_t kMaxNotes = 4;  // violation lines; the rest are counted
 
 TextStyle bar_style(const FrameLayout& layout) { return text_style(layout.bar_height * 0.42); }
 
-/// "2", "2.5", "0.25": at most two decimals, no trailing zeros.
-std::string short_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f", value);
-  std::string s = text;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  return s;
-}
-
 std::string status_text(double t, double speed) {
   char text[64];
   std::snprintf(text, sizeof text, "t = %.2f s", t);

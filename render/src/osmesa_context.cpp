@@ -17,4 +17,10 @@ OsmesaContext::OsmesaContext() : surface_(kSurfaceSide * kSurfaceSide * 4) {
 
 OsmesaContext::~OsmesaContext() { OSMesaDestroyContext(context_); }
 
+void OsmesaContext::make_current() {
+  if (!OSMesaMakeCurrent(context_, surface_.data(), GL_UNSIGNED_BYTE, kSurfaceSide, kSurfaceSide)) {
+    throw std::runtime_error("OSMesa cannot make its OpenGL context current");
+  }
+}
+
 }  // namespace mapfkc::render

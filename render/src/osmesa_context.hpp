@@ -22,6 +22,9 @@ class OsmesaContext {
   OsmesaContext(const OsmesaContext&) = delete;
   OsmesaContext& operator=(const OsmesaContext&) = delete;
 
+  /// Makes this context current on the calling thread again (cheap).
+  void make_current();
+
  private:
   static constexpr int kSurfaceSide = 16;  // px
   std::vector<std::uint8_t> surface_;

@@ -46,6 +46,7 @@ ReplayFrames::ReplayFrames(const Plan& plan, const Report* report, const VideoOp
 }
 
 void ReplayFrames::frame(double t, cv::Mat& out) {
+  context_.make_current();  // in case another renderer's context was made current since
   const std::vector<AgentPose>& poses = sampler_.sample(t);
   const std::vector<const Violation*>& showing = timeline_.at(t);
   mark_violators(showing);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 
 #include "subpixel.hpp"
@@ -12,6 +13,17 @@ namespace {
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 }  // namespace
+
+std::string short_number(double value) {
+  char text[32];
+  const bool tiny = value != 0.0 && std::abs(value) < 0.01;
+  std::snprintf(text, sizeof text, tiny ? "%.2g" : "%.2f", value);
+  std::string s = text;
+  if (tiny || s.find('.') == std::string::npos) return s;
+  while (s.back() == '0') s.pop_back();
+  if (s.back() == '.') s.pop_back();
+  return s;
+}
 
 TextStyle text_style(double height_px) {
   int baseline = 0;

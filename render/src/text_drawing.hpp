@@ -9,6 +9,10 @@
 
 namespace mapfkc::render {
 
+/// A number for people: "2", "2.5", "0.25" (at most two decimals, no
+/// trailing zeros), and two significant digits below 0.01 ("0.0015").
+std::string short_number(double value);
+
 struct TextStyle {
   double scale = 1.0;  // OpenCV font scale
   int thickness = 1;   // stroke, px

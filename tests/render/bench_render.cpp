@@ -74,7 +74,8 @@ int main(int argc, char** argv) {
     cv::Mat frame;
     replay.frame(0.0, frame);  // warm up: llvmpipe compiles its shaders on first use
     const auto start = Clock::now();
-    for (std::size_t i = 0; i < stats.frames; ++i) replay.frame(static_cast<double>(i) * step, frame);
+    for (std::size_t i = 0; i < stats.frames; ++i)
+      replay.frame(static_cast<double>(i) * step, frame);
     const double s = since(start);
     std::printf("drawing alone: %zu frames in %.2f s = %.1f frames/s\n", stats.frames, s,
                 stats.frames / s);

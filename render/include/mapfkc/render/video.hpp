@@ -30,8 +30,9 @@ struct VideoStats {
   std::size_t frames = 0;
   double plan_seconds = 0;  // plan time covered
   double wall_s = 0;        // the whole call
-  double encode_s = 0;      // of which spent in the encoder
-  std::string codec;        // "avc1" (H.264) or "mp4v" (MPEG-4 Part 2)
+  double encode_s =
+      0;  // of which spent in calls to the encoder (its threads also overlap the drawing)
+  std::string codec;  // "avc1" (H.264) or "mp4v" (MPEG-4 Part 2)
   std::vector<std::string> warnings;
 };
 
