@@ -37,7 +37,7 @@ std::optional<Point> position_at(const std::vector<Piece>& pieces, int agent, do
 
 }  // namespace
 
-TEST_CASE("contact: head-on pieces give the analytic episode") {
+TEST_CASE("validator contact: head-on pieces give the analytic episode") {
   // Both at 1 m/s towards each other from 10 m apart, radii 0.5: contact
   // while the gap is below 1 m, i.e. for t in (4.5, 5.5), deepest at 5.
   const Piece a = moving_piece(0.0, 5.5, {0.0, 0.0}, 0.0, 1.0, 0.0, 0.5);
@@ -51,7 +51,7 @@ TEST_CASE("contact: head-on pieces give the analytic episode") {
   CHECK(found[0].at.x == doctest::Approx(5.0));
 }
 
-TEST_CASE("contact: pieces that only touch do not collide") {
+TEST_CASE("validator contact: pieces that only touch do not collide") {
   // Side by side, 1 m apart, radii 0.5, the same motion: exactly touching.
   const Piece a = moving_piece(0.0, 3.0, {0.0, 0.0}, 0.0, 0.5, 0.25, 0.5);
   const Piece b = moving_piece(0.0, 3.0, {0.0, 1.0}, 0.0, 0.5, 0.25, 0.5);
@@ -62,7 +62,7 @@ TEST_CASE("contact: pieces that only touch do not collide") {
   CHECK(contacts(a, c, 1e-6).empty());
 }
 
-TEST_CASE("contact: pieces meeting only at an instant have no window") {
+TEST_CASE("validator contact: pieces meeting only at an instant have no window") {
   const Piece a = moving_piece(0.0, 1.0, {0.0, 0.0}, 0.0, 0.0, 0.0, 0.5);
   const Piece b = moving_piece(1.0, 2.0, {0.0, 0.0}, 0.0, 0.0, 0.0, 0.5);
   CHECK(contacts(a, b, 1e-6).empty());
@@ -76,7 +76,8 @@ TEST_CASE("contact: pieces meeting only at an instant have no window") {
   CHECK(forever[0].t_end == kForever);
 }
 
-TEST_CASE("contact: a collision of a few hundredths of a second that 10 Hz sampling misses") {
+TEST_CASE(
+    "validator contact: a collision of a few hundredths of a second that 10 Hz sampling misses") {
   // Two small, fast agents (r = 0.05 m, 2 m/s) cross at right angles, the
   // second 0.06 s behind: closer than 0.1 m only for t in about (2.511, 2.549).
   Model model{0.05, 2.0, std::nullopt, std::nullopt, 0.0};
@@ -113,7 +114,8 @@ TEST_CASE("contact: a collision of a few hundredths of a second that 10 Hz sampl
   CHECK(report.violations.size() == 1);
 }
 
-TEST_CASE("contact: the exact test never misses what dense sampling finds (random pieces)") {
+TEST_CASE(
+    "validator contact: the exact test never misses what dense sampling finds (random pieces)") {
   std::mt19937_64 rng(2024);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int with_contact = 0;

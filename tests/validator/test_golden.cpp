@@ -34,7 +34,7 @@ void compare_with_golden(const std::string& name, const std::string& actual) {
 
 }  // namespace
 
-TEST_CASE("golden: the report of a plan with many violations") {
+TEST_CASE("validator golden: the report of a plan with many violations") {
   const Plan plan = read_plan(std::string(MAPFKC_TEST_DATA) + "/validator/golden_plan.json");
   const Report report = validator::validate(plan);
   CHECK_FALSE(report.valid);

@@ -28,7 +28,7 @@ std::string import_error(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("lacam import: a classical plan becomes speed jumps, instant turns and waits") {
+TEST_CASE("validator lacam import: a classical plan becomes speed jumps, instant turns and waits") {
   const Plan plan = read_lacam_solution(kData + "lacam_small.txt", small_map(), 1.0);
   REQUIRE(plan.agents.size() == 3);
   CHECK(plan.model.radius_m == 0.5);
@@ -61,7 +61,7 @@ TEST_CASE("lacam import: a classical plan becomes speed jumps, instant turns and
   CHECK(std::search(s2.begin(), s2.end(), wait_turn.begin(), wait_turn.end()) != s2.end());
 }
 
-TEST_CASE("lacam import: feasible under the classical model, not under real limits") {
+TEST_CASE("validator lacam import: feasible under the classical model, not under real limits") {
   const Plan plan = read_lacam_solution(kData + "lacam_small.txt", small_map(), 1.0);
   // No limits given: the plan is judged by its own classical model.
   const Report classical = validator::validate(plan);
@@ -97,7 +97,7 @@ TEST_CASE("lacam import: feasible under the classical model, not under real limi
   CHECK_FALSE(test::of_type(validator::validate(fast, slow), "speed").empty());
 }
 
-TEST_CASE("lacam import: pibt2-style files without starts, goals or spaces") {
+TEST_CASE("validator lacam import: pibt2-style files without starts, goals or spaces") {
   const Plan plan = parse_lacam_solution(
       "instance=x.txt\nagents=2\nsolution=\n0:(0,0),(5,3),\n1:(1,0),(5,3),\n2:(2,0),(5,3)\n",
       "pibt.txt", small_map(), 2.0);
@@ -111,7 +111,7 @@ TEST_CASE("lacam import: pibt2-style files without starts, goals or spaces") {
   CHECK(import_error("solution=\n0: (0,0), (1, 0) ,\n1:(0,1),(1,1)\n").empty());
 }
 
-TEST_CASE("lacam import: refuses what is not a classical solution, naming the line") {
+TEST_CASE("validator lacam import: refuses what is not a classical solution, naming the line") {
   CHECK(import_error("agents=1\nhello\nsolution=\n0:(0,0)\n").find("line 2, column 1") !=
         std::string::npos);
   CHECK(import_error("agents=1\n").find("no 'solution=' line") != std::string::npos);

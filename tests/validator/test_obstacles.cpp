@@ -18,7 +18,7 @@ ValidatorOptions exact() {
 
 }  // namespace
 
-TEST_CASE("obstacles: segment to square distance") {
+TEST_CASE("validator obstacles: segment to square distance") {
   // A point 1.5 m east of the centre of cell (0, 0): 1 m from its square.
   CHECK(segment_square_distance({1.5, 0.0}, 0.0, 0.0, 0.0, 0.0, {0, 0}).distance ==
         doctest::Approx(1.0));
@@ -37,7 +37,9 @@ TEST_CASE("obstacles: segment to square distance") {
   CHECK(corner.s == doctest::Approx(std::sqrt(2.0)).epsilon(1e-12));
 }
 
-TEST_CASE("obstacles: agents at cell centres touch their blocked neighbours without hitting them") {
+TEST_CASE(
+    "validator obstacles: agents at cell centres touch their blocked neighbours without hitting "
+    "them") {
   // A corridor along row 1 between blocked rows 0 and 2.
   Plan plan = test::open_plan(8, 3, Model{}, {"@@@@@@@@", "........", "@@@@@@@@"});
   std::vector<State> states{{0.0, 1, 1, 0, 0}};
@@ -48,7 +50,7 @@ TEST_CASE("obstacles: agents at cell centres touch their blocked neighbours with
   CHECK(report.violations.empty());
 }
 
-TEST_CASE("obstacles: driving into a blocked cell is reported at the first contact") {
+TEST_CASE("validator obstacles: driving into a blocked cell is reported at the first contact") {
   Plan plan = test::open_plan(6, 3, Model{0.5, 2.0, std::nullopt, std::nullopt, 0.0},
                               {"......", "...@..", "......"});
   // From (0, 1) east at 1 m/s: the disk's front reaches the cell's face x = 2.5 at t = 2.
@@ -65,7 +67,7 @@ TEST_CASE("obstacles: driving into a blocked cell is reported at the first conta
   CHECK(hits[0].state == 1);
 }
 
-TEST_CASE("obstacles: cutting a corner diagonally hits the blocked cell") {
+TEST_CASE("validator obstacles: cutting a corner diagonally hits the blocked cell") {
   Plan plan = test::open_plan(4, 4, Model{0.4, 2.0, std::nullopt, std::nullopt, 0.0},
                               {"....", ".@..", "....", "...."});
   // From (0, 2) to (2, 0) along x + y = 2, through the corner (0.5, 1.5) of cell (1, 1).
@@ -85,7 +87,7 @@ TEST_CASE("obstacles: cutting a corner diagonally hits the blocked cell") {
   CHECK(hits[0].t == doctest::Approx(s_touch).epsilon(1e-6));
 }
 
-TEST_CASE("obstacles: leaving the map is out_of_bounds, once per episode") {
+TEST_CASE("validator obstacles: leaving the map is out_of_bounds, once per episode") {
   Plan plan = test::open_plan(5, 3, Model{0.5, 2.0, std::nullopt, std::nullopt, 0.0});
   // West from (2, 1) at 1 m/s to (-1, 1): the disk crosses x = -0.5 when the centre is at x = 0.
   test::add_agent(

@@ -28,7 +28,7 @@ Polynomial from_roots(std::initializer_list<double> roots, double scale = 1.0) {
 
 }  // namespace
 
-TEST_CASE("polynomial: evaluation, derivative, degree and shift") {
+TEST_CASE("validator polynomial: evaluation, derivative, degree and shift") {
   Polynomial p;
   p.c = {1.0, -2.0, 0.5, 0.0, 3.0};
   CHECK(p(0.0) == 1.0);
@@ -44,7 +44,7 @@ TEST_CASE("polynomial: evaluation, derivative, degree and shift") {
   for (double u : {-2.0, -0.3, 0.0, 0.7, 4.0}) CHECK(q(u) == doctest::Approx(p(1.5 + u)));
 }
 
-TEST_CASE("polynomial: sign changes and breakpoints of a quartic with four roots") {
+TEST_CASE("validator polynomial: sign changes and breakpoints of a quartic with four roots") {
   const Polynomial p = from_roots({1.0, 2.0, 3.0, 4.0});
   const auto breakpoints = monotone_breakpoints(p, 0.0, 5.0);
   REQUIRE(breakpoints.size() == 3);
@@ -67,7 +67,7 @@ TEST_CASE("polynomial: sign changes and breakpoints of a quartic with four roots
   CHECK(flipped[2].end == 5.0);
 }
 
-TEST_CASE("polynomial: a double root touches zero without going below") {
+TEST_CASE("validator polynomial: a double root touches zero without going below") {
   const Polynomial touching = from_roots({1.5, 1.5});
   CHECK(negative_intervals(touching, 0.0, 3.0).empty());
   const auto m = minimum(touching, 0.0, 3.0);
@@ -82,7 +82,7 @@ TEST_CASE("polynomial: a double root touches zero without going below") {
   CHECK(dip[0].end == doctest::Approx(1.5 + 1e-5).epsilon(1e-9));
 }
 
-TEST_CASE("polynomial: constant, linear and degenerate intervals") {
+TEST_CASE("validator polynomial: constant, linear and degenerate intervals") {
   Polynomial constant;
   constant.c[0] = -1.0;
   auto all = negative_intervals(constant, 2.0, 7.0);
@@ -100,7 +100,9 @@ TEST_CASE("polynomial: constant, linear and degenerate intervals") {
   CHECK(point[0].end == 4.0);
 }
 
-TEST_CASE("polynomial: the Bernstein bound never claims a negative polynomial is non-negative") {
+TEST_CASE(
+    "validator polynomial: the Bernstein bound never claims a negative polynomial is "
+    "non-negative") {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> coefficient(-2.0, 2.0);
   int proven = 0;
@@ -120,7 +122,7 @@ TEST_CASE("polynomial: the Bernstein bound never claims a negative polynomial is
   CHECK(certainly_nonnegative(from_roots({5.0, 5.0}), 0.0, 1.0));
 }
 
-TEST_CASE("polynomial: the negative set agrees with dense sampling on random quartics") {
+TEST_CASE("validator polynomial: the negative set agrees with dense sampling on random quartics") {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> root(-1.0, 11.0);
   std::uniform_real_distribution<double> scale(-3.0, 3.0);

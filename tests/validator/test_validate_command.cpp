@@ -22,7 +22,7 @@ std::string fixture(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("validate: a feasible plan exits 0 with a verdict line") {
+TEST_CASE("validator CLI: validate: a feasible plan exits 0 with a verdict line") {
   REQUIRE_MESSAGE(fs::exists(MAPFKC_BINARY), "build the mapfkc target first");
   ScratchDir dir;
   const auto r =
@@ -33,7 +33,7 @@ TEST_CASE("validate: a feasible plan exits 0 with a verdict line") {
   CHECK(report.valid);
 }
 
-TEST_CASE("validate: an infeasible plan exits 1, one line per violation") {
+TEST_CASE("validator CLI: validate: an infeasible plan exits 1, one line per violation") {
   ScratchDir dir;
   const auto r = run_mapfkc("validate " + fixture("golden_plan.json"), dir.path());
   CHECK(r.exit_code == 1);
@@ -46,7 +46,7 @@ TEST_CASE("validate: an infeasible plan exits 1, one line per violation") {
         mapfkc::test::slurp(fs::path(MAPFKC_GOLDEN) / "validator" / "golden_plan.report.json"));
 }
 
-TEST_CASE("validate: model flags override the plan and are listed in the report") {
+TEST_CASE("validator CLI: validate: model flags override the plan and are listed in the report") {
   ScratchDir dir;
   const auto r = run_mapfkc(
       "validate " + fixture("spec_example.json") + " --a-max 0.25 --tolerance 1e-9 --report r.json",
@@ -58,7 +58,7 @@ TEST_CASE("validate: model flags override the plan and are listed in the report"
   CHECK(report.limits.tolerance == 1e-9);
 }
 
-TEST_CASE("validate: bad input exits 2 and writes no report") {
+TEST_CASE("validator CLI: validate: bad input exits 2 and writes no report") {
   ScratchDir dir;
   mapfkc::test::write_file(dir / "broken.json", "{\"format\": \"mapfkc.plan\", ");
   mapfkc::test::write_file(dir / "newer.json", "{\"format\": \"mapfkc.plan\", \"version\": 9}");
@@ -84,7 +84,8 @@ TEST_CASE("validate: bad input exits 2 and writes no report") {
   CHECK(newer.err.find("/version") != std::string::npos);
 }
 
-TEST_CASE("validate --import lacam: feasible as a classical plan, not for real robots") {
+TEST_CASE(
+    "validator CLI: validate --import lacam: feasible as a classical plan, not for real robots") {
   ScratchDir dir;
   const std::string import = "validate --import lacam " + fixture("lacam_small.txt") + " --map " +
                              fixture("small.map") + " --dt 1";
@@ -98,7 +99,7 @@ TEST_CASE("validate --import lacam: feasible as a classical plan, not for real r
   CHECK(real.out.find("infeasible: 3 agents, 35 states, 14 violations") != std::string::npos);
 }
 
-TEST_CASE("convert --import lacam writes a plan that validates the same way") {
+TEST_CASE("validator CLI: convert --import lacam writes a plan that validates the same way") {
   ScratchDir dir;
   const std::string args = "convert --import lacam " + fixture("lacam_small.txt") + " --map " +
                            fixture("small.map") + " --dt 1 -o plan.json";
@@ -128,4 +129,23 @@ TEST_CASE("convert --import lacam writes a plan that validates the same way") {
       run_mapfkc("convert " + fixture("lacam_small.txt") + " -o out.json", dir.path()).exit_code ==
       2);
   CHECK_FALSE(fs::exists(dir / "out.json"));
+}
+
+TEST_CASE("validator CLI: validate: the planner's plans of the demo instance are judged feasible") {
+  ScratchDir dir;
+  const std::string instance = (fs::path(MAPFKC_SAMPLES) / "instances" / "demo.json").string();
+  REQUIRE(
+      run_mapfkc("plan --instance '" + instance + "' -o kinematic.json", dir.path()).exit_code ==
+      0);
+  const auto kinematic = run_mapfkc("validate kinematic.json", dir.path());
+  CHECK(kinematic.exit_code == 0);
+  CHECK(kinematic.out.find("feasible: 20 agents") == 0);
+  // The fixed-speed baseline is feasible under its own (classical) model,
+  // and breaks the real acceleration limits.
+  REQUIRE(run_mapfkc("plan --instance '" + instance + "' --fixed-speed 1 -o fixed.json", dir.path())
+              .exit_code == 0);
+  CHECK(run_mapfkc("validate fixed.json", dir.path()).exit_code == 0);
+  const auto real = run_mapfkc("validate fixed.json --a-max 1 --d-max 1", dir.path());
+  CHECK(real.exit_code == 1);
+  CHECK(real.out.find("acceleration") != std::string::npos);
 }

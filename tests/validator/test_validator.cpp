@@ -1,6 +1,8 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <iterator>
+#include <random>
 
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/validator/report_text.hpp"
@@ -396,4 +398,38 @@ TEST_CASE("validator: a large synthetic convoy plan is feasible") {
   const Report report = validate(plan);
   CHECK(report.valid);
   CHECK(report.violations.empty());
+}
+
+TEST_CASE("validator: wild but well-formed plans never crash and give a sorted report") {
+  // Values a reader lets through: huge and tiny coordinates, time going
+  // backwards, repeated times, negative speeds, headings far outside [0, 360).
+  const double values[] = {0.0, 1.0, -1.0, 0.5, 2.0, 3.7, 1e-300, -1e-12, 1e6, -1e9, 1e300, -1e300};
+  std::mt19937_64 rng(99);
+  auto pick = [&] { return values[rng() % std::size(values)]; };
+  for (int trial = 0; trial < 300; ++trial) {
+    Plan plan = open_plan(1 + static_cast<int>(rng() % 6), 1 + static_cast<int>(rng() % 4),
+                          Model{0.5, 2.0, std::nullopt, 1.0, 0.0});
+    if (trial % 2 == 0) plan.model.a_max = 1.0;
+    const int agents = 1 + static_cast<int>(rng() % 4);
+    for (int a = 0; a < agents; ++a) {
+      std::vector<State> states;
+      const int count = 1 + static_cast<int>(rng() % 6);
+      for (int k = 0; k < count; ++k) {
+        if (k > 0 && rng() % 3 == 0) {
+          State s = states.back();
+          s.t += rng() % 2 == 0 ? 1.0 : 0.0;
+          s.x += static_cast<double>(rng() % 3) - 1.0;
+          states.push_back(s);
+        } else {
+          states.push_back({pick(), pick(), pick(), pick() * 100.0, pick()});
+        }
+      }
+      add_agent(plan, a, states, Point{pick(), pick()});
+    }
+    const Report report = validate(plan);
+    for (std::size_t i = 1; i < report.violations.size(); ++i) {
+      CHECK_FALSE(report.violations[i] < report.violations[i - 1]);
+    }
+    CHECK_FALSE(format_report(report).empty());
+  }
 }
