@@ -86,84 +86,106 @@ std::vector<PairContact> merge_episodes(std::vector<PairContact> raw) {
   return merged;
 }
 
+/// The sweep: pieces enter in order of start time; each meets the pieces
+/// still in progress in the cells it covers, then joins those cells.
+class Sweep {
+ public:
+  Sweep(std::vector<AgentPieces> agents, SweepGrid grid, double tolerance)
+      : agents_(std::move(agents)), grid_(std::move(grid)), tolerance_(tolerance) {
+    for (std::uint32_t i = 0; i < agents_.size(); ++i) {
+      if (!agents_[i].done()) queue_.emplace(agents_[i].current().t_begin, i);
+    }
+  }
+
+  CollisionSearch run() {
+    for (; !queue_.empty(); ++step_) {
+      const Piece piece = next_piece();
+      const std::uint32_t slot = take_slot(piece);
+      const SweepGrid::Range r = grid_.range(piece.box);
+      for (int y = r.y0; y <= r.y1; ++y) {
+        for (int x = r.x0; x <= r.x1; ++x) visit(grid_.bucket(x, y), piece, slot);
+      }
+    }
+    search_.episodes = merge_episodes(std::move(raw_));
+    return std::move(search_);
+  }
+
+ private:
+  /// A piece in progress; its slot is free again once no cell lists it.
+  struct Active {
+    Piece piece;
+    std::uint64_t seen_by;  // the sweep step that last met it (dedupes cells)
+    int cells;              // how many cells list it
+  };
+
+  /// The earliest next piece of all agents (ties by agent, so the order is fixed).
+  Piece next_piece() {
+    const std::uint32_t agent = queue_.top().second;
+    queue_.pop();
+    const Piece piece = agents_[agent].current();
+    agents_[agent].advance();
+    if (!agents_[agent].done()) queue_.emplace(agents_[agent].current().t_begin, agent);
+    return piece;
+  }
+
+  std::uint32_t take_slot(const Piece& piece) {
+    if (free_slots_.empty()) {
+      pool_.push_back({piece, UINT64_MAX, 0});
+      return static_cast<std::uint32_t>(pool_.size() - 1);
+    }
+    const std::uint32_t slot = free_slots_.back();
+    free_slots_.pop_back();
+    pool_[slot] = {piece, UINT64_MAX, 0};
+    return slot;
+  }
+
+  void visit(std::vector<std::uint32_t>& bucket, const Piece& piece, std::uint32_t slot) {
+    // Pieces that ended by now cannot share a window with this or any later piece.
+    std::erase_if(bucket, [&](std::uint32_t j) {
+      if (pool_[j].piece.t_end > piece.t_begin) return false;
+      if (--pool_[j].cells == 0) free_slots_.push_back(j);
+      return true;
+    });
+    for (const std::uint32_t j : bucket) {
+      Active& other = pool_[j];
+      if (other.seen_by == step_) continue;
+      other.seen_by = step_;
+      if (other.piece.agent != piece.agent) meet(other.piece, piece);
+    }
+    bucket.push_back(slot);
+    ++pool_[slot].cells;
+  }
+
+  void meet(const Piece& a, const Piece& b) {
+    ++search_.candidate_pairs;
+    if (!boxes_overlap(a.box, b.box)) return;
+    ++search_.exact_tests;
+    for (const Contact& c : contacts(a, b, tolerance_)) {
+      raw_.push_back({std::min(a.agent, b.agent), std::max(a.agent, b.agent), c});
+    }
+  }
+
+  std::vector<AgentPieces> agents_;
+  SweepGrid grid_;
+  double tolerance_;
+  using Next = std::pair<double, std::uint32_t>;  // start time, agent
+  std::priority_queue<Next, std::vector<Next>, std::greater<>> queue_;
+  std::vector<Active> pool_;
+  std::vector<std::uint32_t> free_slots_;
+  std::uint64_t step_ = 0;
+  std::vector<PairContact> raw_;
+  CollisionSearch search_;
+};
+
 }  // namespace
 
 CollisionSearch find_collisions(std::vector<AgentPieces> agents, Box area, double max_radius_m,
                                 double tolerance) {
-  CollisionSearch search;
   // Cells about two agents across: a piece covers few cells and a cell holds
-  // few pieces at a time.
+  // few pieces at a time. The grid stays small however large the map.
   const double cell_size = std::max(1.0, 4.0 * max_radius_m);
-  std::size_t piece_bound = 0;
-  for (const AgentPieces& a : agents) piece_bound += a.done() ? 0 : 1;
-  SweepGrid grid(area, cell_size, std::max<std::size_t>(1 << 16, 16 * piece_bound));
-
-  // The pieces in progress live in a pool; a slot is free again once no cell
-  // refers to it.
-  struct Active {
-    Piece piece;
-    std::uint64_t seen_by;  // the sweep step that last met it (dedupes cells)
-    int cells;              // how many cells still list it
-  };
-  std::vector<Active> pool;
-  std::vector<std::uint32_t> free_slots;
-  auto release = [&](std::uint32_t slot) {
-    if (--pool[slot].cells == 0) free_slots.push_back(slot);
-  };
-
-  // Merge the agents' streams by start time (ties by agent, so the order is fixed).
-  using Next = std::pair<double, std::uint32_t>;
-  std::priority_queue<Next, std::vector<Next>, std::greater<>> queue;
-  for (std::uint32_t i = 0; i < agents.size(); ++i) {
-    if (!agents[i].done()) queue.emplace(agents[i].current().t_begin, i);
-  }
-  std::vector<PairContact> raw;
-  for (std::uint64_t step = 0; !queue.empty(); ++step) {
-    const std::uint32_t agent = queue.top().second;
-    queue.pop();
-    const Piece piece = agents[agent].current();
-    agents[agent].advance();
-    if (!agents[agent].done()) queue.emplace(agents[agent].current().t_begin, agent);
-
-    std::uint32_t slot = 0;
-    if (free_slots.empty()) {
-      slot = static_cast<std::uint32_t>(pool.size());
-      pool.push_back({piece, UINT64_MAX, 0});
-    } else {
-      slot = free_slots.back();
-      free_slots.pop_back();
-      pool[slot] = {piece, UINT64_MAX, 0};
-    }
-    const SweepGrid::Range r = grid.range(piece.box);
-    for (int y = r.y0; y <= r.y1; ++y) {
-      for (int x = r.x0; x <= r.x1; ++x) {
-        std::vector<std::uint32_t>& bucket = grid.bucket(x, y);
-        // Pieces that ended by now cannot share a window with this or any later piece.
-        std::erase_if(bucket, [&](std::uint32_t j) {
-          if (pool[j].piece.t_end > piece.t_begin) return false;
-          release(j);
-          return true;
-        });
-        for (const std::uint32_t j : bucket) {
-          Active& other = pool[j];
-          if (other.seen_by == step) continue;
-          other.seen_by = step;
-          if (other.piece.agent == piece.agent) continue;
-          ++search.candidate_pairs;
-          if (!boxes_overlap(other.piece.box, piece.box)) continue;
-          ++search.exact_tests;
-          for (const Contact& c : contacts(other.piece, piece, tolerance)) {
-            raw.push_back({std::min(other.piece.agent, piece.agent),
-                           std::max(other.piece.agent, piece.agent), c});
-          }
-        }
-        bucket.push_back(slot);
-        ++pool[slot].cells;
-      }
-    }
-  }
-  search.episodes = merge_episodes(std::move(raw));
-  return search;
+  const std::size_t max_cells = std::max<std::size_t>(1 << 16, 16 * agents.size());
+  return Sweep(std::move(agents), SweepGrid(area, cell_size, max_cells), tolerance).run();
 }
 
 }  // namespace mapfkc::validator
