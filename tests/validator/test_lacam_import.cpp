@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <random>
 #include <string>
 
 #include "mapfkc/format/input_error.hpp"
@@ -141,4 +142,22 @@ TEST_CASE("validator lacam import: refuses what is not a classical solution, nam
   // And the timestep length must be positive.
   CHECK_THROWS_AS(parse_lacam_solution("solution=\n0:(0,0)\n", "s.txt", small_map(), 0.0),
                   InputError);
+}
+
+TEST_CASE("validator lacam import: random text is refused with InputError, never worse") {
+  const std::string alphabet = "0123456789(),:=- \nsolution=agents=starts=";
+  std::mt19937_64 rng(5);
+  int accepted = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::string text = trial % 2 == 0 ? "solution=\n" : "";
+    const std::size_t length = rng() % 60;
+    for (std::size_t i = 0; i < length; ++i) text += alphabet[rng() % alphabet.size()];
+    try {
+      const Plan plan = parse_lacam_solution(text, "random.txt", small_map(), 1.0);
+      ++accepted;
+      CHECK_FALSE(plan.agents.empty());
+    } catch (const InputError&) {
+    }
+  }
+  CHECK(accepted < 3000);
 }
