@@ -1,5 +1,7 @@
 add_executable(mapfkc
   src/main.cpp
+  src/bench_plot.cpp
+  src/bench_runner.cpp
   src/cli_common.cpp
   src/command_bench.cpp
   src/command_chart.cpp

@@ -12,6 +12,7 @@ add_library(mapfkc_render STATIC
   src/frame_overlay.cpp
   src/gl_program.cpp
   src/grid_raster.cpp
+  src/line_plot.cpp
   src/motion_sampler.cpp
   src/osmesa_context.cpp
   src/output_file.cpp

@@ -7,9 +7,13 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <cstdlib>
+#include <sstream>
 #include <string>
 
 #include <unistd.h>
+
+#include "mapfkc/format/file_io.hpp"
 
 #include "mapfkc/format/input_error.hpp"
 
@@ -55,6 +59,29 @@ inline void expect_input_error(const std::function<void()>& f, const std::string
     INFO("message: " << what);
     CHECK(what.find(expected) != std::string::npos);
   }
+}
+
+/// True when the run should rewrite golden files (UPDATE_GOLDEN=1).
+inline bool update_golden() {
+  const char* update = std::getenv("UPDATE_GOLDEN");
+  return update != nullptr && std::string(update) == "1";
+}
+
+/// Compares `actual` byte for byte with tests/golden/<name>, or rewrites the
+/// golden file when UPDATE_GOLDEN=1 (review the diff before committing).
+inline void check_golden_text(const std::string& name, const std::string& actual) {
+  const std::filesystem::path path = std::filesystem::path(MAPFKC_GOLDEN) / name;
+  if (update_golden()) {
+    write_text_file_atomic(path, actual);
+    MESSAGE("rewrote " << path.string());
+    return;
+  }
+  std::ifstream in(path, std::ios::binary);
+  REQUIRE_MESSAGE(in.good(), "missing golden file " << path.string() << " (run with UPDATE_GOLDEN=1)");
+  std::stringstream expected;
+  expected << in.rdbuf();
+  INFO("golden file " << path.string() << " differs (regenerate with UPDATE_GOLDEN=1 and review the diff)");
+  CHECK(expected.str() == actual);
 }
 
 }  // namespace mapfkc::test

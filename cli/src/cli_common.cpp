@@ -44,6 +44,13 @@ Model ModelFlags::apply(Model base) const {
   return base;
 }
 
+planner::Heuristic parse_heuristic(const std::string& name, const std::string& flag) {
+  for (planner::Heuristic h : {planner::Heuristic::h1, planner::Heuristic::h2, planner::Heuristic::h3}) {
+    if (name == planner::heuristic_name(h)) return h;
+  }
+  throw InputError(flag, "", "unknown heuristic '" + name + "' (h1, h2 or h3)");
+}
+
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) != 0; }
 
 }  // namespace mapfkc::cli

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "mapfkc/format/model.hpp"
+#include "mapfkc/planner/planner.hpp"
 
 namespace mapfkc::cli {
 
@@ -22,6 +23,9 @@ struct ModelFlags {
   Model apply(Model base) const;
   bool any() const { return v_max || a_max || d_max || radius || turn_time; }
 };
+
+/// "h1", "h2" or "h3"; InputError naming `flag` otherwise.
+planner::Heuristic parse_heuristic(const std::string& name, const std::string& flag = "--heuristic");
 
 /// True when stderr is a terminal (progress bars go there only).
 bool stderr_is_terminal();

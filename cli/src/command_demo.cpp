@@ -1,15 +1,94 @@
-#include "commands.hpp"
-
+// `mapfkc demo`: the main job end to end on the bundled sample — plan,
+// validate, then a replay video, a velocity chart and a report in one folder.
+#include <filesystem>
+#include <iomanip>
 #include <iostream>
 
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/instance.hpp"
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/report.hpp"
+#include "mapfkc/planner/planner.hpp"
+#include "mapfkc/render/chart.hpp"
+#include "mapfkc/render/video.hpp"
+#include "mapfkc/validator/validator.hpp"
+
 namespace mapfkc::cli {
+namespace fs = std::filesystem;
+namespace {
+
+struct DemoFlags {
+  std::string instance;
+  std::string out = "out";
+  double speed_step = 0.5;
+  std::string heuristic = "h2";
+  std::string size = "1280x720";
+};
+
+// The bundled sample, found from the working folder (make demo) or the source tree.
+fs::path default_instance() {
+  const fs::path local = fs::path("samples") / "instances" / "demo.json";
+  std::error_code ec;
+  if (fs::exists(local, ec)) return local;
+  return fs::path(MAPFKC_SOURCE_DIR) / "samples" / "instances" / "demo.json";
+}
+
+int run_demo(const DemoFlags& flags) {
+  const fs::path instance_path = flags.instance.empty() ? default_instance() : fs::path(flags.instance);
+  const Instance instance = read_instance(instance_path);
+  std::error_code ec;
+  fs::create_directories(flags.out, ec);
+  if (ec) throw InputError(flags.out, "", "cannot create the output folder: " + ec.message());
+  const fs::path out(flags.out);
+
+  planner::PlannerOptions options;
+  options.speed_step = flags.speed_step;
+  options.heuristic = parse_heuristic(flags.heuristic);
+  const planner::PlanResult planned = planner::plan_instance(instance, options);
+  write_plan(planned.plan, out / "plan.json");
+  std::cout << "planned  " << planned.stats.solved << "/" << planned.stats.agents << " agents of "
+            << instance_path.string() << " (SIPP-MAPFKC, " << flags.heuristic << ", speed step "
+            << flags.speed_step << "): sum of costs " << std::fixed << std::setprecision(2)
+            << planned.stats.sum_of_costs << " s, makespan " << planned.stats.makespan << " s, "
+            << std::setprecision(3) << planned.stats.runtime_s << " s\n";
+
+  const Report report = validator::validate(planned.plan);
+  write_report(report, out / "report.json");
+  std::cout << "validated: " << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violations.size()
+            << " violations\n";
+
+  render::VideoOptions video;
+  std::tie(video.width, video.height) = parse_size(flags.size, "--size");
+  const render::VideoStats stats = render::render_video(planned.plan, &report, video, out / "replay.mp4");
+  for (const std::string& w : stats.warnings) std::cerr << "mapfkc demo: warning: " << w << "\n";
+  std::cout << "rendered " << stats.frames << " frames (" << stats.codec << ") in " << std::setprecision(1)
+            << stats.wall_s << " s\n";
+  render::ChartOptions chart;
+  const render::ChartInfo drawn = render::render_chart(planned.plan, &report, chart, out / "chart.png");
+
+  std::cout << "\nwrote\n"
+            << "  " << (out / "plan.json").string() << "    the plan\n"
+            << "  " << (out / "report.json").string() << "  the validation report\n"
+            << "  " << (out / "replay.mp4").string() << "   the replay video\n"
+            << "  " << (out / "chart.png").string() << "    the velocity profiles of " << drawn.agents.size()
+            << " agents\n";
+  return report.valid && planned.unsolved_ids.empty() ? 0 : 1;
+}
+
+}  // namespace
 
 void add_demo_command(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("demo", "(not built yet)");
-  cmd->callback([&exit_code] {
-    std::cerr << "mapfkc demo: not built yet\n";
-    exit_code = 2;
-  });
+  auto flags = std::make_shared<DemoFlags>();
+  CLI::App* cmd = app.add_subcommand(
+      "demo", "Plan the bundled sample, validate it, and write a video, a chart and a report");
+  cmd->add_option("--instance", flags->instance, "Instance to use (default: samples/instances/demo.json)");
+  cmd->add_option("--out", flags->out, "Output folder")->capture_default_str();
+  cmd->add_option("--speed-step", flags->speed_step, "Speed discretization step, m/s")->capture_default_str();
+  cmd->add_option("--heuristic", flags->heuristic, "h1, h2 or h3")->check(CLI::IsMember({"h1", "h2", "h3"}))->capture_default_str();
+  cmd->add_option("--size", flags->size, "Video size WxH")->capture_default_str();
+  cmd->callback([flags, &exit_code] { exit_code = run_demo(*flags); });
 }
 
 }  // namespace mapfkc::cli

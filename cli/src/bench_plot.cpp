@@ -1,0 +1,74 @@
+#include "bench_plot.hpp"
+
+#include <map>
+
+#include "mapfkc/render/line_plot.hpp"
+
+namespace mapfkc::cli {
+namespace {
+
+struct Mean {
+  double sum = 0;
+  int count = 0;
+  void add(double v) {
+    sum += v;
+    ++count;
+  }
+  double value() const { return count == 0 ? 0.0 : sum / count; }
+};
+
+// Mean runtime over all runs and mean cost over solved runs, per series key.
+struct SeriesMeans {
+  std::map<double, Mean> runtime;  // by speed step
+  std::map<double, Mean> cost;
+};
+
+std::string number(double v) {
+  std::string s = std::to_string(v);
+  s.erase(s.find_last_not_of('0') + 1);
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+void write_bench_plot(const std::vector<BenchRow>& rows, const BenchConfig& config,
+                      const std::filesystem::path& out_png) {
+  std::vector<render::PlotPanel> panels;
+  for (const std::filesystem::path& map_path : config.maps) {
+    const std::string map = map_path.filename().string();
+    std::map<std::string, SeriesMeans> kinematic;  // by heuristic
+    std::map<double, SeriesMeans> fixed;           // by fixed speed, key 0
+    int agents = 0;
+    for (const BenchRow& r : rows) {
+      if (r.map != map) continue;
+      agents = r.agents;
+      SeriesMeans& s = r.mode == "fixed" ? fixed[r.fixed_speed] : kinematic[r.heuristic];
+      const double key = r.mode == "fixed" ? 0.0 : r.speed_step;
+      s.runtime[key].add(r.runtime_s);
+      if (r.solved) s.cost[key].add(r.sum_of_costs);
+    }
+    const std::string setting = map + ", " + std::to_string(agents) + " agents, v_max " + number(config.model.v_max) +
+                                ", a " + number(config.model.a_max.value_or(0)) + ": ";
+    render::PlotPanel runtime{setting + "average runtime", "speed step (m/s)", "runtime (s)", {}};
+    render::PlotPanel cost{setting + "average sum of costs", "speed step (m/s)", "sum of costs (s)", {}};
+    for (const auto& [heuristic, means] : kinematic) {
+      render::PlotSeries rt{"SIPP-MAPFKC " + heuristic, {}, std::nullopt};
+      render::PlotSeries c{"SIPP-MAPFKC " + heuristic, {}, std::nullopt};
+      for (const auto& [step, mean] : means.runtime) rt.points.emplace_back(step, mean.value());
+      for (const auto& [step, mean] : means.cost) c.points.emplace_back(step, mean.value());
+      runtime.series.push_back(std::move(rt));
+      cost.series.push_back(std::move(c));
+    }
+    for (const auto& [speed, means] : fixed) {
+      const std::string label = "fixed speed " + number(speed) + " m/s";
+      runtime.series.push_back({label, {}, means.runtime.at(0.0).value()});
+      if (means.cost.count(0.0)) cost.series.push_back({label, {}, means.cost.at(0.0).value()});
+    }
+    panels.push_back(std::move(runtime));
+    panels.push_back(std::move(cost));
+  }
+  render::render_line_plots(panels, render::LinePlotOptions{}, out_png);
+}
+
+}  // namespace mapfkc::cli

@@ -1,0 +1,16 @@
+// The benchmark's plot, after the paper's Fig. 3: per map, average runtime
+// and average sum of costs against the speed step, one line per heuristic,
+// horizontal lines for the fixed-speed baselines.
+#pragma once
+
+#include <filesystem>
+#include <vector>
+
+#include "bench_runner.hpp"
+
+namespace mapfkc::cli {
+
+void write_bench_plot(const std::vector<BenchRow>& rows, const BenchConfig& config,
+                      const std::filesystem::path& out_png);
+
+}  // namespace mapfkc::cli
