@@ -8,7 +8,8 @@
 namespace mapfkc::planner {
 namespace {
 
-// Intersection of two sorted lists of closed intervals.
+// Intersection of two sorted lists of closed intervals; intervals that miss
+// each other by less than kTimeEps meet in a point.
 void intersect(const std::vector<TimeInterval>& a, const std::vector<TimeInterval>& b,
                std::vector<TimeInterval>& out) {
   out.clear();
@@ -17,7 +18,7 @@ void intersect(const std::vector<TimeInterval>& a, const std::vector<TimeInterva
   while (i < a.size() && j < b.size()) {
     const double lo = std::max(a[i].begin, b[j].begin);
     const double hi = std::min(a[i].end, b[j].end);
-    if (lo <= hi) out.push_back({lo, hi});
+    if (lo <= hi + kTimeEps) out.push_back({lo, std::max(lo, hi)});
     if (a[i].end < b[j].end) {
       ++i;
     } else {
@@ -119,7 +120,8 @@ void GridDomain::feasible_departures(int cell, int dir, int transition, double l
     if (reserved.empty()) continue;
     // Gap k is [reserved[k-1].end, reserved[k].begin]; departing at tau
     // keeps (tau + t_begin, tau + t_end) inside it iff
-    // tau in [gap begin - t_begin, gap end - t_end].
+    // tau in [gap begin - t_begin, gap end - t_end]. The bounds stay exact
+    // (touching is exactly touching); kTimeEps only forgives rounding.
     const double p_lo = pieces_.front().begin;
     const double p_hi = pieces_.back().end;
     auto k = static_cast<std::size_t>(
@@ -129,11 +131,12 @@ void GridDomain::feasible_departures(int cell, int dir, int transition, double l
     allowed_.clear();
     for (; k <= reserved.size(); ++k) {
       const double gap_begin = k == 0 ? -kInfinity : reserved[k - 1].end;
+      if (gap_begin == kInfinity) break;  // reserved for good
       const double gap_end = k == reserved.size() ? kInfinity : reserved[k].begin;
-      const double a = gap_begin - s.t_begin - kTimeEps;
-      if (a > p_hi) break;
-      const double b = gap_end - s.t_end + kTimeEps;
-      if (a <= b) allowed_.push_back({a, b});
+      const double a = gap_begin - s.t_begin;
+      if (a > p_hi + kTimeEps) break;
+      const double b = gap_end - s.t_end;
+      if (a <= b + kTimeEps) allowed_.push_back({a, std::max(a, b)});
     }
     intersect(pieces_, allowed_, merged_);
     std::swap(pieces_, merged_);
@@ -173,7 +176,7 @@ void GridDomain::expand_move(int cell, int dir, int transition, double lo, doubl
     for (; k <= rest.size(); ++k) {
       const double gap_begin = k == 0 ? -kInfinity : rest[k - 1].end;
       const double gap_end = k == rest.size() ? kInfinity : rest[k].begin;
-      if (gap_begin > b + kTimeEps) break;
+      if (gap_begin > b + kTimeEps || gap_begin == kInfinity) break;
       const double g = std::clamp(gap_begin, a, b);
       if (gap_end < g - kTimeEps) continue;
       out.push_back(

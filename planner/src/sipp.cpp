@@ -3,95 +3,159 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <span>
 
 #include "mapfkc/planner/time_interval.hpp"
 
 namespace mapfkc::planner {
 namespace {
 
-// Min-heap on f; among equal f the later (deeper) node first; then the
-// older node, so that the order is total and runs are reproducible.
-struct Later {
-  template <class E>
-  bool operator()(const E& a, const E& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.node > b.node;
+// Open list order: least f first; among equal f the later (deeper) node;
+// then the older node, so that the order is total and runs reproducible.
+template <class E>
+bool before(const E& a, const E& b) {
+  if (a.f != b.f) return a.f < b.f;
+  if (a.g != b.g) return a.g > b.g;
+  return a.node < b.node;
+}
+
+// A 4-ary heap: half the depth of a binary one, so fewer cache misses on
+// the large open lists of long searches.
+template <class E>
+void heap_push(std::vector<E>& heap, const E& e) {
+  std::size_t i = heap.size();
+  heap.push_back(e);
+  while (i > 0) {
+    const std::size_t parent = (i - 1) / 4;
+    if (!before(e, heap[parent])) break;
+    heap[i] = heap[parent];
+    i = parent;
   }
-};
+  heap[i] = e;
+}
+
+template <class E>
+E heap_pop(std::vector<E>& heap) {
+  const E top = heap.front();
+  const E last = heap.back();
+  heap.pop_back();
+  const std::size_t n = heap.size();
+  if (n == 0) return top;
+  std::size_t i = 0;
+  for (;;) {
+    const std::size_t child = 4 * i + 1;
+    if (child >= n) break;
+    std::size_t best = child;
+    const std::size_t end = std::min(child + 4, n);
+    for (std::size_t c = child + 1; c < end; ++c) {
+      if (before(heap[c], heap[best])) best = c;
+    }
+    if (!before(heap[best], last)) break;
+    heap[i] = heap[best];
+    i = best;
+  }
+  heap[i] = last;
+  return top;
+}
 
 constexpr std::uint64_t kDeadlineCheckEvery = 256;
 
 }  // namespace
 
 void Sipp::reset(std::size_t state_count) {
-  if (stamp_.size() < state_count) {
-    stamp_.assign(state_count, 0);
-    first_window_.assign(state_count, -1);
+  if (slots_.size() < state_count) {
+    slots_.assign(state_count, Slot{{}, 0, 0, -1});
     search_ = 0;
   }
   if (++search_ == 0) {  // wrapped: clear the stamps once every 2^32 searches
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    for (Slot& s : slots_) s.stamp = 0;
     search_ = 1;
   }
   nodes_.clear();
   open_.clear();
-  windows_.clear();
+  lists_used_ = 0;
 }
 
 void Sipp::push(const Successor& s, std::int32_t parent) {
-  if (!std::isfinite(s.h)) return;
-  const std::uint32_t state = s.node.state;
-  if (stamp_[state] != search_) {
-    stamp_[state] = search_;
-    first_window_[state] = -1;
+  if (!std::isfinite(s.h) || !std::isfinite(s.node.lo)) return;
+  Slot& slot = slots_[s.node.state];
+  if (slot.stamp != search_) {
+    slot.stamp = search_;
+    slot.count = 0;
+    slot.overflow = -1;
   }
-  // The part of [lo, hi] no earlier node of this state has reached. Pieces
-  // thinner than kTimeEps count as reached.
+  const double lo = s.node.lo;
+  const double hi = s.node.hi;
+  // The state's windows are disjoint and sorted; find those near [lo, hi].
+  const std::span<const Window> list =
+      slot.overflow >= 0
+          ? std::span<const Window>(lists_[static_cast<std::size_t>(slot.overflow)])
+          : std::span<const Window>(slot.inline_windows, static_cast<std::size_t>(slot.count));
+  const auto first = std::lower_bound(list.begin(), list.end(), lo - kTimeEps,
+                                      [](const Window& w, double t) { return w.hi < t; });
+  auto last = first;
+  while (last != list.end() && last->lo <= hi + kTimeEps) ++last;
+  // An open node whose window lies inside the new one is superseded (A*'s
+  // decrease-key); the rest of what is already reached is cut away.
+  // Pieces thinner than kTimeEps count as reached.
+  auto superseded = [&](const Window& w) {
+    return lo <= w.lo + kTimeEps && w.hi <= hi + kTimeEps &&
+           nodes_[static_cast<std::size_t>(w.node)].status == kOpen;
+  };
   pieces_.clear();
-  pieces_.push_back(Window{s.node.lo, s.node.hi, -1});
-  for (std::int32_t w = first_window_[state]; w >= 0 && !pieces_.empty(); w = windows_[w].next) {
-    const double c = windows_[w].lo;
-    const double d = windows_[w].hi;
+  pieces_.push_back(Window{lo, hi, -1});
+  for (auto w = first; w != last && !pieces_.empty(); ++w) {
+    if (superseded(*w)) continue;
     kept_.clear();
     for (const Window& p : pieces_) {
-      if (p.hi < c - kTimeEps || p.lo > d + kTimeEps) {  // disjoint
+      if (p.hi < w->lo - kTimeEps || p.lo > w->hi + kTimeEps) {  // disjoint
         kept_.push_back(p);
         continue;
       }
-      if (p.lo < c - kTimeEps) kept_.push_back(Window{p.lo, c, -1});
-      if (p.hi > d + kTimeEps) kept_.push_back(Window{d, p.hi, -1});
+      if (p.lo < w->lo - kTimeEps) kept_.push_back(Window{p.lo, w->lo, -1});
+      if (p.hi > w->hi + kTimeEps) kept_.push_back(Window{w->hi, p.hi, -1});
     }
     std::swap(pieces_, kept_);
   }
-  for (const Window& piece : pieces_) {
+  if (pieces_.empty()) return;
+
+  for (Window& piece : pieces_) {
     SearchNode node = s.node;
-    // A node at rest only ever loses the end of its window: the earlier
-    // window of the same safe interval runs to the interval's end.
+    // A node at rest only ever loses the end of its window: what was
+    // reached before in the same safe interval runs to the interval's end.
     assert(!node.can_wait || piece.lo == node.lo);
     node.lo = piece.lo;
     node.hi = piece.hi;
     node.parent = parent;
-    const auto index = static_cast<std::int32_t>(nodes_.size());
-    nodes_.push_back(node);
-    open_.push_back(OpenEntry{node.lo + s.h, node.lo, index});
-    std::push_heap(open_.begin(), open_.end(), Later{});
-    // Record the window, joining one it touches (the usual case at rest).
-    bool joined = false;
-    for (std::int32_t w = first_window_[state]; w >= 0; w = windows_[w].next) {
-      Window& win = windows_[w];
-      if (std::abs(win.lo - node.hi) <= kTimeEps || std::abs(win.hi - node.lo) <= kTimeEps) {
-        win.lo = std::min(win.lo, node.lo);
-        win.hi = std::max(win.hi, node.hi);
-        joined = true;
-        break;
-      }
-    }
-    if (!joined) {
-      windows_.push_back(Window{node.lo, node.hi, first_window_[state]});
-      first_window_[state] = static_cast<std::int32_t>(windows_.size() - 1);
-    }
+    piece.node = static_cast<std::int32_t>(nodes_.size());
+    nodes_.push_back(Record{node, kOpen});
+    heap_push(open_, OpenEntry{node.lo + s.h, node.lo, piece.node});
   }
+  // The windows of [first, last) that stay, merged in order with the pieces.
+  merged_.clear();
+  merged_.insert(merged_.end(), list.begin(), first);
+  auto p = pieces_.begin();
+  for (auto w = first; w != last; ++w) {
+    if (superseded(*w)) {
+      nodes_[static_cast<std::size_t>(w->node)].status = kDead;
+      continue;
+    }
+    for (; p != pieces_.end() && p->lo < w->lo; ++p) merged_.push_back(*p);
+    merged_.push_back(*w);
+  }
+  merged_.insert(merged_.end(), p, pieces_.end());
+  merged_.insert(merged_.end(), last, list.end());
+  if (merged_.size() <= kInline && slot.overflow < 0) {
+    std::copy(merged_.begin(), merged_.end(), slot.inline_windows);
+    slot.count = static_cast<std::int32_t>(merged_.size());
+    return;
+  }
+  if (slot.overflow < 0) {
+    if (lists_used_ == lists_.size()) lists_.emplace_back();
+    slot.overflow = static_cast<std::int32_t>(lists_used_++);
+  }
+  std::vector<Window>& target = lists_[static_cast<std::size_t>(slot.overflow)];
+  target.assign(merged_.begin(), merged_.end());
 }
 
 SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point> deadline) {
@@ -101,10 +165,12 @@ SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point>
   if (!domain.start(start)) return result;
   push(start, -1);
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), Later{});
-    const std::int32_t index = open_.back().node;
-    open_.pop_back();
-    if (domain.is_goal(nodes_[static_cast<std::size_t>(index)])) {
+    const std::int32_t index = heap_pop(open_).node;
+    Record& record = nodes_[static_cast<std::size_t>(index)];
+    if (record.status == kDead) continue;
+    record.status = kClosed;
+    const SearchNode node = record.node;  // push() may reallocate nodes_
+    if (domain.is_goal(node)) {
       result.status = SearchStatus::found;
       result.path = path_to(index);
       return result;
@@ -115,7 +181,6 @@ SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point>
       return result;
     }
     successors_.clear();
-    const SearchNode node = nodes_[static_cast<std::size_t>(index)];  // push() may reallocate
     domain.successors(node, successors_);
     for (const Successor& s : successors_) push(s, index);
   }
@@ -124,7 +189,7 @@ SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point>
 
 std::vector<PathStep> Sipp::path_to(std::int32_t goal) const {
   std::vector<std::int32_t> chain;
-  for (std::int32_t n = goal; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent)
+  for (std::int32_t n = goal; n >= 0; n = nodes_[static_cast<std::size_t>(n)].node.parent)
     chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
   std::vector<PathStep> path(chain.size());
@@ -132,7 +197,7 @@ std::vector<PathStep> Sipp::path_to(std::int32_t goal) const {
   // when it is reached; at rest the agent arrives at the node's lo and waits.
   double next_departure = 0.0;
   for (std::size_t k = chain.size(); k-- > 0;) {
-    const SearchNode& n = nodes_[static_cast<std::size_t>(chain[k])];
+    const SearchNode& n = nodes_[static_cast<std::size_t>(chain[k])].node;
     PathStep& step = path[k];
     step.state = n.state;
     step.action = n.action;

@@ -38,9 +38,24 @@ class Sipp {
                       std::optional<Clock::time_point> deadline = std::nullopt);
 
  private:
+  enum Status : std::uint8_t { kOpen, kClosed, kDead };
+  struct Record {
+    SearchNode node;
+    Status status;
+  };
   struct Window {
     double lo, hi;
-    std::int32_t next;  // next window of the same state, -1 at the end
+    std::int32_t node;  // the node that reached it
+  };
+  // Per state, one cache line: up to two windows inline (the usual case),
+  // else a list of them. Valid where stamp == search_, so nothing is
+  // cleared between searches.
+  static constexpr int kInline = 2;
+  struct alignas(64) Slot {
+    Window inline_windows[kInline];
+    std::uint32_t stamp;
+    std::int32_t count;     // inline windows in use
+    std::int32_t overflow;  // index into lists_, -1: the windows are inline
   };
   struct OpenEntry {
     double f;
@@ -52,15 +67,14 @@ class Sipp {
   void push(const Successor& s, std::int32_t parent);
   std::vector<PathStep> path_to(std::int32_t goal) const;
 
-  std::vector<SearchNode> nodes_;
+  std::vector<Record> nodes_;
   std::vector<OpenEntry> open_;
   std::vector<Successor> successors_;
-  // Windows reached per state, valid where stamp_ == search_.
-  std::vector<std::uint32_t> stamp_;
-  std::vector<std::int32_t> first_window_;
-  std::vector<Window> windows_;
-  std::vector<Window> pieces_, kept_;  // scratch of push()
+  std::vector<Slot> slots_;
+  std::vector<std::vector<Window>> lists_;  // sorted, disjoint; reused
+  std::size_t lists_used_ = 0;
   std::uint32_t search_ = 0;
+  std::vector<Window> pieces_, kept_, merged_;  // scratch of push()
 };
 
 }  // namespace mapfkc::planner

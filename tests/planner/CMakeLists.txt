@@ -1,0 +1,12 @@
+mapfkc_test(test_planner
+  SOURCES
+    test_speed_transitions.cpp
+    test_sweep.cpp
+    test_reservation_table.cpp
+    test_goal_heuristic.cpp
+    test_sipp.cpp
+    test_trajectory.cpp
+    test_planner.cpp
+    test_plan_command.cpp
+  LIBS mapfkc::planner mapfkc::generate mapfkc::validator)
+add_dependencies(test_planner mapfkc)

@@ -1,0 +1,84 @@
+// `mapfkc plan` through the binary: outputs, summary, exit codes 0/1/2,
+// .scen input, and the help text.
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/validator/validator.hpp"
+#include "run_command.hpp"
+#include "test_support.hpp"
+
+using mapfkc::test::run_mapfkc;
+using mapfkc::test::ScratchDir;
+
+namespace {
+
+std::string demo() { return "'" + mapfkc::test::samples("instances/demo.json").string() + "'"; }
+
+}  // namespace
+
+TEST_CASE("plan: writes a feasible plan and one summary line; exit 0 when all are solved") {
+  ScratchDir dir;
+  const auto r = run_mapfkc("plan --instance " + demo() + " -o plan.json", dir.path());
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.rfind("solved 20/20 agents, sum of costs ", 0) == 0);
+  CHECK(r.out.find("makespan") != std::string::npos);
+  CHECK(r.out.find("expansions") != std::string::npos);
+  CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 1);
+  const mapfkc::Plan plan = mapfkc::read_plan(dir / "plan.json");
+  CHECK(plan.agents.size() == 20);
+  CHECK(mapfkc::validator::validate(plan).valid);
+}
+
+TEST_CASE("plan: without -o the plan goes to stdout and the summary to stderr") {
+  ScratchDir dir;
+  const auto r =
+      run_mapfkc("plan --instance " + demo() + " --fixed-speed 1 --heuristic h3", dir.path());
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("\"sipp-fixed-speed\"") != std::string::npos);
+  CHECK(r.err.rfind("solved 20/20", 0) == 0);
+}
+
+TEST_CASE("plan: exit 1 lists the unsolved agents; exit 2 for bad input and usage") {
+  ScratchDir dir;
+  const auto limited =
+      run_mapfkc("plan --instance " + demo() + " --time-limit 0.000000001 -o p.json", dir.path());
+  CHECK(limited.exit_code == 1);
+  CHECK(limited.out.find("unsolved agents:") != std::string::npos);
+  CHECK(std::filesystem::exists(dir / "p.json"));
+
+  const auto step =
+      run_mapfkc("plan --instance " + demo() + " --speed-step 3 -o q.json", dir.path());
+  CHECK(step.exit_code == 2);
+  CHECK(step.err.find("speed_step") != std::string::npos);
+  CHECK(!std::filesystem::exists(dir / "q.json"));
+
+  CHECK(run_mapfkc("plan --instance missing.json", dir.path()).exit_code == 2);
+  CHECK(run_mapfkc("plan --instance " + demo() + " --heuristic h9", dir.path()).exit_code == 2);
+  CHECK(run_mapfkc("plan --instance " + demo() + " --fixed-speed 5", dir.path()).exit_code == 2);
+  CHECK(run_mapfkc("plan", dir.path()).exit_code == 2);
+}
+
+TEST_CASE("plan: a MovingAI .scen with the model from the flags") {
+  ScratchDir dir;
+  const std::string scen = "'" + mapfkc::test::data("planner/corridor.scen").string() + "'";
+  const auto r =
+      run_mapfkc("plan --instance " + scen + " --v-max 1.5 --a-max 0.5 -o plan.json", dir.path());
+  CHECK(r.exit_code == 0);
+  const mapfkc::Plan plan = mapfkc::read_plan(dir / "plan.json");
+  CHECK(plan.agents.size() == 3);
+  CHECK(plan.model.v_max == 1.5);
+  CHECK(plan.model.a_max == 0.5);
+  CHECK(mapfkc::validator::validate(plan).valid);
+}
+
+TEST_CASE("plan --help explains every flag and its default") {
+  ScratchDir dir;
+  const auto r = run_mapfkc("plan --help", dir.path());
+  CHECK(r.exit_code == 0);
+  for (const char* flag : {"--instance", "--output", "--speed-step", "--heuristic", "--fixed-speed",
+                           "--order", "--seed", "--time-limit", "--stats", "--v-max", "--a-max",
+                           "--d-max", "--radius", "--turn-time"}) {
+    CAPTURE(flag);
+    CHECK(r.out.find(flag) != std::string::npos);
+  }
+  CHECK(r.out.find("0.5") != std::string::npos);
+  CHECK(r.out.find("h2") != std::string::npos);
+}

@@ -1,0 +1,64 @@
+// The reservation table: sorted, merged swept intervals per cell, endpoints
+// held for all time, and the footprint of wider disks.
+#include "mapfkc/planner/reservation_table.hpp"
+#include "test_support.hpp"
+
+using namespace mapfkc::planner;
+
+TEST_CASE("reservations stay sorted and disjoint; touching and overlapping intervals merge") {
+  ReservationTable table(4, 3, 1.0);
+  const int c = 5;
+  table.reserve(c, {5, 6});
+  table.reserve(c, {1, 2});
+  table.reserve(c, {8, 9});
+  CHECK(table.reserved(c).size() == 3);
+  table.reserve(c, {2, 3});      // touches [1, 2]
+  table.reserve(c, {5.5, 8.5});  // bridges two
+  const auto r = table.reserved(c);
+  REQUIRE(r.size() == 2);
+  CHECK(r[0] == TimeInterval{1, 3});
+  CHECK(r[1] == TimeInterval{5, 9});
+  table.reserve(c, {0, kInfinity});
+  CHECK(table.reserved(c).size() == 1);
+  CHECK(table.reserved(4).empty());
+  table.reserve(4, {3, 3});  // empty: ignored
+  CHECK(table.reserved(4).empty());
+}
+
+TEST_CASE("safe intervals are the closed gaps between reservations") {
+  const std::vector<TimeInterval> r{{1, 3}, {5, 9}};
+  CHECK(safe_interval_at(r, 0) == TimeInterval{-kInfinity, 1});
+  CHECK(safe_interval_at(r, 1) == TimeInterval{-kInfinity, 1});  // touching is allowed
+  CHECK(safe_interval_at(r, 3) == TimeInterval{3, 5});
+  CHECK(safe_interval_at(r, 4) == TimeInterval{3, 5});
+  CHECK(safe_interval_at(r, 10) == TimeInterval{9, kInfinity});
+  const TimeInterval none = safe_interval_at(r, 2);
+  CHECK(none.begin > none.end);
+  CHECK(safe_interval_at({}, 7) == TimeInterval{-kInfinity, kInfinity});
+}
+
+TEST_CASE("endpoints are held until released; a wider footprint holds its neighbours too") {
+  ReservationTable narrow(5, 5, 1.0);
+  narrow.hold_endpoint(12, +1);
+  narrow.hold_endpoint(12, +1);
+  CHECK(narrow.held(12));
+  CHECK(!narrow.held(13));
+  narrow.hold_endpoint(12, -1);
+  CHECK(narrow.held(12));
+  narrow.hold_endpoint(12, -1);
+  CHECK(!narrow.held(12));
+
+  ReservationTable wide(5, 5, 1.2);  // r = 0.6: neighbours are swept by a disk at rest
+  wide.hold_endpoint(12, +1);
+  CHECK(wide.held(12));
+  CHECK(wide.held(13));
+  CHECK(wide.held(7));
+  CHECK(!wide.held(18));      // diagonal
+  CHECK(wide.rest_held(14));  // resting there would sweep 13
+  CHECK(!wide.rest_held(19));
+  wide.reserve(13, {2, 4});
+  CHECK(wide.rest_reserved(14).size() == 1);
+  CHECK(wide.rest_reserved(12).size() == 1);
+  CHECK(wide.rest_reserved(11).empty());
+  CHECK(wide.reserved(12).empty());
+}
