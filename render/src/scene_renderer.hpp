@@ -1,8 +1,8 @@
 // The moving part of a replay frame, drawn with OpenGL (OSMesa) into a
-// framebuffer object: the static background copied in (a plain memory copy),
-// then trails, and agents as disks; the frame is read back with glReadPixels. Edges are
-// anti-aliased in the fragment shaders by each pixel's distance to the
-// shape (about one pixel of coverage ramp), as OSMesa has no multisampling.
+// framebuffer object: the static background copied in (a plain memory
+// copy), then trails, then agents as disks; read back with glReadPixels.
+// Edges are anti-aliased in the fragment shaders from each pixel's distance
+// to the shape (a one-pixel coverage ramp), as OSMesa has no multisampling.
 #pragma once
 
 #include <GL/gl.h>
