@@ -10,54 +10,6 @@
 namespace mapfkc::planner {
 namespace {
 
-// Open list order: least f first; among equal f the later (deeper) node;
-// then the older node, so that the order is total and runs reproducible.
-template <class E>
-bool before(const E& a, const E& b) {
-  if (a.f != b.f) return a.f < b.f;
-  if (a.g != b.g) return a.g > b.g;
-  return a.node < b.node;
-}
-
-// A 4-ary heap: half the depth of a binary one, so fewer cache misses on
-// the large open lists of long searches.
-template <class E>
-void heap_push(std::vector<E>& heap, const E& e) {
-  std::size_t i = heap.size();
-  heap.push_back(e);
-  while (i > 0) {
-    const std::size_t parent = (i - 1) / 4;
-    if (!before(e, heap[parent])) break;
-    heap[i] = heap[parent];
-    i = parent;
-  }
-  heap[i] = e;
-}
-
-template <class E>
-E heap_pop(std::vector<E>& heap) {
-  const E top = heap.front();
-  const E last = heap.back();
-  heap.pop_back();
-  const std::size_t n = heap.size();
-  if (n == 0) return top;
-  std::size_t i = 0;
-  for (;;) {
-    const std::size_t child = 4 * i + 1;
-    if (child >= n) break;
-    std::size_t best = child;
-    const std::size_t end = std::min(child + 4, n);
-    for (std::size_t c = child + 1; c < end; ++c) {
-      if (before(heap[c], heap[best])) best = c;
-    }
-    if (!before(heap[best], last)) break;
-    heap[i] = heap[best];
-    i = best;
-  }
-  heap[i] = last;
-  return top;
-}
-
 constexpr std::uint64_t kDeadlineCheckEvery = 256;
 
 }  // namespace
@@ -119,6 +71,16 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
   }
   if (pieces_.empty()) return;
 
+  // One superseded node and one piece (the usual decrease-key): reuse it.
+  int superseded_count = 0;
+  std::int32_t superseded_node = -1;
+  for (auto w = first; w != last; ++w) {
+    if (superseded(*w)) {
+      ++superseded_count;
+      superseded_node = w->node;
+    }
+  }
+  const bool reuse = superseded_count == 1 && pieces_.size() == 1;
   for (Window& piece : pieces_) {
     SearchNode node = s.node;
     // A node at rest only ever loses the end of its window: what was
@@ -127,17 +89,27 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
     node.lo = piece.lo;
     node.hi = piece.hi;
     node.parent = parent;
-    piece.node = static_cast<std::int32_t>(nodes_.size());
-    nodes_.push_back(Record{node, kOpen});
-    heap_push(open_, OpenEntry{node.lo + s.h, node.lo, piece.node});
+    if (reuse) {
+      piece.node = superseded_node;
+      nodes_[static_cast<std::size_t>(piece.node)].node = node;
+      open_.update(piece.node, node.lo + s.h, node.lo);
+    } else {
+      piece.node = static_cast<std::int32_t>(nodes_.size());
+      nodes_.push_back(Record{node, kOpen});
+      open_.push(piece.node, node.lo + s.h, node.lo);
+    }
   }
   // The windows of [first, last) that stay, merged in order with the pieces.
+  // A superseded node leaves OPEN (or, alone, was overwritten in place).
   merged_.clear();
   merged_.insert(merged_.end(), list.begin(), first);
   auto p = pieces_.begin();
   for (auto w = first; w != last; ++w) {
     if (superseded(*w)) {
-      nodes_[static_cast<std::size_t>(w->node)].status = kDead;
+      if (!reuse) {
+        nodes_[static_cast<std::size_t>(w->node)].status = kDead;
+        open_.remove(w->node);
+      }
       continue;
     }
     for (; p != pieces_.end() && p->lo < w->lo; ++p) merged_.push_back(*p);
@@ -165,9 +137,9 @@ SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point>
   if (!domain.start(start)) return result;
   push(start, -1);
   while (!open_.empty()) {
-    const std::int32_t index = heap_pop(open_).node;
+    const std::int32_t index = open_.pop();
     Record& record = nodes_[static_cast<std::size_t>(index)];
-    if (record.status == kDead) continue;
+    assert(record.status == kOpen);
     record.status = kClosed;
     const SearchNode node = record.node;  // push() may reallocate nodes_
     if (domain.is_goal(node)) {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "mapfkc/planner/open_list.hpp"
 #include "mapfkc/planner/search_domain.hpp"
 
 namespace mapfkc::planner {
@@ -57,18 +58,13 @@ class Sipp {
     std::int32_t count;     // inline windows in use
     std::int32_t overflow;  // index into lists_, -1: the windows are inline
   };
-  struct OpenEntry {
-    double f;
-    double g;
-    std::int32_t node;
-  };
 
   void reset(std::size_t state_count);
   void push(const Successor& s, std::int32_t parent);
   std::vector<PathStep> path_to(std::int32_t goal) const;
 
   std::vector<Record> nodes_;
-  std::vector<OpenEntry> open_;
+  OpenList open_;
   std::vector<Successor> successors_;
   std::vector<Slot> slots_;
   std::vector<std::vector<Window>> lists_;  // sorted, disjoint; reused

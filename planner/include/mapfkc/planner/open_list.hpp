@@ -1,0 +1,43 @@
+// The OPEN list of the SIPP loop (Algorithm 1): an indexed 4-ary min-heap
+// of node indices by f, with the keys of nodes changed in place (A*'s
+// "update x in OPEN") and nodes removed, so that nothing stale lingers.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace mapfkc::planner {
+
+class OpenList {
+ public:
+  void clear();
+  bool empty() const { return heap_.empty(); }
+  std::size_t size() const { return heap_.size(); }
+
+  /// Least f first; among equal f the larger g (deeper); then the smaller
+  /// node index, so that the order is total and searches reproducible.
+  void push(std::int32_t node, double f, double g);
+  /// Gives a node in the list a new key.
+  void update(std::int32_t node, double f, double g);
+  void remove(std::int32_t node);
+  std::int32_t pop();
+
+ private:
+  struct Entry {
+    double f, g;
+    std::int32_t node;
+  };
+  static bool before(const Entry& a, const Entry& b) {
+    if (a.f != b.f) return a.f < b.f;
+    if (a.g != b.g) return a.g > b.g;
+    return a.node < b.node;
+  }
+  void place(std::size_t i, const Entry& e);
+  void sift_up(std::size_t i, Entry e);
+  void sift_down(std::size_t i, Entry e);
+
+  std::vector<Entry> heap_;
+  std::vector<std::int32_t> position_;  // per node; -1 when not in the heap
+};
+
+}  // namespace mapfkc::planner
