@@ -19,6 +19,7 @@
 #include "mapfkc/planner/straight_run_costs.hpp"
 #include "mapfkc/planner/sweep.hpp"
 #include "mapfkc/planner/trajectory.hpp"
+#include "number_text.hpp"
 
 namespace mapfkc::planner {
 namespace {
@@ -34,8 +35,8 @@ SpeedTransitions table_for(const Model& model, const PlannerOptions& options) {
     const double v = *options.fixed_speed;
     if (!(v > 0.0) || !std::isfinite(v)) bad_option("fixed_speed", "must be a positive number");
     if (v > model.v_max * (1.0 + 1e-12)) {
-      bad_option("fixed_speed", "must not exceed v_max (" + std::to_string(model.v_max) +
-                                    "), found " + std::to_string(v));
+      bad_option("fixed_speed", "must not exceed v_max (" + number_text(model.v_max) + "), found " +
+                                    number_text(v));
     }
     return SpeedTransitions::fixed_speed(v);
   }

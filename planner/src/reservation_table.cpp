@@ -10,12 +10,8 @@ ReservationTable::ReservationTable(int width, int height, double reach_m)
       height_(height),
       footprint_(rest_footprint(reach_m)),
       trivial_footprint_(footprint_.size() == 1),
-      sweep_(static_cast<std::size_t>(width) * height),
-      held_sweep_(static_cast<std::size_t>(width) * height, 0) {
-  if (!trivial_footprint_) {
-    rest_.resize(sweep_.size());
-    held_rest_.assign(sweep_.size(), 0);
-  }
+      sweep_(static_cast<std::size_t>(width) * height) {
+  if (!trivial_footprint_) rest_.resize(sweep_.size());
 }
 
 void ReservationTable::insert(std::vector<TimeInterval>& list, TimeInterval interval) {
@@ -38,13 +34,14 @@ void ReservationTable::insert(std::vector<TimeInterval>& list, TimeInterval inte
 
 void ReservationTable::reserve(int cell, TimeInterval interval) {
   if (!(interval.begin < interval.end)) return;
-  insert(sweep_[static_cast<std::size_t>(cell)], interval);
+  insert(sweep_[static_cast<std::size_t>(cell)].intervals, interval);
   if (trivial_footprint_) return;
   const int x = cell % width_;
   const int y = cell / width_;
   for (const CellOffset& f : footprint_) {
     if (in_map(x + f.along, y + f.side)) {
-      insert(rest_[static_cast<std::size_t>((y + f.side) * width_ + x + f.along)], interval);
+      insert(rest_[static_cast<std::size_t>((y + f.side) * width_ + x + f.along)].intervals,
+             interval);
     }
   }
 }
@@ -56,12 +53,13 @@ void ReservationTable::hold_endpoint(int cell, int delta) {
     const int sx = x + f.along;
     const int sy = y + f.side;
     if (!in_map(sx, sy)) continue;
-    held_sweep_[static_cast<std::size_t>(sy * width_ + sx)] += delta;
-    assert(held_sweep_[static_cast<std::size_t>(sy * width_ + sx)] >= 0);
+    int& held = sweep_[static_cast<std::size_t>(sy * width_ + sx)].held;
+    held += delta;
+    assert(held >= 0);
     if (trivial_footprint_) continue;
     for (const CellOffset& g : footprint_) {
       if (in_map(sx + g.along, sy + g.side)) {
-        held_rest_[static_cast<std::size_t>((sy + g.side) * width_ + sx + g.along)] += delta;
+        rest_[static_cast<std::size_t>((sy + g.side) * width_ + sx + g.along)].held += delta;
       }
     }
   }

@@ -6,6 +6,7 @@
 
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/planner/time_interval.hpp"
+#include "number_text.hpp"
 
 namespace mapfkc::planner {
 namespace {
@@ -17,7 +18,7 @@ constexpr double kLimitSlack = 1e-12;
 void require_positive(double value, const char* name) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw InputError("planner options", name,
-                     "must be a positive number, found " + std::to_string(value));
+                     "must be a positive number, found " + number_text(value));
   }
 }
 
@@ -57,9 +58,9 @@ SpeedTransitions SpeedTransitions::kinematic(double v_max, double a_max, double 
   require_positive(d_max, "d_max");
   require_positive(speed_step, "speed_step");
   if (speed_step > v_max * (1.0 + kLimitSlack)) {
-    throw InputError("planner options", "speed_step",
-                     "must not exceed v_max (" + std::to_string(v_max) + "), found " +
-                         std::to_string(speed_step));
+    throw InputError(
+        "planner options", "speed_step",
+        "must not exceed v_max (" + number_text(v_max) + "), found " + number_text(speed_step));
   }
   SpeedTransitions table;
   table.top_speed_ = v_max;

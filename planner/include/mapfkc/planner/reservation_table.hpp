@@ -30,20 +30,25 @@ class ReservationTable {
 
   /// Swept intervals of planned agents at this cell, sorted and disjoint.
   std::span<const TimeInterval> reserved(int cell) const {
-    return sweep_[static_cast<std::size_t>(cell)];
+    return sweep_[static_cast<std::size_t>(cell)].intervals;
   }
   /// Reserved for all time (an unplanned agent's endpoint sweeps it).
-  bool held(int cell) const { return held_sweep_[static_cast<std::size_t>(cell)] > 0; }
+  bool held(int cell) const { return sweep_[static_cast<std::size_t>(cell)].held > 0; }
 
   /// The same for an agent at rest at `cell`: the union over its footprint.
   std::span<const TimeInterval> rest_reserved(int cell) const {
-    return trivial_footprint_ ? reserved(cell) : rest_[static_cast<std::size_t>(cell)];
+    return trivial_footprint_ ? reserved(cell) : rest_[static_cast<std::size_t>(cell)].intervals;
   }
   bool rest_held(int cell) const {
-    return trivial_footprint_ ? held(cell) : held_rest_[static_cast<std::size_t>(cell)] > 0;
+    return trivial_footprint_ ? held(cell) : rest_[static_cast<std::size_t>(cell)].held > 0;
   }
 
  private:
+  // A cell's reservations and its hold count side by side (one cache line).
+  struct CellReservations {
+    std::vector<TimeInterval> intervals;
+    int held = 0;
+  };
   static void insert(std::vector<TimeInterval>& list, TimeInterval interval);
   bool in_map(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
 
@@ -51,14 +56,13 @@ class ReservationTable {
   int height_;
   std::vector<CellOffset> footprint_;
   bool trivial_footprint_;
-  std::vector<std::vector<TimeInterval>> sweep_;
-  std::vector<std::vector<TimeInterval>> rest_;  // only with a wider footprint
-  std::vector<int> held_sweep_;
-  std::vector<int> held_rest_;
+  std::vector<CellReservations> sweep_;
+  std::vector<CellReservations> rest_;  // only with a wider footprint
 };
 
 /// The safe interval of a sorted reservation list that contains time t
-/// (closed, between two reservations), or nullopt-like {1, 0} if t is reserved.
+/// (closed, between two reservations), or the empty interval {1, 0} if t is
+/// reserved.
 TimeInterval safe_interval_at(std::span<const TimeInterval> reserved, double t);
 
 }  // namespace mapfkc::planner

@@ -1,7 +1,8 @@
 // What the SIPP loop knows of a domain (libMultiRobotPlanning's Environment
 // idea): dense state ids, successors with the times at which they can be
 // reached, a heuristic, a goal test. The kinematic planner and the
-// fixed-speed baseline are the same loop over different domains' tables.
+// fixed-speed baseline both run this loop; they differ in the domain's
+// transition table.
 #pragma once
 
 #include <cstddef>
