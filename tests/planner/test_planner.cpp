@@ -125,6 +125,31 @@ TEST_CASE("other models: the paper's second setting, a != d, larger disks, no tu
 }
 
 TEST_CASE(
+    "agents with their own models: each keeps its limits, the plan carries them, all feasible") {
+  Instance instance = generated("map1.map", 30, 13);
+  Model slow;
+  slow.v_max = 1.0;
+  slow.a_max = 0.5;
+  slow.d_max = 0.75;
+  slow.turn_time_s = 2.0;
+  Model small;
+  small.radius_m = 0.4;
+  for (std::size_t k = 0; k < instance.agents.size(); k += 3)
+    instance.agents[k].model = k % 2 == 0 ? slow : small;
+  for (const PlannerOptions& o : {with(Heuristic::h2), with(Heuristic::h1, 0.25), fixed(1.0)}) {
+    const PlanResult r = plan_instance(instance, o);
+    CHECK(r.unsolved_ids.empty());
+    test::check_plan(instance, r);
+    for (const PlanAgent& a : r.plan.agents) {
+      const InstanceAgent& ia = *std::find_if(instance.agents.begin(), instance.agents.end(),
+                                              [&](const InstanceAgent& x) { return x.id == a.id; });
+      CHECK(a.model.has_value() == ia.model.has_value());
+      for (const State& s : a.states) CHECK(s.v <= r.plan.model_of(a).v_max);
+    }
+  }
+}
+
+TEST_CASE(
     "the kinematic plan uses the speed levels: v_max on long straight runs, intermediate speeds "
     "accelerating") {
   const Instance instance = generated("map1.map", 30, 9);
