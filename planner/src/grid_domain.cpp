@@ -84,6 +84,11 @@ void GridDomain::successors(const SearchNode& node, std::vector<Successor>& out)
   const int dir = dir_of(node.state);
   const int level = level_of(node.state);
   if (node.can_wait) {
+    const Cell c = grid_.cell(cell);
+    for (int d = 0; d < kDirs; ++d) {
+      if (free_.move_free(cell, d))
+        reservations_.prefetch(grid_.index({c.x + kDirX[d], c.y + kDirY[d]}));
+    }
     // Turn first (at rest, in the same safe interval), then wait, then go.
     for (int d = 0; d < kDirs; ++d) {
       if (!free_.move_free(cell, d)) continue;

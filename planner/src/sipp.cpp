@@ -154,6 +154,8 @@ SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point>
     }
     successors_.clear();
     domain.successors(node, successors_);
+    // The successors' slots are scattered over memory: fetch them together.
+    for (const Successor& s : successors_) __builtin_prefetch(&slots_[s.node.state]);
     for (const Successor& s : successors_) push(s, index);
   }
   return result;

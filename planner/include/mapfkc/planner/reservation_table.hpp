@@ -35,6 +35,9 @@ class ReservationTable {
   /// Reserved for all time (an unplanned agent's endpoint sweeps it).
   bool held(int cell) const { return sweep_[static_cast<std::size_t>(cell)].held > 0; }
 
+  /// A hint that `cell` will be looked at soon (its entry is fetched early).
+  void prefetch(int cell) const { __builtin_prefetch(&sweep_[static_cast<std::size_t>(cell)]); }
+
   /// The same for an agent at rest at `cell`: the union over its footprint.
   std::span<const TimeInterval> rest_reserved(int cell) const {
     return trivial_footprint_ ? reserved(cell) : rest_[static_cast<std::size_t>(cell)].intervals;
