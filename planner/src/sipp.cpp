@@ -14,13 +14,20 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 
 }  // namespace
 
+Sipp::Slot& Sipp::slot(std::uint32_t state) {
+  std::unique_ptr<Slot[]>& page = pages_[state >> kPageBits];
+  if (!page) page = std::make_unique<Slot[]>(std::size_t{1} << kPageBits);  // stamps 0: empty
+  return page[state & ((1U << kPageBits) - 1)];
+}
+
 void Sipp::reset(std::size_t state_count) {
-  if (slots_.size() < state_count) {
-    slots_.assign(state_count, Slot{{}, 0, 0, -1});
-    search_ = 0;
-  }
+  const std::size_t pages = (state_count >> kPageBits) + 1;
+  if (pages_.size() < pages) pages_.resize(pages);
   if (++search_ == 0) {  // wrapped: clear the stamps once every 2^32 searches
-    for (Slot& s : slots_) s.stamp = 0;
+    for (auto& page : pages_) {
+      if (!page) continue;
+      for (std::size_t i = 0; i < (std::size_t{1} << kPageBits); ++i) page[i].stamp = 0;
+    }
     search_ = 1;
   }
   nodes_.clear();
@@ -30,7 +37,7 @@ void Sipp::reset(std::size_t state_count) {
 
 void Sipp::push(const Successor& s, std::int32_t parent) {
   if (!std::isfinite(s.h) || !std::isfinite(s.node.lo)) return;
-  Slot& slot = slots_[s.node.state];
+  Slot& slot = this->slot(s.node.state);
   if (slot.stamp != search_) {
     slot.stamp = search_;
     slot.count = 0;
@@ -155,7 +162,7 @@ SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point>
     successors_.clear();
     domain.successors(node, successors_);
     // The successors' slots are scattered over memory: fetch them together.
-    for (const Successor& s : successors_) __builtin_prefetch(&slots_[s.node.state]);
+    for (const Successor& s : successors_) __builtin_prefetch(&slot(s.node.state));
     for (const Successor& s : successors_) push(s, index);
   }
   return result;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -66,7 +67,11 @@ class Sipp {
   std::vector<Record> nodes_;
   OpenList open_;
   std::vector<Successor> successors_;
-  std::vector<Slot> slots_;
+  // Slots in pages allocated on first use: memory follows what the
+  // searches touch, not the size of the state space.
+  static constexpr unsigned kPageBits = 12;
+  Slot& slot(std::uint32_t state);
+  std::vector<std::unique_ptr<Slot[]>> pages_;
   std::vector<std::vector<Window>> lists_;  // sorted, disjoint; reused
   std::size_t lists_used_ = 0;
   std::uint32_t search_ = 0;
