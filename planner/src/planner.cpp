@@ -129,109 +129,142 @@ const char* heuristic_name(Heuristic heuristic) {
   }
 }
 
-PlanResult plan_instance(const Instance& instance, const PlannerOptions& options) {
-  const auto started = Clock::now();
-  if (!(options.time_limit_s >= 0.0) || std::isnan(options.time_limit_s)) {
-    bad_option("time_limit_s", "must be zero (none) or positive");
-  }
-  const Grid& grid = instance.map.grid;
-  check_instance_agents(instance, "instance");
+namespace {
 
+// One run of Algorithm 1's Plan(): the reservation table, what depends on
+// each model, and the search buffers, for one instance.
+class PrioritizedRun {
+ public:
+  PrioritizedRun(const Instance& instance, const PlannerOptions& options)
+      : instance_(instance),
+        options_(options),
+        grid_(instance.map.grid),
+        started_(Clock::now()),
+        reach_m_(2.0 * largest_radius(instance)),
+        reservations_(grid_.width(), grid_.height(), reach_m_) {
+    if (options.time_limit_s > 0.0) {
+      deadline_ = started_ + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(options.time_limit_s));
+    }
+    context_of(instance.model);  // option errors surface even without agents
+    for (const InstanceAgent& a : instance.agents) context_of(instance.model_of(a));
+  }
+
+  PlanResult run() {
+    PlanResult result;
+    result.plan.map = instance_.map;
+    result.plan.model = plan_model(instance_.model, options_);
+    result.plan.planner = planner_metadata(options_);
+    result.stats.agents = instance_.agents.size();
+    // Every start and goal is reserved for all time until its agent is planned.
+    for (const InstanceAgent& a : instance_.agents) hold_endpoints(a, +1);
+
+    std::vector<std::optional<PlanAgent>> planned(instance_.agents.size());
+    const std::vector<std::size_t> order = priority_order(instance_.agents.size(), options_);
+    bool out_of_time = false;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const InstanceAgent& agent = instance_.agents[order[k]];
+      out_of_time = out_of_time || (deadline_ && Clock::now() > *deadline_);
+      if (!out_of_time) {
+        const SearchStatus status = plan_agent(agent, planned[order[k]], result.stats);
+        out_of_time = status == SearchStatus::timed_out;
+      }
+      if (!planned[order[k]]) result.unsolved_ids.push_back(agent.id);
+      if (options_.on_progress) options_.on_progress(Progress{k + 1, order.size(), elapsed_s()});
+    }
+    for (auto& a : planned) {
+      if (a) result.plan.agents.push_back(std::move(*a));
+    }
+    result.stats.runtime_s = elapsed_s();
+    if (options_.stats_in_plan) {
+      result.plan.planner["runtime_s"] = result.stats.runtime_s;
+      result.plan.planner["expansions"] = result.stats.expansions;
+      result.plan.planner["solved"] = result.stats.solved;
+      result.plan.planner["agents"] = result.stats.agents;
+    }
+    return result;
+  }
+
+ private:
   // One sweep distance for all: 2 x the largest radius keeps the collision
   // argument valid for agents of different sizes.
-  double radius = instance.model.radius_m;
-  check_model(instance.model);
-  for (const InstanceAgent& a : instance.agents) {
-    if (a.model) {
+  static double largest_radius(const Instance& instance) {
+    double radius = instance.model.radius_m;
+    check_model(instance.model);
+    for (const InstanceAgent& a : instance.agents) {
+      if (!a.model) continue;
       check_model(*a.model);
       radius = std::max(radius, a.model->radius_m);
     }
+    return radius;
   }
-  ReservationTable reservations(grid.width(), grid.height(), 2.0 * radius);
-  std::vector<std::unique_ptr<ModelContext>> contexts;
-  auto context_of = [&](const Model& m) -> ModelContext& {
-    for (auto& c : contexts) {
+
+  ModelContext& context_of(const Model& m) {
+    for (auto& c : contexts_) {
       if (c->model == m) return *c;
     }
-    contexts.push_back(
-        std::make_unique<ModelContext>(m, grid, options, 2.0 * radius, reservations));
-    return *contexts.back();
-  };
-  context_of(instance.model);  // option errors surface even without agents
-  for (const InstanceAgent& a : instance.agents) context_of(instance.model_of(a));
-
-  PlanResult result;
-  result.plan.map = instance.map;
-  result.plan.model = plan_model(instance.model, options);
-  result.plan.planner = planner_metadata(options);
-  result.stats.agents = instance.agents.size();
-
-  // Every start and goal is reserved for all time until its agent is planned.
-  for (const InstanceAgent& a : instance.agents) {
-    reservations.hold_endpoint(grid.index(a.start), +1);
-    reservations.hold_endpoint(grid.index(a.goal), +1);
-  }
-  std::optional<Clock::time_point> deadline;
-  if (options.time_limit_s > 0.0) {
-    deadline = started + std::chrono::duration_cast<Clock::duration>(
-                             std::chrono::duration<double>(options.time_limit_s));
+    contexts_.push_back(
+        std::make_unique<ModelContext>(m, grid_, options_, reach_m_, reservations_));
+    return *contexts_.back();
   }
 
-  Sipp sipp;
-  std::vector<std::optional<PlanAgent>> planned(instance.agents.size());
-  const std::vector<std::size_t> order = priority_order(instance.agents.size(), options);
-  bool out_of_time = false;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const InstanceAgent& agent = instance.agents[order[k]];
-    out_of_time = out_of_time || (deadline && Clock::now() > *deadline);
-    bool solved = false;
-    if (!out_of_time) {
-      ModelContext& ctx = context_of(instance.model_of(agent));
-      reservations.hold_endpoint(grid.index(agent.start), -1);
-      reservations.hold_endpoint(grid.index(agent.goal), -1);
-      ctx.heuristic.set_goal(grid, ctx.free_space, agent.goal);
-      const int start_dir = direction_of_degrees(agent.heading_deg);
-      ctx.domain.set_agent(agent.start, start_dir < 0 ? 0 : start_dir, agent.goal, ctx.heuristic);
-      SearchResult found = sipp.search(ctx.domain, deadline);
-      result.stats.expansions += found.expansions;
-      if (found.status == SearchStatus::found) {
-        const Trajectory trajectory = ctx.domain.trajectory(found.path);
-        reserve_trajectory(trajectory, ctx.table, ctx.sweeps, reservations);
-        PlanAgent out;
-        out.id = agent.id;
-        out.start = Point{double(agent.start.x), double(agent.start.y)};
-        out.goal = Point{double(agent.goal.x), double(agent.goal.y)};
-        if (agent.model) out.model = plan_model(*agent.model, options);
-        out.states = trajectory_states(trajectory, ctx.table, ctx.model.turn_time_s);
-        planned[order[k]] = std::move(out);
-        result.stats.sum_of_costs += trajectory.arrival_s;
-        result.stats.makespan = std::max(result.stats.makespan, trajectory.arrival_s);
-        ++result.stats.solved;
-        solved = true;
-      } else {
-        out_of_time = found.status == SearchStatus::timed_out;
-        // Unplanned: its endpoints stay reserved, as for any agent not yet planned.
-        reservations.hold_endpoint(grid.index(agent.start), +1);
-        reservations.hold_endpoint(grid.index(agent.goal), +1);
-      }
+  void hold_endpoints(const InstanceAgent& a, int delta) {
+    reservations_.hold_endpoint(grid_.index(a.start), delta);
+    reservations_.hold_endpoint(grid_.index(a.goal), delta);
+  }
+
+  // SIPP for one agent against the reservations (its own endpoints
+  // released); when solved, its trajectory's sweep replaces them.
+  SearchStatus plan_agent(const InstanceAgent& agent, std::optional<PlanAgent>& out,
+                          PlanStats& stats) {
+    ModelContext& ctx = context_of(instance_.model_of(agent));
+    hold_endpoints(agent, -1);
+    ctx.heuristic.set_goal(grid_, ctx.free_space, agent.goal);
+    const int start_dir = direction_of_degrees(agent.heading_deg);
+    ctx.domain.set_agent(agent.start, start_dir < 0 ? 0 : start_dir, agent.goal, ctx.heuristic);
+    const SearchResult found = sipp_.search(ctx.domain, deadline_);
+    stats.expansions += found.expansions;
+    if (found.status != SearchStatus::found) {
+      hold_endpoints(agent, +1);  // unplanned: reserved as for any agent not planned yet
+      return found.status;
     }
-    if (!solved) result.unsolved_ids.push_back(agent.id);
-    if (options.on_progress) {
-      options.on_progress(Progress{k + 1, order.size(),
-                                   std::chrono::duration<double>(Clock::now() - started).count()});
-    }
+    const Trajectory trajectory = ctx.domain.trajectory(found.path);
+    reserve_trajectory(trajectory, ctx.table, ctx.sweeps, reservations_);
+    PlanAgent& a = out.emplace();
+    a.id = agent.id;
+    a.start = Point{double(agent.start.x), double(agent.start.y)};
+    a.goal = Point{double(agent.goal.x), double(agent.goal.y)};
+    if (agent.model) a.model = plan_model(*agent.model, options_);
+    a.states = trajectory_states(trajectory, ctx.table, ctx.model.turn_time_s);
+    stats.sum_of_costs += trajectory.arrival_s;
+    stats.makespan = std::max(stats.makespan, trajectory.arrival_s);
+    ++stats.solved;
+    return found.status;
   }
-  for (auto& a : planned) {
-    if (a) result.plan.agents.push_back(std::move(*a));
+
+  double elapsed_s() const {
+    return std::chrono::duration<double>(Clock::now() - started_).count();
   }
-  result.stats.runtime_s = std::chrono::duration<double>(Clock::now() - started).count();
-  if (options.stats_in_plan) {
-    result.plan.planner["runtime_s"] = result.stats.runtime_s;
-    result.plan.planner["expansions"] = result.stats.expansions;
-    result.plan.planner["solved"] = result.stats.solved;
-    result.plan.planner["agents"] = result.stats.agents;
+
+  const Instance& instance_;
+  const PlannerOptions& options_;
+  const Grid& grid_;
+  Clock::time_point started_;
+  std::optional<Clock::time_point> deadline_;
+  double reach_m_;
+  ReservationTable reservations_;
+  std::vector<std::unique_ptr<ModelContext>> contexts_;
+  Sipp sipp_;
+};
+
+}  // namespace
+
+PlanResult plan_instance(const Instance& instance, const PlannerOptions& options) {
+  if (!(options.time_limit_s >= 0.0) || std::isnan(options.time_limit_s)) {
+    bad_option("time_limit_s", "must be zero (none) or positive");
   }
-  return result;
+  check_instance_agents(instance, "instance");
+  return PrioritizedRun(instance, options).run();
 }
 
 }  // namespace mapfkc::planner
