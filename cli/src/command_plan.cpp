@@ -33,9 +33,7 @@ struct PlanFlags {
 planner::PlannerOptions options_from(const PlanFlags& f) {
   planner::PlannerOptions o;
   o.speed_step = f.speed_step;
-  o.heuristic = f.heuristic == "h1"   ? planner::Heuristic::h1
-                : f.heuristic == "h3" ? planner::Heuristic::h3
-                                      : planner::Heuristic::h2;
+  o.heuristic = parse_heuristic(f.heuristic);
   o.fixed_speed = f.fixed_speed;
   o.order = f.order == "random" ? planner::Order::random : planner::Order::given;
   o.seed = f.seed;
