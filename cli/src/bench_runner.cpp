@@ -64,6 +64,7 @@ std::vector<BenchRow> run_bench(const BenchConfig& c, const std::function<void(c
       base.seed = spec.seed;
       planner::PlannerOptions options;
       options.time_limit_s = c.time_limit_s;
+      options.arrival_resolution_s = c.arrival_resolution_s;
       for (double step : c.speed_steps) {
         for (planner::Heuristic h : c.heuristics) {
           BenchRow row = base;

@@ -24,6 +24,7 @@ struct BenchConfig {
   std::vector<double> fixed_speeds;
   Model model;
   double time_limit_s = 0;  // per run; 0 = none
+  double arrival_resolution_s = 0;  // PlannerOptions::arrival_resolution_s
 };
 
 struct BenchRow {

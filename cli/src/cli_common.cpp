@@ -51,6 +51,15 @@ planner::Heuristic parse_heuristic(const std::string& name, const std::string& f
   throw InputError(flag, "", "unknown heuristic '" + name + "' (h1, h2 or h3)");
 }
 
+void add_arrival_resolution_option(CLI::App& cmd, double& seconds) {
+  cmd.add_option("--arrival-resolution", seconds,
+                 "Seconds: arrivals at a moving state this close to one already reached are\n"
+                 "not searched again (0 = exact search; it can take exponentially long at\n"
+                 "fine speed steps). Plans stay feasible; arrivals may be later by about this")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
 bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) != 0; }
 
 }  // namespace mapfkc::cli

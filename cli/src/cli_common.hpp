@@ -27,6 +27,9 @@ struct ModelFlags {
 /// "h1", "h2" or "h3"; InputError naming `flag` otherwise.
 planner::Heuristic parse_heuristic(const std::string& name, const std::string& flag = "--heuristic");
 
+/// --arrival-resolution for `plan` and `bench` (PlannerOptions::arrival_resolution_s).
+void add_arrival_resolution_option(CLI::App& cmd, double& seconds);
+
 /// True when stderr is a terminal (progress bars go there only).
 bool stderr_is_terminal();
 

@@ -25,6 +25,7 @@ struct BenchFlags {
   std::vector<double> fixed_speeds{1.0, 2.0};
   ModelFlags model;
   double time_limit_s = 0;
+  double arrival_resolution_s = planner::PlannerOptions{}.arrival_resolution_s;
   std::string csv;
   std::string plot;
 };
@@ -61,6 +62,7 @@ int run(const BenchFlags& f) {
   config.fixed_speeds = f.fixed_speeds;
   config.model = f.model.apply(Model{});
   config.time_limit_s = f.time_limit_s;
+  config.arrival_resolution_s = f.arrival_resolution_s;
   for (double step : config.speed_steps) {
     if (!(step > 0.0) || step > config.model.v_max) {
       throw InputError("--speed-steps", "", "a speed step must be in (0, v_max], found " + std::to_string(step));
@@ -120,6 +122,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   f->model.add_to(*cmd);
   cmd->add_option("--time-limit", f->time_limit_s, "Seconds per run (0: none)")->check(CLI::NonNegativeNumber);
+  add_arrival_resolution_option(*cmd, f->arrival_resolution_s);
   cmd->add_option("--csv", f->csv, "Write one row per run to this CSV file");
   cmd->add_option("--plot", f->plot, "Write the runtime and cost plots to this PNG file");
   cmd->footer("Exit code 1 if any run is unsolved or its plan infeasible. Model defaults: the paper's first\n"

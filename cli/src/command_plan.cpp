@@ -26,6 +26,7 @@ struct PlanFlags {
   std::string order = "given";
   std::uint64_t seed = 1;
   double time_limit = 0.0;
+  double arrival_resolution = planner::PlannerOptions{}.arrival_resolution_s;
   bool stats = false;
   ModelFlags model;
 };
@@ -38,6 +39,7 @@ planner::PlannerOptions options_from(const PlanFlags& f) {
   o.order = f.order == "random" ? planner::Order::random : planner::Order::given;
   o.seed = f.seed;
   o.time_limit_s = f.time_limit;
+  o.arrival_resolution_s = f.arrival_resolution;
   o.stats_in_plan = f.stats;
   return o;
 }
@@ -131,6 +133,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                   "unsolved and left out of the plan (0 = no limit)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  add_arrival_resolution_option(*cmd, flags->arrival_resolution);
   cmd->add_flag("--stats", flags->stats,
                 "Also record runtime and expansions in the plan's \"planner\" field (the plan's\n"
                 "bytes then depend on the machine)");

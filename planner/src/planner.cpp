@@ -104,6 +104,7 @@ Json planner_metadata(const PlannerOptions& options) {
     meta["speed_step"] = options.speed_step;
   }
   meta["heuristic"] = heuristic_name(options.heuristic);
+  if (!options.fixed_speed) meta["arrival_resolution"] = options.arrival_resolution_s;
   if (options.order == Order::random) {
     meta["order"] = "random";
     meta["seed"] = options.seed;
@@ -222,7 +223,7 @@ class PrioritizedRun {
     ctx.heuristic.set_goal(grid_, ctx.free_space, agent.goal);
     const int start_dir = direction_of_degrees(agent.heading_deg);
     ctx.domain.set_agent(agent.start, start_dir < 0 ? 0 : start_dir, agent.goal, ctx.heuristic);
-    const SearchResult found = sipp_.search(ctx.domain, deadline_);
+    const SearchResult found = sipp_.search(ctx.domain, deadline_, options_.arrival_resolution_s);
     stats.expansions += found.expansions;
     if (found.status != SearchStatus::found) {
       hold_endpoints(agent, +1);  // unplanned: reserved as for any agent not planned yet
@@ -262,6 +263,9 @@ class PrioritizedRun {
 PlanResult plan_instance(const Instance& instance, const PlannerOptions& options) {
   if (!(options.time_limit_s >= 0.0) || std::isnan(options.time_limit_s)) {
     bad_option("time_limit_s", "must be zero (none) or positive");
+  }
+  if (!(options.arrival_resolution_s >= 0.0) || !std::isfinite(options.arrival_resolution_s)) {
+    bad_option("arrival_resolution_s", "must be zero (exact) or positive");
   }
   check_instance_agents(instance, "instance");
   return PrioritizedRun(instance, options).run();

@@ -45,15 +45,20 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
   }
   const double lo = s.node.lo;
   const double hi = s.node.hi;
+  // A moving state's arrivals within `gap` of one already reached count as
+  // reached (see arrival_resolution_s). At rest the window only ever loses
+  // its end, so there is no gap.
+  const double gap = s.node.can_wait ? 0.0 : resolution_s_;
+  const double near = gap + kTimeEps;
   // The state's windows are disjoint and sorted; find those near [lo, hi].
   const std::span<const Window> list =
       slot.overflow >= 0
           ? std::span<const Window>(lists_[static_cast<std::size_t>(slot.overflow)])
           : std::span<const Window>(slot.inline_windows, static_cast<std::size_t>(slot.count));
-  const auto first = std::lower_bound(list.begin(), list.end(), lo - kTimeEps,
+  const auto first = std::lower_bound(list.begin(), list.end(), lo - near,
                                       [](const Window& w, double t) { return w.hi < t; });
   auto last = first;
-  while (last != list.end() && last->lo <= hi + kTimeEps) ++last;
+  while (last != list.end() && last->lo <= hi + near) ++last;
   // An open node whose window lies inside the new one is superseded (A*'s
   // decrease-key); the rest of what is already reached is cut away.
   // Pieces thinner than kTimeEps count as reached.
@@ -67,12 +72,12 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
     if (superseded(*w)) continue;
     kept_.clear();
     for (const Window& p : pieces_) {
-      if (p.hi < w->lo - kTimeEps || p.lo > w->hi + kTimeEps) {  // disjoint
+      if (p.hi < w->lo - near || p.lo > w->hi + near) {  // disjoint
         kept_.push_back(p);
         continue;
       }
-      if (p.lo < w->lo - kTimeEps) kept_.push_back(Window{p.lo, w->lo, -1});
-      if (p.hi > w->hi + kTimeEps) kept_.push_back(Window{w->hi, p.hi, -1});
+      if (p.lo < w->lo - near) kept_.push_back(Window{p.lo, w->lo - gap, -1});
+      if (p.hi > w->hi + near) kept_.push_back(Window{w->hi + gap, p.hi, -1});
     }
     std::swap(pieces_, kept_);
   }
@@ -106,10 +111,10 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
       open_.push(piece.node, node.lo + s.h, node.lo);
     }
   }
-  // The windows of [first, last) that stay, merged in order with the pieces.
-  // A superseded node leaves OPEN (or, alone, was overwritten in place).
+  // The windows of [first, last) that stay, merged in order with the pieces,
+  // replace that range. A superseded node leaves OPEN (or, alone, was
+  // overwritten in place).
   merged_.clear();
-  merged_.insert(merged_.end(), list.begin(), first);
   auto p = pieces_.begin();
   for (auto w = first; w != last; ++w) {
     if (superseded(*w)) {
@@ -123,22 +128,48 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
     merged_.push_back(*w);
   }
   merged_.insert(merged_.end(), p, pieces_.end());
-  merged_.insert(merged_.end(), last, list.end());
-  if (merged_.size() <= kInline && slot.overflow < 0) {
-    std::copy(merged_.begin(), merged_.end(), slot.inline_windows);
-    slot.count = static_cast<std::int32_t>(merged_.size());
+  splice(slot, list, static_cast<std::size_t>(first - list.begin()),
+         static_cast<std::size_t>(last - list.begin()));
+}
+
+// Replaces windows [from, to) of the slot's list by merged_. A state reached
+// again and again (an agent held up for long) collects thousands of windows,
+// and new ones come near the end (A* reaches later times later), so the list
+// is edited in place: only its tail moves, never the whole of it.
+void Sipp::splice(Slot& slot, std::span<const Window> list, std::size_t from, std::size_t to) {
+  const std::size_t size = list.size() - (to - from) + merged_.size();
+  if (slot.overflow < 0 && size <= kInline) {
+    Window out[kInline];
+    Window* end = std::copy(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(from), out);
+    end = std::copy(merged_.begin(), merged_.end(), end);
+    std::copy(list.begin() + static_cast<std::ptrdiff_t>(to), list.end(), end);
+    std::copy(out, out + size, slot.inline_windows);
+    slot.count = static_cast<std::int32_t>(size);
     return;
   }
   if (slot.overflow < 0) {
     if (lists_used_ == lists_.size()) lists_.emplace_back();
     slot.overflow = static_cast<std::int32_t>(lists_used_++);
+    lists_[static_cast<std::size_t>(slot.overflow)].assign(list.begin(), list.end());
   }
   std::vector<Window>& target = lists_[static_cast<std::size_t>(slot.overflow)];
-  target.assign(merged_.begin(), merged_.end());
+  const auto at = target.begin() + static_cast<std::ptrdiff_t>(from);
+  const std::size_t replaced = to - from;
+  if (merged_.size() >= replaced) {
+    const auto split = merged_.begin() + static_cast<std::ptrdiff_t>(replaced);
+    std::copy(merged_.begin(), split, at);
+    target.insert(at + static_cast<std::ptrdiff_t>(replaced), split, merged_.end());
+  } else {
+    std::copy(merged_.begin(), merged_.end(), at);
+    target.erase(at + static_cast<std::ptrdiff_t>(merged_.size()),
+                 at + static_cast<std::ptrdiff_t>(replaced));
+  }
 }
 
-SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point> deadline) {
+SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point> deadline,
+                          double arrival_resolution_s) {
   reset(domain.state_count());
+  resolution_s_ = arrival_resolution_s;
   SearchResult result;
   Successor start;
   if (!domain.start(start)) return result;

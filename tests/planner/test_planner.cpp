@@ -2,6 +2,7 @@
 // plan feasible for the independent validator, the speed levels really
 // used, the baseline written as the spec says, and reproducible bytes.
 #include <algorithm>
+#include <limits>
 #include <set>
 
 #include "mapfkc/format/instance.hpp"
@@ -67,6 +68,24 @@ TEST_CASE("done-when: a 30-agent map1 instance with h1, h2, h3 at step 0.5 and t
       CHECK(first == doctest::Approx(h_cost).epsilon(1e-9));
     }
   }
+}
+
+TEST_CASE(
+    "the arrival resolution: far fewer expansions at a fine step, the same cost, still feasible") {
+  // Map2, 40 agents, step 0.25: a held-up agent reaches its moving states at
+  // a combinatorial number of distinct times; merging those within 10 ms
+  // keeps the search small (7x fewer expansions here) at the same cost.
+  const Instance instance = generated("map2.map", 40, 1);
+  PlannerOptions exact = with(Heuristic::h2, 0.25);
+  exact.arrival_resolution_s = 0.0;
+  const PlanResult e = plan_instance(instance, exact);
+  const PlanResult r = plan_instance(instance, with(Heuristic::h2, 0.25));
+  CHECK(e.unsolved_ids.empty());
+  CHECK(r.unsolved_ids.empty());
+  test::check_plan(instance, r);
+  CHECK(r.stats.expansions * 3 < e.stats.expansions);
+  CHECK(r.stats.sum_of_costs == doctest::Approx(e.stats.sum_of_costs).epsilon(1e-3));
+  CHECK(r.plan.planner["arrival_resolution"] == 0.01);
 }
 
 TEST_CASE(
@@ -202,7 +221,7 @@ TEST_CASE("the baseline's plan: a_max and d_max null, speed jumps, the metadata 
 
   const PlanResult k = plan_instance(instance, with(Heuristic::h3, 0.25));
   CHECK(k.plan.planner ==
-        Json{{"algorithm", "sipp-mapfkc"}, {"speed_step", 0.25}, {"heuristic", "h3"}});
+        Json{{"algorithm", "sipp-mapfkc"}, {"speed_step", 0.25}, {"heuristic", "h3"}, {"arrival_resolution", 0.01}});
   CHECK(k.plan.model == instance.model);
 }
 
@@ -278,6 +297,11 @@ TEST_CASE("bad options are input errors") {
   PlannerOptions o;
   o.time_limit_s = -1;
   expect_input_error([&] { plan_instance(demo, o); }, "time_limit");
+  o.time_limit_s = 0;
+  o.arrival_resolution_s = -0.01;
+  expect_input_error([&] { plan_instance(demo, o); }, "arrival_resolution");
+  o.arrival_resolution_s = std::numeric_limits<double>::quiet_NaN();
+  expect_input_error([&] { plan_instance(demo, o); }, "arrival_resolution");
   Instance unlimited = demo;
   unlimited.model.a_max = std::nullopt;
   expect_input_error([&] { plan_instance(unlimited, PlannerOptions{}); }, "a_max and d_max");

@@ -131,6 +131,12 @@ TEST_CASE(
     }
     REQUIRE(r.status == SearchStatus::found);
     CHECK(r.path.back().arrival_s == doctest::Approx(reference * kTick).epsilon(1e-9));
+    // Every time here is a multiple of the tick, so a resolution below it
+    // drops no distinct arrival: still optimal.
+    const SearchResult coarse = w.plan(start, dir, goal, 0.4 * kTick);
+    REQUIRE(coarse.status == SearchStatus::found);
+    CHECK(coarse.path.back().arrival_s == doctest::Approx(reference * kTick).epsilon(1e-9));
+    check_respects(w, w.domain.trajectory(coarse.path));
     const Trajectory tr = w.domain.trajectory(r.path);
     check_respects(w, tr);
     ++compared;

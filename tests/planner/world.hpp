@@ -35,10 +35,10 @@ struct World {
         turn_s(turn) {}
 
   /// The earliest arrival at rest at the goal, or nothing.
-  planner::SearchResult plan(Cell start, int dir, Cell goal) {
+  planner::SearchResult plan(Cell start, int dir, Cell goal, double arrival_resolution_s = 0.0) {
     heuristic.set_goal(grid, free, goal);
     domain.set_agent(start, dir, goal, heuristic);
-    return sipp.search(domain);
+    return sipp.search(domain, std::nullopt, arrival_resolution_s);
   }
 
   Grid grid;

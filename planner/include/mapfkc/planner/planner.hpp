@@ -32,6 +32,10 @@ struct PlannerOptions {
   Order order = Order::given;
   std::uint64_t seed = 1;   // for Order::random
   double time_limit_s = 0;  // 0 = none; bounds the whole run
+  // s; arrivals at a moving state this close to one already reached are
+  // dropped (0: exact). Bounds the otherwise combinatorial number of
+  // distinct arrival times at fine speed steps; see Sipp::search.
+  double arrival_resolution_s = 0.01;
   bool stats_in_plan =
       false;  // timings into plan.planner (else the bytes depend only on the input)
   std::function<void(const Progress&)> on_progress;  // after each agent
@@ -52,8 +56,9 @@ struct PlanResult {
 };
 
 /// Plans every agent of the instance. InputError on bad options (speed step
-/// not in (0, v_max], fixed speed not in (0, v_max], negative time limit, no
-/// a_max/d_max for the kinematic planner) or a bad instance.
+/// not in (0, v_max], fixed speed not in (0, v_max], negative time limit or
+/// arrival resolution, no a_max/d_max for the kinematic planner) or a bad
+/// instance.
 PlanResult plan_instance(const Instance& instance, const PlannerOptions& options);
 
 /// "h1", "h2", "h3".

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "mapfkc/planner/open_list.hpp"
@@ -35,9 +36,13 @@ class Sipp {
  public:
   using Clock = std::chrono::steady_clock;
 
-  /// Earliest arrival at a goal node; optimal for an admissible heuristic.
+  /// Earliest arrival at a goal node; optimal for an admissible heuristic
+  /// when arrival_resolution_s is 0. Above 0, an arrival at a moving state
+  /// within that many seconds of one already reached is dropped: the paths
+  /// found stay feasible, their arrivals may be later by about that much.
   SearchResult search(SearchDomain& domain,
-                      std::optional<Clock::time_point> deadline = std::nullopt);
+                      std::optional<Clock::time_point> deadline = std::nullopt,
+                      double arrival_resolution_s = 0.0);
 
  private:
   enum Status : std::uint8_t { kOpen, kClosed, kDead };
@@ -62,6 +67,7 @@ class Sipp {
 
   void reset(std::size_t state_count);
   void push(const Successor& s, std::int32_t parent);
+  void splice(Slot& slot, std::span<const Window> list, std::size_t from, std::size_t to);
   std::vector<PathStep> path_to(std::int32_t goal) const;
 
   std::vector<Record> nodes_;
@@ -75,7 +81,8 @@ class Sipp {
   std::vector<std::vector<Window>> lists_;  // sorted, disjoint; reused
   std::size_t lists_used_ = 0;
   std::uint32_t search_ = 0;
-  std::vector<Window> pieces_, kept_, merged_;  // scratch of push()
+  double resolution_s_ = 0.0;
+  std::vector<Window> pieces_, kept_, merged_;  // scratch of push() and splice()
 };
 
 }  // namespace mapfkc::planner
