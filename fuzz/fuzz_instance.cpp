@@ -9,10 +9,11 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const mapfkc::Instance instance =
-        mapfkc::parse_instance(std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.json");
+    const mapfkc::Instance instance = mapfkc::parse_instance(
+        std::string_view(reinterpret_cast<const char*>(data), size), "fuzz.json");
     const std::string text = mapfkc::format_instance(instance, "fuzz.json");
-    if (mapfkc::format_instance(mapfkc::parse_instance(text, "fuzz.json"), "fuzz.json") != text) __builtin_trap();
+    if (mapfkc::format_instance(mapfkc::parse_instance(text, "fuzz.json"), "fuzz.json") != text)
+      __builtin_trap();
   } catch (const mapfkc::InputError&) {
   }
   return 0;

@@ -28,8 +28,9 @@ inline std::string slurp(const std::filesystem::path& path) {
 inline CommandResult run_mapfkc(const std::string& args, const std::filesystem::path& dir) {
   const std::filesystem::path out = dir / ".stdout";
   const std::filesystem::path err = dir / ".stderr";
-  const std::string command = "cd '" + dir.string() + "' && env -u DISPLAY '" + std::string(MAPFKC_BINARY) + "' " +
-                              args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+  const std::string command = "cd '" + dir.string() + "' && env -u DISPLAY '" +
+                              std::string(MAPFKC_BINARY) + "' " + args + " >'" + out.string() +
+                              "' 2>'" + err.string() + "' </dev/null";
   const int status = std::system(command.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

@@ -3,18 +3,16 @@
 #pragma once
 
 #include <doctest/doctest.h>
+#include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <cstdlib>
 #include <sstream>
 #include <string>
 
-#include <unistd.h>
-
 #include "mapfkc/format/file_io.hpp"
-
 #include "mapfkc/format/input_error.hpp"
 
 namespace mapfkc::test {
@@ -77,10 +75,12 @@ inline void check_golden_text(const std::string& name, const std::string& actual
     return;
   }
   std::ifstream in(path, std::ios::binary);
-  REQUIRE_MESSAGE(in.good(), "missing golden file " << path.string() << " (run with UPDATE_GOLDEN=1)");
+  REQUIRE_MESSAGE(in.good(),
+                  "missing golden file " << path.string() << " (run with UPDATE_GOLDEN=1)");
   std::stringstream expected;
   expected << in.rdbuf();
-  INFO("golden file " << path.string() << " differs (regenerate with UPDATE_GOLDEN=1 and review the diff)");
+  INFO("golden file " << path.string()
+                      << " differs (regenerate with UPDATE_GOLDEN=1 and review the diff)");
   CHECK(expected.str() == actual);
 }
 

@@ -48,10 +48,12 @@ void write_bench_plot(const std::vector<BenchRow>& rows, const BenchConfig& conf
       s.runtime[key].add(r.runtime_s);
       if (r.solved) s.cost[key].add(r.sum_of_costs);
     }
-    const std::string setting = map + ", " + std::to_string(agents) + " agents, v_max " + number(config.model.v_max) +
-                                ", a " + number(config.model.a_max.value_or(0)) + ": ";
+    const std::string setting = map + ", " + std::to_string(agents) + " agents, v_max " +
+                                number(config.model.v_max) + ", a " +
+                                number(config.model.a_max.value_or(0)) + ": ";
     render::PlotPanel runtime{setting + "average runtime", "speed step (m/s)", "runtime (s)", {}};
-    render::PlotPanel cost{setting + "average sum of costs", "speed step (m/s)", "sum of costs (s)", {}};
+    render::PlotPanel cost{
+        setting + "average sum of costs", "speed step (m/s)", "sum of costs (s)", {}};
     for (const auto& [heuristic, means] : kinematic) {
       render::PlotSeries rt{"SIPP-MAPFKC " + heuristic, {}, std::nullopt};
       render::PlotSeries c{"SIPP-MAPFKC " + heuristic, {}, std::nullopt};

@@ -11,7 +11,8 @@
 namespace mapfkc::cli {
 
 std::size_t bench_run_count(const BenchConfig& c) {
-  const std::size_t per_instance = c.speed_steps.size() * c.heuristics.size() + c.fixed_speeds.size();
+  const std::size_t per_instance =
+      c.speed_steps.size() * c.heuristics.size() + c.fixed_speeds.size();
   return c.maps.size() * static_cast<std::size_t>(c.instances) * per_instance;
 }
 
@@ -36,7 +37,8 @@ BenchRow run_one(const Instance& instance, const planner::PlannerOptions& option
 
 }  // namespace
 
-std::vector<BenchRow> run_bench(const BenchConfig& c, const std::function<void(const BenchProgress&)>& progress) {
+std::vector<BenchRow> run_bench(const BenchConfig& c,
+                                const std::function<void(const BenchProgress&)>& progress) {
   if (c.agents.size() != 1 && c.agents.size() != c.maps.size()) {
     throw InputError("--agents", "", "give one agent count, or one per --map");
   }
@@ -45,7 +47,8 @@ std::vector<BenchRow> run_bench(const BenchConfig& c, const std::function<void(c
   const Clock::time_point start = Clock::now();
   auto report_progress = [&] {
     if (!progress) return;
-    progress(BenchProgress{rows.size(), total, std::chrono::duration<double>(Clock::now() - start).count(),
+    progress(BenchProgress{rows.size(), total,
+                           std::chrono::duration<double>(Clock::now() - start).count(),
                            rows.empty() ? nullptr : &rows.back()});
   };
   for (std::size_t m = 0; m < c.maps.size(); ++m) {
@@ -93,17 +96,19 @@ std::vector<BenchRow> run_bench(const BenchConfig& c, const std::function<void(c
 
 std::string format_bench_csv(const std::vector<BenchRow>& rows) {
   std::ostringstream out;
-  out << "map,agents,instance,seed,mode,heuristic,speed_step,fixed_speed,solved,runtime_s,sum_of_costs,makespan,"
+  out << "map,agents,instance,seed,mode,heuristic,speed_step,fixed_speed,solved,runtime_s,sum_of_"
+         "costs,makespan,"
          "expansions,valid,violations\n";
   out.precision(10);
   for (const BenchRow& r : rows) {
-    out << r.map << ',' << r.agents << ',' << r.instance << ',' << r.seed << ',' << r.mode << ',' << r.heuristic
-        << ',';
+    out << r.map << ',' << r.agents << ',' << r.instance << ',' << r.seed << ',' << r.mode << ','
+        << r.heuristic << ',';
     if (r.mode == "kinematic") out << r.speed_step;
     out << ',';
     if (r.mode == "fixed") out << r.fixed_speed;
-    out << ',' << (r.solved ? 1 : 0) << ',' << r.runtime_s << ',' << r.sum_of_costs << ',' << r.makespan << ','
-        << r.expansions << ',' << (r.valid ? 1 : 0) << ',' << r.violations << '\n';
+    out << ',' << (r.solved ? 1 : 0) << ',' << r.runtime_s << ',' << r.sum_of_costs << ','
+        << r.makespan << ',' << r.expansions << ',' << (r.valid ? 1 : 0) << ',' << r.violations
+        << '\n';
   }
   return out.str();
 }

@@ -23,7 +23,7 @@ struct BenchConfig {
   std::vector<planner::Heuristic> heuristics;
   std::vector<double> fixed_speeds;
   Model model;
-  double time_limit_s = 0;  // per run; 0 = none
+  double time_limit_s = 0;          // per run; 0 = none
   double arrival_resolution_s = 0;  // PlannerOptions::arrival_resolution_s
 };
 
@@ -32,10 +32,10 @@ struct BenchRow {
   int agents = 0;
   int instance = 0;
   std::uint64_t seed = 0;
-  std::string mode;       // "kinematic" or "fixed"
-  std::string heuristic;  // empty for fixed
-  double speed_step = 0;  // 0 for fixed
-  double fixed_speed = 0; // 0 for kinematic
+  std::string mode;        // "kinematic" or "fixed"
+  std::string heuristic;   // empty for fixed
+  double speed_step = 0;   // 0 for fixed
+  double fixed_speed = 0;  // 0 for kinematic
   bool solved = false;
   double runtime_s = 0;
   double sum_of_costs = 0;
@@ -55,7 +55,8 @@ struct BenchProgress {
 std::size_t bench_run_count(const BenchConfig& config);
 /// Runs the grid in a fixed order; the instance of (map, k) is generated
 /// with seed + k, so a row names everything needed to rerun it.
-std::vector<BenchRow> run_bench(const BenchConfig& config, const std::function<void(const BenchProgress&)>& progress);
+std::vector<BenchRow> run_bench(const BenchConfig& config,
+                                const std::function<void(const BenchProgress&)>& progress);
 
 std::string format_bench_csv(const std::vector<BenchRow>& rows);
 

@@ -16,10 +16,12 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& flag)
   if (ok) {
     auto [p1, e1] = std::from_chars(text.data(), text.data() + x, w);
     auto [p2, e2] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
-    ok = e1 == std::errc() && e2 == std::errc() && p1 == text.data() + x && p2 == text.data() + text.size();
+    ok = e1 == std::errc() && e2 == std::errc() && p1 == text.data() + x &&
+         p2 == text.data() + text.size();
   }
   if (!ok || w <= 0 || h <= 0) {
-    throw InputError(flag, "", "expected WIDTHxHEIGHT with positive integers, found '" + text + "'");
+    throw InputError(flag, "",
+                     "expected WIDTHxHEIGHT with positive integers, found '" + text + "'");
   }
   return {w, h};
 }
@@ -28,7 +30,9 @@ void ModelFlags::add_to(CLI::App& cmd) {
   auto positive = CLI::PositiveNumber;
   cmd.add_option("--v-max", v_max, "Maximum speed, m/s")->check(positive)->group("Model");
   cmd.add_option("--a-max", a_max, "Maximum acceleration, m/s^2")->check(positive)->group("Model");
-  cmd.add_option("--d-max", d_max, "Maximum deceleration, m/s^2 (positive)")->check(positive)->group("Model");
+  cmd.add_option("--d-max", d_max, "Maximum deceleration, m/s^2 (positive)")
+      ->check(positive)
+      ->group("Model");
   cmd.add_option("--radius", radius, "Agent radius, m")->check(positive)->group("Model");
   cmd.add_option("--turn-time", turn_time, "Seconds for a 90 degree turn in place")
       ->check(CLI::NonNegativeNumber)
@@ -45,7 +49,8 @@ Model ModelFlags::apply(Model base) const {
 }
 
 planner::Heuristic parse_heuristic(const std::string& name, const std::string& flag) {
-  for (planner::Heuristic h : {planner::Heuristic::h1, planner::Heuristic::h2, planner::Heuristic::h3}) {
+  for (planner::Heuristic h :
+       {planner::Heuristic::h1, planner::Heuristic::h2, planner::Heuristic::h3}) {
     if (name == planner::heuristic_name(h)) return h;
   }
   throw InputError(flag, "", "unknown heuristic '" + name + "' (h1, h2 or h3)");

@@ -2,10 +2,9 @@
 // and progress output on a terminal.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "mapfkc/format/model.hpp"
 #include "mapfkc/planner/planner.hpp"
@@ -25,7 +24,8 @@ struct ModelFlags {
 };
 
 /// "h1", "h2" or "h3"; InputError naming `flag` otherwise.
-planner::Heuristic parse_heuristic(const std::string& name, const std::string& flag = "--heuristic");
+planner::Heuristic parse_heuristic(const std::string& name,
+                                   const std::string& flag = "--heuristic");
 
 /// --arrival-resolution for `plan` and `bench` (PlannerOptions::arrival_resolution_s).
 void add_arrival_resolution_option(CLI::App& cmd, double& seconds);

@@ -38,13 +38,17 @@ std::string clock_text(double seconds) {
 }
 
 void show_progress(const BenchProgress& p) {
-  const double left = p.done == 0 ? 0.0 : p.elapsed_s / static_cast<double>(p.done) * static_cast<double>(p.total - p.done);
+  const double left = p.done == 0 ? 0.0
+                                  : p.elapsed_s / static_cast<double>(p.done) *
+                                        static_cast<double>(p.total - p.done);
   std::cerr << "\r[" << p.done << "/" << p.total << "] " << clock_text(p.elapsed_s) << " elapsed, ~"
             << clock_text(left) << " left";
   if (p.last) {
     std::cerr << "  " << p.last->map << " #" << p.last->instance << " "
-              << (p.last->mode == "fixed" ? "fixed " + std::to_string(p.last->fixed_speed).substr(0, 4)
-                                          : p.last->heuristic + " step " + std::to_string(p.last->speed_step).substr(0, 4))
+              << (p.last->mode == "fixed"
+                      ? "fixed " + std::to_string(p.last->fixed_speed).substr(0, 4)
+                      : p.last->heuristic + " step " +
+                            std::to_string(p.last->speed_step).substr(0, 4))
               << "   ";
   }
   if (p.done == p.total) std::cerr << "\n";
@@ -58,23 +62,27 @@ int run(const BenchFlags& f) {
   config.instances = f.instances;
   config.seed = f.seed;
   config.speed_steps = f.speed_steps;
-  for (const std::string& h : f.heuristics) config.heuristics.push_back(parse_heuristic(h, "--heuristics"));
+  for (const std::string& h : f.heuristics)
+    config.heuristics.push_back(parse_heuristic(h, "--heuristics"));
   config.fixed_speeds = f.fixed_speeds;
   config.model = f.model.apply(Model{});
   config.time_limit_s = f.time_limit_s;
   config.arrival_resolution_s = f.arrival_resolution_s;
   for (double step : config.speed_steps) {
     if (!(step > 0.0) || step > config.model.v_max) {
-      throw InputError("--speed-steps", "", "a speed step must be in (0, v_max], found " + std::to_string(step));
+      throw InputError("--speed-steps", "",
+                       "a speed step must be in (0, v_max], found " + std::to_string(step));
     }
   }
   for (double v : config.fixed_speeds) {
     if (!(v > 0.0) || v > config.model.v_max) {
-      throw InputError("--fixed-speeds", "", "a fixed speed must be in (0, v_max], found " + std::to_string(v));
+      throw InputError("--fixed-speeds", "",
+                       "a fixed speed must be in (0, v_max], found " + std::to_string(v));
     }
   }
   const bool terminal = stderr_is_terminal();
-  const std::vector<BenchRow> rows = run_bench(config, terminal ? show_progress : std::function<void(const BenchProgress&)>{});
+  const std::vector<BenchRow> rows =
+      run_bench(config, terminal ? show_progress : std::function<void(const BenchProgress&)>{});
 
   std::size_t solved = 0;
   std::size_t invalid = 0;
@@ -84,15 +92,16 @@ int run(const BenchFlags& f) {
     runtime += r.runtime_s;
     if (!r.valid) {
       ++invalid;
-      std::cerr << "mapfkc bench: error: infeasible plan: " << r.map << " instance " << r.instance << " seed "
-                << r.seed << " " << r.mode << " " << r.heuristic << " " << r.speed_step << r.fixed_speed << ": "
-                << r.violations << " violations\n";
+      std::cerr << "mapfkc bench: error: infeasible plan: " << r.map << " instance " << r.instance
+                << " seed " << r.seed << " " << r.mode << " " << r.heuristic << " " << r.speed_step
+                << r.fixed_speed << ": " << r.violations << " violations\n";
     }
   }
   if (!f.csv.empty()) write_text_file_atomic(f.csv, format_bench_csv(rows));
   if (!f.plot.empty()) write_bench_plot(rows, config, f.plot);
-  std::cout << rows.size() << " runs: " << solved << " solved, " << invalid << " infeasible, planner time "
-            << std::fixed << std::setprecision(2) << runtime << " s";
+  std::cout << rows.size() << " runs: " << solved << " solved, " << invalid
+            << " infeasible, planner time " << std::fixed << std::setprecision(2) << runtime
+            << " s";
   if (!f.csv.empty()) std::cout << ", csv " << f.csv;
   if (!f.plot.empty()) std::cout << ", plot " << f.plot;
   std::cout << "\n";
@@ -103,30 +112,39 @@ int run(const BenchFlags& f) {
 
 void add_bench_command(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<BenchFlags>();
-  CLI::App* cmd = app.add_subcommand(
-      "bench", "Run the paper's experiment: heuristics x speed steps and fixed-speed baselines, as CSV and plots");
+  CLI::App* cmd = app.add_subcommand("bench",
+                                     "Run the paper's experiment: heuristics x speed steps and "
+                                     "fixed-speed baselines, as CSV and plots");
   cmd->add_option("--map", f->maps, "A .map file (repeat for several)")->required();
-  cmd->add_option("--agents", f->agents, "Agents per instance: one number, or one per --map (comma-separated)")
+  cmd->add_option("--agents", f->agents,
+                  "Agents per instance: one number, or one per --map (comma-separated)")
       ->required()
       ->delimiter(',');
   cmd->add_option("--instances", f->instances, "Instances per map (seeds seed, seed+1, ...)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--seed", f->seed, "First instance seed")->capture_default_str();
-  cmd->add_option("--speed-steps", f->speed_steps, "Speed steps for SIPP-MAPFKC, m/s (comma-separated)")
+  cmd->add_option("--speed-steps", f->speed_steps,
+                  "Speed steps for SIPP-MAPFKC, m/s (comma-separated)")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--heuristics", f->heuristics, "Heuristics: h1,h2,h3")->delimiter(',')->capture_default_str();
-  cmd->add_option("--fixed-speeds", f->fixed_speeds, "Speeds for the fixed-speed baseline, m/s (comma-separated)")
+  cmd->add_option("--heuristics", f->heuristics, "Heuristics: h1,h2,h3")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--fixed-speeds", f->fixed_speeds,
+                  "Speeds for the fixed-speed baseline, m/s (comma-separated)")
       ->delimiter(',')
       ->capture_default_str();
   f->model.add_to(*cmd);
-  cmd->add_option("--time-limit", f->time_limit_s, "Seconds per run (0: none)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--time-limit", f->time_limit_s, "Seconds per run (0: none)")
+      ->check(CLI::NonNegativeNumber);
   add_arrival_resolution_option(*cmd, f->arrival_resolution_s);
   cmd->add_option("--csv", f->csv, "Write one row per run to this CSV file");
   cmd->add_option("--plot", f->plot, "Write the runtime and cost plots to this PNG file");
-  cmd->footer("Exit code 1 if any run is unsolved or its plan infeasible. Model defaults: the paper's first\n"
-              "setting (v_max 2, a_max = d_max = 1, radius 0.5, turn_time 1).");
+  cmd->footer(
+      "Exit code 1 if any run is unsolved or its plan infeasible. Model defaults: the paper's "
+      "first\n"
+      "setting (v_max 2, a_max = d_max = 1, radius 0.5, turn_time 1).");
   cmd->callback([f, &exit_code] { exit_code = run(*f); });
 }
 

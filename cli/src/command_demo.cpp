@@ -36,7 +36,8 @@ fs::path default_instance() {
 }
 
 int run_demo(const DemoFlags& flags) {
-  const fs::path instance_path = flags.instance.empty() ? default_instance() : fs::path(flags.instance);
+  const fs::path instance_path =
+      flags.instance.empty() ? default_instance() : fs::path(flags.instance);
   const Instance instance = read_instance(instance_path);
   std::error_code ec;
   fs::create_directories(flags.out, ec);
@@ -56,24 +57,26 @@ int run_demo(const DemoFlags& flags) {
 
   const Report report = validator::validate(planned.plan);
   write_report(report, out / "report.json");
-  std::cout << "validated: " << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violations.size()
-            << " violations\n";
+  std::cout << "validated: " << (report.valid ? "feasible" : "INFEASIBLE") << ", "
+            << report.violations.size() << " violations\n";
 
   render::VideoOptions video;
   std::tie(video.width, video.height) = parse_size(flags.size, "--size");
-  const render::VideoStats stats = render::render_video(planned.plan, &report, video, out / "replay.mp4");
+  const render::VideoStats stats =
+      render::render_video(planned.plan, &report, video, out / "replay.mp4");
   for (const std::string& w : stats.warnings) std::cerr << "mapfkc demo: warning: " << w << "\n";
-  std::cout << "rendered " << stats.frames << " frames (" << stats.codec << ") in " << std::setprecision(1)
-            << stats.wall_s << " s\n";
+  std::cout << "rendered " << stats.frames << " frames (" << stats.codec << ") in "
+            << std::setprecision(1) << stats.wall_s << " s\n";
   render::ChartOptions chart;
-  const render::ChartInfo drawn = render::render_chart(planned.plan, &report, chart, out / "chart.png");
+  const render::ChartInfo drawn =
+      render::render_chart(planned.plan, &report, chart, out / "chart.png");
 
   std::cout << "\nwrote\n"
             << "  " << (out / "plan.json").string() << "    the plan\n"
             << "  " << (out / "report.json").string() << "  the validation report\n"
             << "  " << (out / "replay.mp4").string() << "   the replay video\n"
-            << "  " << (out / "chart.png").string() << "    the velocity profiles of " << drawn.agents.size()
-            << " agents\n";
+            << "  " << (out / "chart.png").string() << "    the velocity profiles of "
+            << drawn.agents.size() << " agents\n";
   return report.valid && planned.unsolved_ids.empty() ? 0 : 1;
 }
 
@@ -83,10 +86,14 @@ void add_demo_command(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<DemoFlags>();
   CLI::App* cmd = app.add_subcommand(
       "demo", "Plan the bundled sample, validate it, and write a video, a chart and a report");
-  cmd->add_option("--instance", flags->instance, "Instance to use (default: samples/instances/demo.json)");
+  cmd->add_option("--instance", flags->instance,
+                  "Instance to use (default: samples/instances/demo.json)");
   cmd->add_option("--out", flags->out, "Output folder")->capture_default_str();
-  cmd->add_option("--speed-step", flags->speed_step, "Speed discretization step, m/s")->capture_default_str();
-  cmd->add_option("--heuristic", flags->heuristic, "h1, h2 or h3")->check(CLI::IsMember({"h1", "h2", "h3"}))->capture_default_str();
+  cmd->add_option("--speed-step", flags->speed_step, "Speed discretization step, m/s")
+      ->capture_default_str();
+  cmd->add_option("--heuristic", flags->heuristic, "h1, h2 or h3")
+      ->check(CLI::IsMember({"h1", "h2", "h3"}))
+      ->capture_default_str();
   cmd->add_option("--size", flags->size, "Video size WxH")->capture_default_str();
   cmd->callback([flags, &exit_code] { exit_code = run_demo(*flags); });
 }

@@ -25,19 +25,23 @@ struct MapFlags {
 generate::WarehouseLayout layout_from(const MapFlags& f) {
   if (!f.preset.empty()) {
     if (!f.blocks.empty() || !f.block_size.empty() || f.aisle || !f.size.empty()) {
-      throw InputError("--preset", "", "a preset takes no --blocks, --block-size, --aisle or --size");
+      throw InputError("--preset", "",
+                       "a preset takes no --blocks, --block-size, --aisle or --size");
     }
     if (auto layout = generate::warehouse_preset(f.preset)) return *layout;
     throw InputError("--preset", "", "unknown preset '" + f.preset + "' (map1, map2 or map3)");
   }
   if (f.blocks.empty() || f.block_size.empty() || (!f.aisle && f.size.empty())) {
-    throw InputError("generate map", "", "give --preset, or --blocks NxM --block-size WxH and --aisle K or --size WxH");
+    throw InputError("generate map", "",
+                     "give --preset, or --blocks NxM --block-size WxH and --aisle K or --size WxH");
   }
-  if (f.aisle && !f.size.empty()) throw InputError("--size", "", "give --aisle or --size, not both");
+  if (f.aisle && !f.size.empty())
+    throw InputError("--size", "", "give --aisle or --size, not both");
   const auto [nx, ny] = parse_size(f.blocks, "--blocks");
   const auto [bw, bh] = parse_size(f.block_size, "--block-size");
   if (f.aisle) {
-    if (*f.aisle < 1) throw InputError("--aisle", "", "must be at least 1, found " + std::to_string(*f.aisle));
+    if (*f.aisle < 1)
+      throw InputError("--aisle", "", "must be at least 1, found " + std::to_string(*f.aisle));
     return generate::layout_with_aisle(nx, ny, bw, bh, *f.aisle);
   }
   const auto [w, h] = parse_size(f.size, "--size");
@@ -48,10 +52,12 @@ void add_map_command(CLI::App& generate, int& exit_code) {
   auto flags = std::make_shared<MapFlags>();
   CLI::App* cmd = generate.add_subcommand(
       "map", "Write a warehouse map (.map): the paper's presets or a general block layout");
-  cmd->add_option("--preset", flags->preset, "map1 (24x46), map2 (46x142) or map3 (66x352), as in the paper");
+  cmd->add_option("--preset", flags->preset,
+                  "map1 (24x46), map2 (46x142) or map3 (66x352), as in the paper");
   cmd->add_option("--blocks", flags->blocks, "Blocks across x down, e.g. 5x5");
   cmd->add_option("--block-size", flags->block_size, "Block width x height in cells, e.g. 5x2");
-  cmd->add_option("--aisle", flags->aisle, "Aisle width in cells around every block (sets the size)");
+  cmd->add_option("--aisle", flags->aisle,
+                  "Aisle width in cells around every block (sets the size)");
   cmd->add_option("--size", flags->size, "Map width x height in cells (aisles spread evenly)");
   cmd->add_option("-o,--output", flags->out, "Output .map file")->required();
   cmd->callback([flags, &exit_code] {
@@ -77,12 +83,16 @@ void add_instance_command(CLI::App& generate, int& exit_code) {
       "Write a paper-style mapfkc.instance: each agent starts or ends at a pod or a station,\n"
       "random headings, distinct starts and goals, always well-formed");
   cmd->add_option("--map", flags->map, "The .map file")->required();
-  cmd->add_option("--agents", flags->agents, "Number of agents")->required()->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", flags->seed, "Random seed; the same seed gives the same bytes")->capture_default_str();
+  cmd->add_option("--agents", flags->agents, "Number of agents")
+      ->required()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", flags->seed, "Random seed; the same seed gives the same bytes")
+      ->capture_default_str();
   flags->model.add_to(*cmd);
   cmd->add_option("-o,--output", flags->out, "Output .json file")->required();
-  cmd->footer("Model defaults (the paper's first setting): v_max 2 m/s, a_max = d_max = 1 m/s^2,\n"
-              "radius 0.5 m, turn_time 1 s per 90 degrees.");
+  cmd->footer(
+      "Model defaults (the paper's first setting): v_max 2 m/s, a_max = d_max = 1 m/s^2,\n"
+      "radius 0.5 m, turn_time 1 s per 90 degrees.");
   cmd->callback([flags, &exit_code] {
     generate::InstanceSpec spec;
     spec.agents = flags->agents;
@@ -99,7 +109,8 @@ void add_instance_command(CLI::App& generate, int& exit_code) {
 }  // namespace
 
 void add_generate_command(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("generate", "Generate warehouse maps and paper-style instances");
+  CLI::App* cmd =
+      app.add_subcommand("generate", "Generate warehouse maps and paper-style instances");
   cmd->require_subcommand(1);
   add_map_command(*cmd, exit_code);
   add_instance_command(*cmd, exit_code);

@@ -1,10 +1,9 @@
 // The `mapfkc` command line: one binary, one subcommand per job. Errors in
 // input become one line on stderr and exit code 2 (formats.md, "Exit codes").
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <iostream>
-
-#include <CLI/CLI.hpp>
 
 #include "commands.hpp"
 #include "mapfkc/format/input_error.hpp"
@@ -14,10 +13,11 @@
 #endif
 
 int main(int argc, char** argv) {
-  CLI::App app{"mapfkc: multi-agent path finding with kinematic constraints.\n"
-               "Plans that respect speed and acceleration limits, an independent\n"
-               "continuous-time validator, and replay videos and velocity charts.",
-               "mapfkc"};
+  CLI::App app{
+      "mapfkc: multi-agent path finding with kinematic constraints.\n"
+      "Plans that respect speed and acceleration limits, an independent\n"
+      "continuous-time validator, and replay videos and velocity charts.",
+      "mapfkc"};
   app.set_version_flag("--version", std::string("mapfkc ") + MAPFKC_VERSION);
   app.require_subcommand(1);
   app.fallthrough(false);

@@ -32,17 +32,20 @@ MapRef read_map_field(const JsonCursor& field, const fs::path& json_file) {
   if (width <= 0 || height <= 0) field.fail("map must have a positive width and height");
   if (width > limits::kMaxMapSide || height > limits::kMaxMapSide ||
       static_cast<long long>(width) * height > limits::kMaxMapCells) {
-    field.fail("map of " + std::to_string(width) + "x" + std::to_string(height) + " is larger than the limit");
+    field.fail("map of " + std::to_string(width) + "x" + std::to_string(height) +
+               " is larger than the limit");
   }
   const JsonCursor rows = field["rows"];
   if (rows.array_size() != static_cast<std::size_t>(height)) {
-    rows.fail("has " + std::to_string(rows.value().size()) + " rows, height is " + std::to_string(height));
+    rows.fail("has " + std::to_string(rows.value().size()) + " rows, height is " +
+              std::to_string(height));
   }
   std::vector<std::string> lines;
   for (std::size_t y = 0; y < static_cast<std::size_t>(height); ++y) {
     std::string row = rows[y].string();
     if (row.size() != static_cast<std::size_t>(width)) {
-      rows[y].fail("row has " + std::to_string(row.size()) + " characters, width is " + std::to_string(width));
+      rows[y].fail("row has " + std::to_string(row.size()) + " characters, width is " +
+                   std::to_string(width));
     }
     for (char c : row) {
       if (static_cast<unsigned char>(c) < 0x21 || static_cast<unsigned char>(c) > 0x7e) {
@@ -83,8 +86,11 @@ Model read_model(const JsonCursor& field) {
 
 Json model_json(const Model& m) {
   auto limit = [](const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); };
-  return Json{{"radius", m.radius_m}, {"v_max", m.v_max}, {"a_max", limit(m.a_max)},
-              {"d_max", limit(m.d_max)}, {"turn_time", m.turn_time_s}};
+  return Json{{"radius", m.radius_m},
+              {"v_max", m.v_max},
+              {"a_max", limit(m.a_max)},
+              {"d_max", limit(m.d_max)},
+              {"turn_time", m.turn_time_s}};
 }
 
 double read_heading(const JsonCursor& field) {
@@ -97,7 +103,8 @@ double read_heading(const JsonCursor& field) {
     field.fail("heading must be E, S, W, N or degrees, found \"" + s + "\"");
   }
   const double deg = field.number();
-  if (deg < 0.0 || deg >= 360.0) field.fail("heading must be in [0, 360) degrees, found " + field.value().dump());
+  if (deg < 0.0 || deg >= 360.0)
+    field.fail("heading must be in [0, 360) degrees, found " + field.value().dump());
   return deg;
 }
 

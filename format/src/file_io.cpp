@@ -36,8 +36,8 @@ fs::path temporary_beside(const fs::path& target) {
   // Unique per process and per call; the leading dot keeps it out of globs.
   static std::atomic<unsigned> counter{0};
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  std::string name = "." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) +
-                     "-" + std::to_string(counter++) + target.extension().string();
+  std::string name = "." + target.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+                     std::to_string(counter++) + target.extension().string();
   return folder / name;
 }
 
@@ -45,9 +45,11 @@ void check_folder(const fs::path& target) {
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) {
-    throw InputError(target.string(), "", "cannot write: folder '" + folder.string() + "' does not exist");
+    throw InputError(target.string(), "",
+                     "cannot write: folder '" + folder.string() + "' does not exist");
   }
-  if (fs::is_directory(target, ec)) throw InputError(target.string(), "", "cannot write: is a directory");
+  if (fs::is_directory(target, ec))
+    throw InputError(target.string(), "", "cannot write: is a directory");
 }
 
 }  // namespace
@@ -75,7 +77,8 @@ void write_text_file_atomic(const fs::path& path, std::string_view text) {
   TemporaryOutput out(path);
   {
     std::ofstream file(out.path(), std::ios::binary | std::ios::trunc);
-    if (!file) throw InputError(path.string(), "", "cannot write: cannot create a file in its folder");
+    if (!file)
+      throw InputError(path.string(), "", "cannot write: cannot create a file in its folder");
     file.write(text.data(), static_cast<std::streamsize>(text.size()));
     file.flush();
     if (!file) throw InputError(path.string(), "", "cannot write: write failed");

@@ -16,14 +16,20 @@ namespace {
 
 const char* heading_letter(int deg) {
   switch (deg) {
-    case kHeadingSouth: return "S";
-    case kHeadingWest: return "W";
-    case kHeadingNorth: return "N";
-    default: return "E";
+    case kHeadingSouth:
+      return "S";
+    case kHeadingWest:
+      return "W";
+    case kHeadingNorth:
+      return "N";
+    default:
+      return "E";
   }
 }
 
-std::string cell_text(Cell c) { return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")"; }
+std::string cell_text(Cell c) {
+  return "(" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+}
 
 // Checks of one agent's endpoints and of sharing, with the JSON pointer of each agent.
 void check_agents(const Instance& instance, const std::string& file,
@@ -43,9 +49,11 @@ void check_agents(const Instance& instance, const std::string& file,
     for (const auto& [field, cell] : {std::pair{"/start", a.start}, std::pair{"/goal", a.goal}}) {
       if (!grid.in_bounds(cell)) {
         fail(field, std::string(field + 1) + " " + cell_text(cell) + " is outside the " +
-                        std::to_string(grid.width()) + "x" + std::to_string(grid.height()) + " map");
+                        std::to_string(grid.width()) + "x" + std::to_string(grid.height()) +
+                        " map");
       }
-      if (!grid.passable(cell)) fail(field, std::string(field + 1) + " " + cell_text(cell) + " is a blocked cell");
+      if (!grid.passable(cell))
+        fail(field, std::string(field + 1) + " " + cell_text(cell) + " is a blocked cell");
     }
     if (auto [it, fresh] = starts.emplace(grid.index(a.start), i); !fresh) {
       fail("/start", "start " + cell_text(a.start) + " is also the start of agent " +
@@ -62,7 +70,8 @@ void check_agents(const Instance& instance, const std::string& file,
 
 void check_instance_agents(const Instance& instance, const std::string& file) {
   std::vector<std::string> pointers;
-  for (std::size_t i = 0; i < instance.agents.size(); ++i) pointers.push_back("/agents/" + std::to_string(i));
+  for (std::size_t i = 0; i < instance.agents.size(); ++i)
+    pointers.push_back("/agents/" + std::to_string(i));
   check_agents(instance, file, pointers);
 }
 
@@ -75,7 +84,8 @@ Instance parse_instance(std::string_view text, const fs::path& path) {
   instance.model = read_model(root["model"]);
   const JsonCursor agents = root["agents"];
   const std::size_t count = agents.array_size(1);
-  if (count > limits::kMaxAgents) agents.fail("more agents than the limit of " + std::to_string(limits::kMaxAgents));
+  if (count > limits::kMaxAgents)
+    agents.fail("more agents than the limit of " + std::to_string(limits::kMaxAgents));
   instance.map = read_map_field(root["map"], path);
   std::vector<std::string> pointers;
   for (std::size_t i = 0; i < count; ++i) {
@@ -134,14 +144,16 @@ Instance read_scen_instance(const fs::path& scen_path, const ScenOptions& option
     map_file = folder / entries.front().map_name;
     std::error_code ec;
     if (!fs::exists(map_file, ec)) {
-      throw InputError(scen_path.string(), "line 2", "map '" + map_file.string() +
-                                                         "' named by the scenario does not exist (give --map)");
+      throw InputError(
+          scen_path.string(), "line 2",
+          "map '" + map_file.string() + "' named by the scenario does not exist (give --map)");
     }
   }
   Instance instance;
   instance.map = map_ref_from_file(map_file);
   instance.model = options.model;
-  const std::size_t count = options.max_agents == 0 ? entries.size() : std::min(options.max_agents, entries.size());
+  const std::size_t count =
+      options.max_agents == 0 ? entries.size() : std::min(options.max_agents, entries.size());
   SplitMix64 rng(options.heading_seed.value_or(0));
   for (std::size_t i = 0; i < count; ++i) {
     InstanceAgent a;

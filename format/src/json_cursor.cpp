@@ -12,9 +12,12 @@ namespace {
 std::string escape_pointer_token(std::string_view key) {
   std::string out;
   for (char c : key) {
-    if (c == '~') out += "~0";
-    else if (c == '/') out += "~1";
-    else out += c;
+    if (c == '~')
+      out += "~0";
+    else if (c == '/')
+      out += "~1";
+    else
+      out += c;
   }
   return out;
 }
@@ -115,7 +118,8 @@ std::optional<double> JsonCursor::positive_number_or_null() const {
 
 int JsonCursor::integer() const {
   const double v = number();
-  if (v != std::floor(v) || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+  if (v != std::floor(v) || v < std::numeric_limits<int>::min() ||
+      v > std::numeric_limits<int>::max()) {
     fail("expected an integer, found " + value_->dump());
   }
   return static_cast<int>(v);
@@ -130,7 +134,8 @@ void expect_format(const JsonCursor& root, std::string_view format, int version)
   root.expect_object();
   const JsonCursor f = root["format"];
   const std::string name = f.string();
-  if (name != format) f.fail("unknown format \"" + name + "\", expected \"" + std::string(format) + "\"");
+  if (name != format)
+    f.fail("unknown format \"" + name + "\", expected \"" + std::string(format) + "\"");
   const JsonCursor v = root["version"];
   const int found = v.integer();
   if (found != version) {

@@ -16,7 +16,8 @@ Grid parse_movingai_map(std::string_view text, const std::string& file) {
     TextLine line = lines.next_nonblank();
     std::vector<std::string_view> words = split_words(line.text);
     if (words.size() != 2 || words[0] != key) {
-      line.fail(1, "expected '" + std::string(key) + " <value>', found '" + std::string(line.text) + "'");
+      line.fail(
+          1, "expected '" + std::string(key) + " <value>', found '" + std::string(line.text) + "'");
     }
     return std::pair{line, words[1]};
   };
@@ -33,7 +34,8 @@ Grid parse_movingai_map(std::string_view text, const std::string& file) {
                             " cells a side and " + std::to_string(limits::kMaxMapCells) + " cells");
   }
   TextLine map_line = lines.next_nonblank();
-  if (trim(map_line.text) != "map") map_line.fail(1, "expected 'map', found '" + std::string(map_line.text) + "'");
+  if (trim(map_line.text) != "map")
+    map_line.fail(1, "expected 'map', found '" + std::string(map_line.text) + "'");
 
   std::vector<std::string> rows;
   rows.reserve(static_cast<std::size_t>(height));
@@ -44,7 +46,9 @@ Grid parse_movingai_map(std::string_view text, const std::string& file) {
     }
     TextLine row = lines.next();
     if (static_cast<int>(row.text.size()) != width) {
-      row.fail(static_cast<int>(std::min<std::size_t>(row.text.size(), static_cast<std::size_t>(width))) + 1,
+      row.fail(static_cast<int>(
+                   std::min<std::size_t>(row.text.size(), static_cast<std::size_t>(width))) +
+                   1,
                "row " + std::to_string(y) + " has " + std::to_string(row.text.size()) +
                    " characters, the header says width " + std::to_string(width));
     }
@@ -56,7 +60,8 @@ Grid parse_movingai_map(std::string_view text, const std::string& file) {
   }
   while (!lines.done()) {
     TextLine extra = lines.next();
-    if (!trim(extra.text).empty()) extra.fail(1, "more rows than the header's height " + std::to_string(height));
+    if (!trim(extra.text).empty())
+      extra.fail(1, "more rows than the header's height " + std::to_string(height));
   }
   return Grid(std::move(rows));
 }
@@ -90,8 +95,10 @@ std::vector<ScenEntry> parse_scen(std::string_view text, const std::string& file
     }
     first = false;
     if (words.size() != 9) {
-      line.fail(1, "expected 9 fields (bucket map width height start_x start_y goal_x goal_y length), found " +
-                       std::to_string(words.size()));
+      line.fail(1,
+                "expected 9 fields (bucket map width height start_x start_y goal_x goal_y length), "
+                "found " +
+                    std::to_string(words.size()));
     }
     ScenEntry e;
     e.bucket = parse_int(line, words[0], "bucket");
@@ -102,7 +109,8 @@ std::vector<ScenEntry> parse_scen(std::string_view text, const std::string& file
     e.goal = {parse_int(line, words[6], "goal x"), parse_int(line, words[7], "goal y")};
     e.optimal_length = parse_double(line, words[8], "optimal length");
     entries.push_back(std::move(e));
-    if (entries.size() > limits::kMaxAgents) line.fail(1, "more entries than the limit of " + std::to_string(limits::kMaxAgents));
+    if (entries.size() > limits::kMaxAgents)
+      line.fail(1, "more entries than the limit of " + std::to_string(limits::kMaxAgents));
   }
   if (entries.empty()) lines.fail_at_end("scenario has no entries");
   return entries;

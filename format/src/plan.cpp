@@ -28,11 +28,13 @@ std::vector<State> read_states(const JsonCursor& field, std::size_t& total) {
   for (std::size_t k = 0; k < count; ++k) {
     const JsonCursor s = field[k];
     if (s.array_size() != 5) {
-      s.fail("a state must be five numbers [t, x, y, heading, v], found " + std::to_string(s.value().is_array() ? s.value().size() : 0));
+      s.fail("a state must be five numbers [t, x, y, heading, v], found " +
+             std::to_string(s.value().is_array() ? s.value().size() : 0));
     }
     // Only the types are checked here: negative speeds, headings outside
     // [0, 360) and backwards time are the validator's to report.
-    states.push_back(State{s[0].number(), s[1].number(), s[2].number(), s[3].number(), s[4].number()});
+    states.push_back(
+        State{s[0].number(), s[1].number(), s[2].number(), s[3].number(), s[4].number()});
   }
   return states;
 }
@@ -52,7 +54,8 @@ Plan parse_plan(std::string_view text, const fs::path& path) {
   }
   const JsonCursor agents = root["agents"];
   const std::size_t count = agents.array_size();
-  if (count > limits::kMaxAgents) agents.fail("more agents than the limit of " + std::to_string(limits::kMaxAgents));
+  if (count > limits::kMaxAgents)
+    agents.fail("more agents than the limit of " + std::to_string(limits::kMaxAgents));
   plan.map = read_map_field(root["map"], path);
   std::unordered_set<int> ids;
   std::size_t total_states = 0;
@@ -97,7 +100,8 @@ std::string format_plan(const Plan& plan, const fs::path& out_path) {
     agent["goal"] = point_json(a.goal);
     if (a.model) agent["model"] = model_json(*a.model);
     Json states = Json::array();
-    for (const State& s : a.states) states.push_back(Json::array({s.t, s.x, s.y, s.heading_deg, s.v}));
+    for (const State& s : a.states)
+      states.push_back(Json::array({s.t, s.x, s.y, s.heading_deg, s.v}));
     agent["states"] = std::move(states);
     agents.push_back(std::move(agent));
   }

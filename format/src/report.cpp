@@ -10,13 +10,12 @@
 namespace mapfkc {
 
 bool is_violation_type(std::string_view type) {
-  return std::find(std::begin(kViolationTypes), std::end(kViolationTypes), type) != std::end(kViolationTypes);
+  return std::find(std::begin(kViolationTypes), std::end(kViolationTypes), type) !=
+         std::end(kViolationTypes);
 }
 
 bool operator<(const Violation& a, const Violation& b) {
-  auto key = [](const Violation& v) {
-    return std::tie(v.t, v.type, v.agents, v.state);
-  };
+  auto key = [](const Violation& v) { return std::tie(v.t, v.type, v.agents, v.state); };
   return key(a) < key(b);
 }
 
@@ -26,8 +25,10 @@ Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Jso
 
 Json violation_json(const Violation& v) {
   Json j{{"type", v.type}};
-  if (v.agents.size() == 1) j["agent"] = v.agents[0];
-  else j["agents"] = v.agents;
+  if (v.agents.size() == 1)
+    j["agent"] = v.agents[0];
+  else
+    j["agents"] = v.agents;
   if (v.state) j["state"] = *v.state;
   if (v.t_end) {
     j["t_begin"] = v.t;
@@ -91,19 +92,21 @@ std::optional<double> limit_or_null(const JsonCursor& c) {
 std::string format_report(const Report& r) {
   Json violations = Json::array();
   for (const Violation& v : r.violations) violations.push_back(violation_json(v));
-  const Json doc{{"format", kReportFormat},
-                 {"version", 1},
-                 {"valid", r.valid},
-                 {"limits",
-                  {{"radius", r.limits.radius_m},
-                   {"v_max", r.limits.v_max},
-                   {"a_max", optional_number(r.limits.a_max)},
-                   {"d_max", optional_number(r.limits.d_max)},
-                   {"turn_time", r.limits.turn_time_s},
-                   {"tolerance", r.limits.tolerance}}},
-                 {"overridden", r.overridden},
-                 {"summary", {{"agents", r.agents}, {"states", r.states}, {"violations", r.violations.size()}}},
-                 {"violations", std::move(violations)}};
+  const Json doc{
+      {"format", kReportFormat},
+      {"version", 1},
+      {"valid", r.valid},
+      {"limits",
+       {{"radius", r.limits.radius_m},
+        {"v_max", r.limits.v_max},
+        {"a_max", optional_number(r.limits.a_max)},
+        {"d_max", optional_number(r.limits.d_max)},
+        {"turn_time", r.limits.turn_time_s},
+        {"tolerance", r.limits.tolerance}}},
+      {"overridden", r.overridden},
+      {"summary",
+       {{"agents", r.agents}, {"states", r.states}, {"violations", r.violations.size()}}},
+      {"violations", std::move(violations)}};
   return format_json_document(doc);
 }
 
@@ -133,7 +136,8 @@ Report parse_report(std::string_view text, const std::string& file) {
   r.agents = static_cast<std::size_t>(std::max(0, summary["agents"].integer()));
   r.states = static_cast<std::size_t>(std::max(0, summary["states"].integer()));
   const JsonCursor violations = root["violations"];
-  for (std::size_t i = 0; i < violations.array_size(); ++i) r.violations.push_back(read_violation(violations[i]));
+  for (std::size_t i = 0; i < violations.array_size(); ++i)
+    r.violations.push_back(read_violation(violations[i]));
   return r;
 }
 

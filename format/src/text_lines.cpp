@@ -10,7 +10,8 @@ namespace mapfkc {
 
 void TextLine::fail(int column, const std::string& message) const {
   throw InputError(file ? *file : std::string(),
-                   "line " + std::to_string(number) + ", column " + std::to_string(column), message);
+                   "line " + std::to_string(number) + ", column " + std::to_string(column),
+                   message);
 }
 
 TextLine TextLines::next() {
@@ -71,7 +72,8 @@ int parse_int(const TextLine& line, std::string_view word, const std::string& fi
   int value = 0;
   const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
   if (ec != std::errc() || ptr != word.data() + word.size()) {
-    line.fail(column_of(line, word), field + ": expected an integer, found '" + std::string(word) + "'");
+    line.fail(column_of(line, word),
+              field + ": expected an integer, found '" + std::string(word) + "'");
   }
   return value;
 }

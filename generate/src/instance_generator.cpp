@@ -19,7 +19,9 @@ std::vector<int> label_components(const Grid& grid, const std::vector<char>& end
   std::deque<int> queue;
   int next = 0;
   for (int i = 0; i < grid.cell_count(); ++i) {
-    if (label[static_cast<std::size_t>(i)] >= 0 || endpoint[static_cast<std::size_t>(i)] || !grid.passable(grid.cell(i))) continue;
+    if (label[static_cast<std::size_t>(i)] >= 0 || endpoint[static_cast<std::size_t>(i)] ||
+        !grid.passable(grid.cell(i)))
+      continue;
     label[static_cast<std::size_t>(i)] = next;
     queue.push_back(i);
     while (!queue.empty()) {
@@ -53,7 +55,8 @@ std::array<int, 4> neighbour_components(const Grid& grid, const std::vector<int>
 
 }  // namespace
 
-std::vector<std::size_t> ill_formed_agents(const Grid& grid, const std::vector<InstanceAgent>& agents) {
+std::vector<std::size_t> ill_formed_agents(const Grid& grid,
+                                           const std::vector<InstanceAgent>& agents) {
   std::vector<char> endpoint(static_cast<std::size_t>(grid.cell_count()), 0);
   for (const InstanceAgent& a : agents) {
     endpoint[static_cast<std::size_t>(grid.index(a.start))] = 1;
@@ -90,10 +93,12 @@ Instance generate_instance(const MapRef& map, const InstanceSpec& spec) {
     if (c.x == 0 || pod) task_cells.push_back(i);
   }
   if (spec.agents < 1) throw InputError("instance", "", "the number of agents must be at least 1");
-  if (task_cells.empty()) throw InputError("instance", "", "the map has no pods or stations to place agents at");
+  if (task_cells.empty())
+    throw InputError("instance", "", "the map has no pods or stations to place agents at");
   if (static_cast<std::size_t>(spec.agents) * 2 > free_cells.size()) {
-    throw InputError("instance", "", "the map has " + std::to_string(free_cells.size()) +
-                                         " free cells, too few for " + std::to_string(spec.agents) + " agents");
+    throw InputError("instance", "",
+                     "the map has " + std::to_string(free_cells.size()) +
+                         " free cells, too few for " + std::to_string(spec.agents) + " agents");
   }
 
   Instance instance;
@@ -125,9 +130,10 @@ Instance generate_instance(const MapRef& map, const InstanceSpec& spec) {
       }
     }
     if (!placed) {
-      throw InputError("instance", "", "could not place agent " + std::to_string(id) + " of " +
-                                           std::to_string(spec.agents) +
-                                           " keeping the instance well-formed; the map is too crowded");
+      throw InputError("instance", "",
+                       "could not place agent " + std::to_string(id) + " of " +
+                           std::to_string(spec.agents) +
+                           " keeping the instance well-formed; the map is too crowded");
     }
   }
   return instance;

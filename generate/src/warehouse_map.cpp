@@ -21,8 +21,12 @@ WarehouseLayout layout_with_aisle(int blocks_x, int blocks_y, int block_width, i
   const long long width = 1LL + (blocks_x + 1LL) * aisle + 1LL * blocks_x * block_width;
   const long long height = (blocks_y + 1LL) * aisle + 1LL * blocks_y * block_height;
   const long long cap = limits::kMaxMapSide;
-  return WarehouseLayout{blocks_x, blocks_y, block_width, block_height,
-                         static_cast<int>(std::min(width, cap + 1)), static_cast<int>(std::min(height, cap + 1))};
+  return WarehouseLayout{blocks_x,
+                         blocks_y,
+                         block_width,
+                         block_height,
+                         static_cast<int>(std::min(width, cap + 1)),
+                         static_cast<int>(std::min(height, cap + 1))};
 }
 
 namespace {
@@ -60,9 +64,10 @@ Grid warehouse_map(const WarehouseLayout& l) {
   if (l.blocks_x < 0 || l.blocks_y < 0 || l.block_width <= 0 || l.block_height <= 0) {
     refuse("block counts must be non-negative and block sizes positive");
   }
-  if (l.width < 2 || l.height < 1 || l.width > limits::kMaxMapSide || l.height > limits::kMaxMapSide) {
-    refuse("map size " + std::to_string(l.width) + "x" + std::to_string(l.height) + " is outside 2x1 .. " +
-           std::to_string(limits::kMaxMapSide) + " a side");
+  if (l.width < 2 || l.height < 1 || l.width > limits::kMaxMapSide ||
+      l.height > limits::kMaxMapSide) {
+    refuse("map size " + std::to_string(l.width) + "x" + std::to_string(l.height) +
+           " is outside 2x1 .. " + std::to_string(limits::kMaxMapSide) + " a side");
   }
   // Every gap, margins included, must be at least one cell so that the
   // aisles connect the whole map.
@@ -71,13 +76,16 @@ Grid warehouse_map(const WarehouseLayout& l) {
   if (free_x < l.blocks_x + 1 || free_y < l.blocks_y + 1) {
     refuse(std::to_string(l.blocks_x) + "x" + std::to_string(l.blocks_y) + " blocks of " +
            std::to_string(l.block_width) + "x" + std::to_string(l.block_height) + " do not fit a " +
-           std::to_string(l.width) + "x" + std::to_string(l.height) + " map with aisles of at least one cell");
+           std::to_string(l.width) + "x" + std::to_string(l.height) +
+           " map with aisles of at least one cell");
   }
-  std::vector<std::string> rows(static_cast<std::size_t>(l.height), std::string(static_cast<std::size_t>(l.width), '.'));
+  std::vector<std::string> rows(static_cast<std::size_t>(l.height),
+                                std::string(static_cast<std::size_t>(l.width), '.'));
   for (int bx : block_starts(1, l.width - 1, l.blocks_x, l.block_width)) {
     for (int by : block_starts(0, l.height, l.blocks_y, l.block_height)) {
       for (int y = by; y < by + l.block_height; ++y) {
-        for (int x = bx; x < bx + l.block_width; ++x) rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = '@';
+        for (int x = bx; x < bx + l.block_width; ++x)
+          rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = '@';
       }
     }
   }

@@ -13,7 +13,8 @@ TEST_CASE("generate map writes the presets and the general form") {
   const mapfkc::Grid g = mapfkc::read_movingai_map(dir / "m2.map");
   CHECK(g.width() == 142);
   CHECK(g.height() == 46);
-  CHECK(mapfkc::test::slurp(dir / "m2.map") == mapfkc::test::slurp(mapfkc::test::samples("maps/map2.map")));
+  CHECK(mapfkc::test::slurp(dir / "m2.map") ==
+        mapfkc::test::slurp(mapfkc::test::samples("maps/map2.map")));
   r = run_mapfkc("generate map --blocks 3x2 --block-size 4x2 --aisle 2 -o g.map", dir.path());
   REQUIRE(r.exit_code == 0);
   CHECK(mapfkc::read_movingai_map(dir / "g.map").width() == 21);
@@ -26,14 +27,17 @@ TEST_CASE("generate map writes the presets and the general form") {
 TEST_CASE("generate instance writes distinct starts and goals, the same bytes for the same seed") {
   ScratchDir dir;
   const std::string map = (std::filesystem::path(MAPFKC_SAMPLES) / "maps" / "map2.map").string();
-  auto r = run_mapfkc("generate instance --map " + map + " --agents 60 --seed 3 -o a.json", dir.path());
+  auto r =
+      run_mapfkc("generate instance --map " + map + " --agents 60 --seed 3 -o a.json", dir.path());
   REQUIRE(r.exit_code == 0);
   r = run_mapfkc("generate instance --map " + map + " --agents 60 --seed 3 -o b.json", dir.path());
   REQUIRE(r.exit_code == 0);
   CHECK(mapfkc::test::slurp(dir / "a.json") == mapfkc::test::slurp(dir / "b.json"));
   const mapfkc::Instance i = mapfkc::read_instance(dir / "a.json");
   CHECK(i.agents.size() == 60);  // read_instance refuses shared starts or goals
-  r = run_mapfkc("generate instance --map " + map + " --agents 5 --v-max 3 --a-max 1.5 --d-max 1.5 -o c.json", dir.path());
+  r = run_mapfkc(
+      "generate instance --map " + map + " --agents 5 --v-max 3 --a-max 1.5 --d-max 1.5 -o c.json",
+      dir.path());
   REQUIRE(r.exit_code == 0);
   CHECK(mapfkc::read_instance(dir / "c.json").model.v_max == 3.0);
 }

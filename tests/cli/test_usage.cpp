@@ -23,8 +23,8 @@ TEST_CASE("--version prints the version") {
 
 TEST_CASE("every subcommand explains itself with --help") {
   ScratchDir dir;
-  for (const char* name : {"plan", "validate", "convert", "render", "chart", "generate", "generate map",
-                           "generate instance", "bench", "demo"}) {
+  for (const char* name : {"plan", "validate", "convert", "render", "chart", "generate",
+                           "generate map", "generate instance", "bench", "demo"}) {
     CAPTURE(name);
     const auto r = run_mapfkc(std::string(name) + " --help", dir.path());
     CHECK(r.exit_code == 0);
@@ -34,8 +34,8 @@ TEST_CASE("every subcommand explains itself with --help") {
 
 TEST_CASE("usage errors exit 2 with a message") {
   ScratchDir dir;
-  for (const char* args : {"", "frobnicate", "generate", "generate map --bogus", "generate instance --agents x",
-                           "generate map --preset map9 -o m.map"}) {
+  for (const char* args : {"", "frobnicate", "generate", "generate map --bogus",
+                           "generate instance --agents x", "generate map --preset map9 -o m.map"}) {
     CAPTURE(args);
     const auto r = run_mapfkc(args, dir.path());
     CHECK(r.exit_code == 2);

@@ -1,5 +1,4 @@
 #include "mapfkc/format/file_io.hpp"
-
 #include "test_support.hpp"
 
 using namespace mapfkc;
@@ -22,7 +21,8 @@ TEST_CASE("an atomic write leaves exactly the target and no temporary file") {
 
 TEST_CASE("writing into a folder that does not exist is an InputError naming the path") {
   ScratchDir dir;
-  expect_input_error([&] { write_text_file_atomic(dir / "missing" / "out.json", "x"); }, "does not exist");
+  expect_input_error([&] { write_text_file_atomic(dir / "missing" / "out.json", "x"); },
+                     "does not exist");
   CHECK_FALSE(std::filesystem::exists(dir / "missing"));
 }
 

@@ -1,5 +1,4 @@
 #include "mapfkc/format/movingai.hpp"
-
 #include "test_support.hpp"
 
 using namespace mapfkc;
@@ -23,18 +22,22 @@ TEST_CASE("a .map file is parsed and written back byte for byte") {
 }
 
 TEST_CASE("a .map file with CRLF line endings is read") {
-  const Grid g = parse_movingai_map("type octile\r\nheight 1\r\nwidth 2\r\nmap\r\n.@\r\n", "crlf.map");
+  const Grid g =
+      parse_movingai_map("type octile\r\nheight 1\r\nwidth 2\r\nmap\r\n.@\r\n", "crlf.map");
   CHECK(g.width() == 2);
   CHECK_FALSE(g.passable(1, 0));
 }
 
 TEST_CASE("a .map file inconsistent with its header is refused with line and column") {
-  expect_input_error([] { parse_movingai_map("type octile\nheight 2\nwidth 3\nmap\n...\n..\n", "m.map"); },
-                     "m.map: line 6, column 3: row 1 has 2 characters, the header says width 3");
-  expect_input_error([] { parse_movingai_map("type octile\nheight 3\nwidth 3\nmap\n...\n...\n", "m.map"); },
-                     "map has 2 rows, its header says height 3");
-  expect_input_error([] { parse_movingai_map("type octile\nheight 1\nwidth 3\nmap\n...\n...\n", "m.map"); },
-                     "line 6, column 1: more rows than the header's height 1");
+  expect_input_error(
+      [] { parse_movingai_map("type octile\nheight 2\nwidth 3\nmap\n...\n..\n", "m.map"); },
+      "m.map: line 6, column 3: row 1 has 2 characters, the header says width 3");
+  expect_input_error(
+      [] { parse_movingai_map("type octile\nheight 3\nwidth 3\nmap\n...\n...\n", "m.map"); },
+      "map has 2 rows, its header says height 3");
+  expect_input_error(
+      [] { parse_movingai_map("type octile\nheight 1\nwidth 3\nmap\n...\n...\n", "m.map"); },
+      "line 6, column 1: more rows than the header's height 1");
   expect_input_error([] { parse_movingai_map("type octile\nheight x\nwidth 3\nmap\n", "m.map"); },
                      "m.map: line 2, column 8: height: expected an integer, found 'x'");
   expect_input_error([] { parse_movingai_map("type octile\nwidth 3\nheight 1\nmap\n", "m.map"); },
@@ -45,16 +48,19 @@ TEST_CASE("a .map file inconsistent with its header is refused with line and col
 }
 
 TEST_CASE("a map beyond the size limit is refused before allocating it") {
-  expect_input_error([] { parse_movingai_map("type octile\nheight 100000\nwidth 100000\nmap\n", "big.map"); },
-                     "larger than the limit");
+  expect_input_error(
+      [] { parse_movingai_map("type octile\nheight 100000\nwidth 100000\nmap\n", "big.map"); },
+      "larger than the limit");
 }
 
 TEST_CASE("a missing map file is refused naming it") {
-  expect_input_error([] { read_movingai_map("/nonexistent/x.map"); }, "/nonexistent/x.map: cannot open file");
+  expect_input_error([] { read_movingai_map("/nonexistent/x.map"); },
+                     "/nonexistent/x.map: cannot open file");
 }
 
 TEST_CASE("a .scen file is parsed") {
-  const auto entries = parse_scen("version 1\n0\tm.map\t4\t3\t0\t0\t3\t2\t5.0\n1\tm.map\t4\t3\t3\t0\t0\t2\t5.0\n", "s.scen");
+  const auto entries = parse_scen(
+      "version 1\n0\tm.map\t4\t3\t0\t0\t3\t2\t5.0\n1\tm.map\t4\t3\t3\t0\t0\t2\t5.0\n", "s.scen");
   REQUIRE(entries.size() == 2);
   CHECK(entries[0].start == Cell{0, 0});
   CHECK(entries[0].goal == Cell{3, 2});

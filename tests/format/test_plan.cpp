@@ -1,5 +1,4 @@
 #include "mapfkc/format/plan.hpp"
-
 #include "test_support.hpp"
 
 using namespace mapfkc;
@@ -38,7 +37,8 @@ TEST_CASE("the spec's example plan is read") {
   CHECK(p.state_count() == 4);
 }
 
-TEST_CASE("a plan is written deterministically: one state per line, identical bytes on a round trip") {
+TEST_CASE(
+    "a plan is written deterministically: one state per line, identical bytes on a round trip") {
   const Plan p = parse_plan(kSpecExample, "plan.json");
   const std::string text = format_plan(p, "out/plan.json");
   CHECK(text.find("\n        [1.5, 1.0, 1.0, 0.0, 0.0],\n") != std::string::npos);
@@ -48,32 +48,58 @@ TEST_CASE("a plan is written deterministically: one state per line, identical by
 }
 
 TEST_CASE("null limits are kept as null") {
-  const Plan p = parse_plan(with_agents(R"([{"id": 1, "goal": [0, 0], "states": [[0, 0, 0, 0, 0]]}])"), "p.json");
+  const Plan p = parse_plan(
+      with_agents(R"([{"id": 1, "goal": [0, 0], "states": [[0, 0, 0, 0, 0]]}])"), "p.json");
   CHECK_FALSE(p.model.a_max);
   CHECK(format_plan(p, "p.json").find(R"("a_max": null)") != std::string::npos);
 }
 
 TEST_CASE("malformed plans are refused with the JSON path") {
-  expect_input_error([] { parse_plan(with_agents(R"([{"id": 0, "goal": [0, 0], "states": []}])"), "plan.json"); },
-                     "plan.json: /agents/0/states: expected an array of at least 1 elements");
-  expect_input_error([] { parse_plan(with_agents(R"([{"id": 0, "goal": [0, 0], "states": [[0, 0, 0, 0]]}])"), "plan.json"); },
-                     "plan.json: /agents/0/states/0: a state must be five numbers");
-  expect_input_error([] { parse_plan(with_agents(R"([{"id": 0, "goal": [0, 0], "states": [[0, 0, 0, 0, 0], [1, 0, "x", 0, 0]]}])"), "plan.json"); },
-                     "plan.json: /agents/0/states/1/2: expected a number, found a string");
-  expect_input_error([] { parse_plan(with_agents(R"([{"id": 0, "goal": [0, 0], "states": [[1e999, 0, 0, 0, 0]]}])"), "plan.json"); },
-                     "not a finite number");
-  expect_input_error([] { parse_plan(with_agents(R"([{"id": 3, "goal": [0, 0], "states": [[0, 0, 0, 0, 0]]}, {"id": 3, "goal": [1, 0], "states": [[0, 1, 0, 0, 0]]}])"), "plan.json"); },
-                     "plan.json: /agents/1/id: duplicate agent id 3");
-  expect_input_error([] { parse_plan(with_agents(R"([{"id": 0, "states": [[0, 0, 0, 0, 0]]}])"), "plan.json"); },
-                     "/agents/0: missing field \"goal\"");
-  expect_input_error([] { parse_plan(with_agents(R"({"id": 0})"), "plan.json"); }, "/agents: expected an array, found an object");
-  expect_input_error([] { parse_plan(R"({"format": "mapfkc.plan", "version": "1"})", "plan.json"); },
-                     "/version: expected a number, found a string");
+  expect_input_error(
+      [] { parse_plan(with_agents(R"([{"id": 0, "goal": [0, 0], "states": []}])"), "plan.json"); },
+      "plan.json: /agents/0/states: expected an array of at least 1 elements");
+  expect_input_error(
+      [] {
+        parse_plan(with_agents(R"([{"id": 0, "goal": [0, 0], "states": [[0, 0, 0, 0]]}])"),
+                   "plan.json");
+      },
+      "plan.json: /agents/0/states/0: a state must be five numbers");
+  expect_input_error(
+      [] {
+        parse_plan(
+            with_agents(
+                R"([{"id": 0, "goal": [0, 0], "states": [[0, 0, 0, 0, 0], [1, 0, "x", 0, 0]]}])"),
+            "plan.json");
+      },
+      "plan.json: /agents/0/states/1/2: expected a number, found a string");
+  expect_input_error(
+      [] {
+        parse_plan(with_agents(R"([{"id": 0, "goal": [0, 0], "states": [[1e999, 0, 0, 0, 0]]}])"),
+                   "plan.json");
+      },
+      "not a finite number");
+  expect_input_error(
+      [] {
+        parse_plan(
+            with_agents(
+                R"([{"id": 3, "goal": [0, 0], "states": [[0, 0, 0, 0, 0]]}, {"id": 3, "goal": [1, 0], "states": [[0, 1, 0, 0, 0]]}])"),
+            "plan.json");
+      },
+      "plan.json: /agents/1/id: duplicate agent id 3");
+  expect_input_error(
+      [] { parse_plan(with_agents(R"([{"id": 0, "states": [[0, 0, 0, 0, 0]]}])"), "plan.json"); },
+      "/agents/0: missing field \"goal\"");
+  expect_input_error([] { parse_plan(with_agents(R"({"id": 0})"), "plan.json"); },
+                     "/agents: expected an array, found an object");
+  expect_input_error(
+      [] { parse_plan(R"({"format": "mapfkc.plan", "version": "1"})", "plan.json"); },
+      "/version: expected a number, found a string");
 }
 
 TEST_CASE("a well-formed but physically wrong plan is read, for the validator to judge") {
   // Time goes backwards, a negative speed, a heading of 400 and a state off the map.
   const Plan p = parse_plan(with_agents(R"([{"id": 0, "goal": [9, 9],
-      "states": [[5, 0, 0, 400, -1], [1, 20, -3, 0, 7]]}])"), "plan.json");
+      "states": [[5, 0, 0, 400, -1], [1, 20, -3, 0, 7]]}])"),
+                            "plan.json");
   CHECK(p.agents[0].states.size() == 2);
 }

@@ -1,7 +1,6 @@
-#include "mapfkc/format/report.hpp"
-
 #include <algorithm>
 
+#include "mapfkc/format/report.hpp"
 #include "test_support.hpp"
 
 using namespace mapfkc;
@@ -70,5 +69,6 @@ TEST_CASE("violations sort by time, then type, then agents") {
 TEST_CASE("a report with an unknown violation type is refused") {
   std::string text = format_report(sample_report());
   text.replace(text.find("\"speed\""), 7, "\"spood\"");
-  expect_input_error([&] { parse_report(text, "r.json"); }, "r.json: /violations/0/type: unknown violation type \"spood\"");
+  expect_input_error([&] { parse_report(text, "r.json"); },
+                     "r.json: /violations/0/type: unknown violation type \"spood\"");
 }

@@ -1,9 +1,8 @@
-#include "mapfkc/generate/instance_generator.hpp"
-
 #include <set>
 
 #include "mapfkc/format/instance.hpp"
 #include "mapfkc/format/movingai.hpp"
+#include "mapfkc/generate/instance_generator.hpp"
 #include "mapfkc/generate/warehouse_map.hpp"
 #include "test_support.hpp"
 
@@ -90,5 +89,6 @@ TEST_CASE("a map too small for the agents is refused, not filled with an ill-for
   // Without shelves only the two station cells can hold a task endpoint.
   map.grid = Grid({"......", "......"});
   spec.agents = 3;
-  mapfkc::test::expect_input_error([&] { generate_instance(map, spec); }, "keeping the instance well-formed");
+  mapfkc::test::expect_input_error([&] { generate_instance(map, spec); },
+                                   "keeping the instance well-formed");
 }

@@ -1,8 +1,7 @@
-#include "mapfkc/generate/warehouse_map.hpp"
-
 #include <algorithm>
 
 #include "mapfkc/format/movingai.hpp"
+#include "mapfkc/generate/warehouse_map.hpp"
 #include "test_support.hpp"
 
 using namespace mapfkc;
@@ -68,17 +67,21 @@ TEST_CASE("the paper's presets have the paper's sizes, blocks and a free station
     // Spread symmetrically: top-bottom mirror exactly; left-right (beside
     // the station column) the gaps differ by at most one cell.
     for (int y = 0; y < g.height(); ++y) {
-      for (int x = 1; x < g.width(); ++x) REQUIRE(g.passable(x, y) == g.passable(x, g.height() - 1 - y));
+      for (int x = 1; x < g.width(); ++x)
+        REQUIRE(g.passable(x, y) == g.passable(x, g.height() - 1 - y));
     }
     int row = 0;  // the first row through a line of blocks
-    while (std::all_of(g.rows()[static_cast<std::size_t>(row)].begin(), g.rows()[static_cast<std::size_t>(row)].end(),
+    while (std::all_of(g.rows()[static_cast<std::size_t>(row)].begin(),
+                       g.rows()[static_cast<std::size_t>(row)].end(),
                        [](char c) { return c == '.'; })) {
       ++row;
     }
     std::vector<int> gaps{0};
     for (int x = 1; x < g.width(); ++x) {
-      if (g.passable(x, row)) ++gaps.back();
-      else if (gaps.back() > 0) gaps.push_back(0);
+      if (g.passable(x, row))
+        ++gaps.back();
+      else if (gaps.back() > 0)
+        gaps.push_back(0);
     }
     CHECK(gaps.size() == static_cast<std::size_t>(e.blocks == 25 ? 6 : e.blocks == 100 ? 11 : 16));
     const auto [low, high] = std::minmax_element(gaps.begin(), gaps.end());
@@ -90,7 +93,8 @@ TEST_CASE("the paper's presets have the paper's sizes, blocks and a free station
 TEST_CASE("the committed sample maps are exactly the presets") {
   for (const char* name : {"map1", "map2", "map3"}) {
     CAPTURE(name);
-    const Grid committed = read_movingai_map(mapfkc::test::samples(std::string("maps/") + name + ".map"));
+    const Grid committed =
+        read_movingai_map(mapfkc::test::samples(std::string("maps/") + name + ".map"));
     CHECK(committed == warehouse_map(*warehouse_preset(name)));
   }
 }
@@ -106,6 +110,14 @@ TEST_CASE("a general layout with an aisle width has the derived size") {
 }
 
 TEST_CASE("blocks that do not fit are refused") {
-  mapfkc::test::expect_input_error([] { warehouse_map(WarehouseLayout{5, 5, 10, 2, 46, 24}); }, "do not fit");
-  mapfkc::test::expect_input_error([] { warehouse_map(WarehouseLayout{1, 1, 0, 2, 46, 24}); }, "block sizes positive");
+  mapfkc::test::expect_input_error(
+      [] {
+        warehouse_map(WarehouseLayout{5, 5, 10, 2, 46, 24});
+      },
+      "do not fit");
+  mapfkc::test::expect_input_error(
+      [] {
+        warehouse_map(WarehouseLayout{1, 1, 0, 2, 46, 24});
+      },
+      "block sizes positive");
 }

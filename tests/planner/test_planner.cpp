@@ -220,8 +220,10 @@ TEST_CASE("the baseline's plan: a_max and d_max null, speed jumps, the metadata 
   CHECK_FALSE(validator::validate(r.plan, real).valid);
 
   const PlanResult k = plan_instance(instance, with(Heuristic::h3, 0.25));
-  CHECK(k.plan.planner ==
-        Json{{"algorithm", "sipp-mapfkc"}, {"speed_step", 0.25}, {"heuristic", "h3"}, {"arrival_resolution", 0.01}});
+  CHECK(k.plan.planner == Json{{"algorithm", "sipp-mapfkc"},
+                               {"speed_step", 0.25},
+                               {"heuristic", "h3"},
+                               {"arrival_resolution", 0.01}});
   CHECK(k.plan.model == instance.model);
 }
 

@@ -12,7 +12,6 @@
 
 using namespace mapfkc;
 
-
 TEST_CASE("validator golden: the report of a plan with many violations") {
   const Plan plan = read_plan(std::string(MAPFKC_TEST_DATA) + "/validator/golden_plan.json");
   const Report report = validator::validate(plan);

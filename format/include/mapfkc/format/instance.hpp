@@ -28,7 +28,9 @@ struct Instance {
   Model model;
   std::vector<InstanceAgent> agents;  // priority order, first is highest
 
-  const Model& model_of(const InstanceAgent& agent) const { return agent.model ? *agent.model : model; }
+  const Model& model_of(const InstanceAgent& agent) const {
+    return agent.model ? *agent.model : model;
+  }
 };
 
 inline constexpr std::string_view kInstanceFormat = "mapfkc.instance";
@@ -44,8 +46,8 @@ void write_instance(const Instance& instance, const std::filesystem::path& out_p
 /// Options for turning a MovingAI .scen into an instance.
 struct ScenOptions {
   std::optional<std::filesystem::path> map_file;  // default: the map named in the .scen
-  std::size_t max_agents = 0;                      // 0 = all entries
-  std::optional<std::uint64_t> heading_seed;       // random headings; default all east
+  std::size_t max_agents = 0;                     // 0 = all entries
+  std::optional<std::uint64_t> heading_seed;      // random headings; default all east
   Model model;
 };
 Instance read_scen_instance(const std::filesystem::path& scen_path, const ScenOptions& options);

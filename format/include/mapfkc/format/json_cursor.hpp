@@ -4,11 +4,10 @@
 #pragma once
 
 #include <cstddef>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 namespace mapfkc {
 
@@ -41,7 +40,7 @@ class JsonCursor {
   double number() const;  // finite
   double positive_number() const;
   std::optional<double> positive_number_or_null() const;
-  int integer() const;   // an integral value in int range
+  int integer() const;  // an integral value in int range
   std::string string() const;
 
   [[noreturn]] void fail(const std::string& message) const;

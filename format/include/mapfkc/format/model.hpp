@@ -8,10 +8,10 @@ namespace mapfkc {
 
 struct Model {
   double radius_m = 0.5;
-  double v_max = 2.0;                // m/s
+  double v_max = 2.0;                 // m/s
   std::optional<double> a_max = 1.0;  // m/s^2; nullopt = unlimited
   std::optional<double> d_max = 1.0;  // m/s^2, positive; nullopt = unlimited
-  double turn_time_s = 1.0;          // seconds per 90 degrees in place
+  double turn_time_s = 1.0;           // seconds per 90 degrees in place
   friend bool operator==(const Model&, const Model&) = default;
 };
 

@@ -14,15 +14,15 @@ namespace mapfkc {
 
 /// The violation types of the spec, in the order they sort by.
 inline constexpr std::string_view kViolationTypes[] = {
-    "acceleration", "collision", "deceleration", "goal",      "heading",    "inconsistent_motion",
-    "obstacle",     "out_of_bounds", "speed",    "start",     "time_order", "turn_rate"};
+    "acceleration", "collision",     "deceleration", "goal",  "heading",    "inconsistent_motion",
+    "obstacle",     "out_of_bounds", "speed",        "start", "time_order", "turn_rate"};
 bool is_violation_type(std::string_view type);
 
 struct Violation {
   std::string type;
-  std::vector<int> agents;    // one id ("agent") or a pair ("agents")
-  std::optional<int> state;   // index of the state that begins the faulty segment
-  double t = 0.0;             // when it happens (a collision: t_begin)
+  std::vector<int> agents;      // one id ("agent") or a pair ("agents")
+  std::optional<int> state;     // index of the state that begins the faulty segment
+  double t = 0.0;               // when it happens (a collision: t_begin)
   std::optional<double> value;  // the measured quantity
   std::optional<double> limit;  // the limit it breaks
   // Contact episodes (collision; obstacle where known):
@@ -30,9 +30,9 @@ struct Violation {
   std::optional<double> t_worst;
   std::optional<double> min_distance;
   std::optional<double> required;
-  std::optional<Point> at;     // where (the midpoint of the pair at t_worst)
-  std::optional<Cell> cell;    // the blocked cell hit (obstacle)
-  std::string detail;          // one line for people; may be empty
+  std::optional<Point> at;   // where (the midpoint of the pair at t_worst)
+  std::optional<Cell> cell;  // the blocked cell hit (obstacle)
+  std::string detail;        // one line for people; may be empty
 
   /// The spec's order: time, then type, then agent ids (then the rest, so
   /// that the order is total and output stable).

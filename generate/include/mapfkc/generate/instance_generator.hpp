@@ -22,6 +22,7 @@ Instance generate_instance(const MapRef& map, const InstanceSpec& spec);
 
 /// Indices of agents with no path from start to goal that avoids every other
 /// agent's start and goal (empty: the instance is well-formed).
-std::vector<std::size_t> ill_formed_agents(const Grid& grid, const std::vector<InstanceAgent>& agents);
+std::vector<std::size_t> ill_formed_agents(const Grid& grid,
+                                           const std::vector<InstanceAgent>& agents);
 
 }  // namespace mapfkc::generate

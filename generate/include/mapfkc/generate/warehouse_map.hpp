@@ -11,12 +11,12 @@
 namespace mapfkc::generate {
 
 struct WarehouseLayout {
-  int blocks_x = 5;        // blocks across (columns of blocks)
-  int blocks_y = 5;        // blocks down (rows of blocks)
-  int block_width = 5;     // cells, along x
-  int block_height = 2;    // cells, along y
-  int width = 46;          // map width in cells
-  int height = 24;         // map height in cells
+  int blocks_x = 5;      // blocks across (columns of blocks)
+  int blocks_y = 5;      // blocks down (rows of blocks)
+  int block_width = 5;   // cells, along x
+  int block_height = 2;  // cells, along y
+  int width = 46;        // map width in cells
+  int height = 24;       // map height in cells
 };
 
 /// The paper's Map1, Map2 or Map3 ("map1", "map2", "map3"); nullopt otherwise.
