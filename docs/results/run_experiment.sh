@@ -2,18 +2,21 @@
 # Reproduces the paper's experiment (Section 5) at the scale recorded in
 # docs/results.md: three maps, both robot settings, H1/H2/H3 over the paper's
 # speed steps, and the fixed-speed baselines. Writes CSVs and plots here.
-# Usage: docs/results/run_experiment.sh [path/to/mapfkc]
+# Usage: docs/results/run_experiment.sh [path/to/mapfkc [map1|map2|map3 ...]]
+# With map names, only those maps run (two shells can then share the work).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 mapfkc=${1:-$root/build/mapfkc}
+shift $(($# > 0 ? 1 : 0))
+only=" $* "
 maps=$root/samples/maps
 
 # name map agents instances
 runs=(
-  "map1 map1.map 30 10"
-  "map2 map2.map 40 3"
-  "map3 map3.map 40 2"
+  "map1 map1.map 30 50"
+  "map2 map2.map 100 25"
+  "map3 map3.map 200 10"
 )
 # bench exits 1 when a run is unsolved (e.g. over its time limit): recorded
 # in the CSV, not a reason to stop. Exit 2 (bad input) stops the script.
@@ -25,6 +28,7 @@ settings=(
 )
 for run in "${runs[@]}"; do
   read -r name map agents instances <<<"$run"
+  [ "$only" = "  " ] || [[ "$only" == *" $name "* ]] || continue
   for setting in "${settings[@]}"; do
     tag=${setting%%|*}
     flags=${setting#*|}
