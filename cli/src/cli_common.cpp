@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 
 #include "mapfkc/format/input_error.hpp"
 
@@ -26,8 +28,28 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& flag)
   return {w, h};
 }
 
+namespace {
+
+CLI::Validator finite_number_check(bool zero_allowed) {
+  const std::string what = zero_allowed ? "zero or a positive number" : "a positive number";
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        const bool parsed = !text.empty() && end == text.c_str() + text.size();
+        if (parsed && std::isfinite(v) && (v > 0.0 || (zero_allowed && v == 0.0))) return {};
+        return "must be " + what + ", found '" + text + "'";
+      },
+      zero_allowed ? "NONNEGATIVE" : "POSITIVE");
+}
+
+}  // namespace
+
+CLI::Validator positive_number() { return finite_number_check(false); }
+CLI::Validator non_negative_number() { return finite_number_check(true); }
+
 void ModelFlags::add_to(CLI::App& cmd) {
-  auto positive = CLI::PositiveNumber;
+  const CLI::Validator positive = positive_number();
   cmd.add_option("--v-max", v_max, "Maximum speed, m/s")->check(positive)->group("Model");
   cmd.add_option("--a-max", a_max, "Maximum acceleration, m/s^2")->check(positive)->group("Model");
   cmd.add_option("--d-max", d_max, "Maximum deceleration, m/s^2 (positive)")
@@ -35,7 +57,7 @@ void ModelFlags::add_to(CLI::App& cmd) {
       ->group("Model");
   cmd.add_option("--radius", radius, "Agent radius, m")->check(positive)->group("Model");
   cmd.add_option("--turn-time", turn_time, "Seconds for a 90 degree turn in place")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->group("Model");
 }
 
@@ -61,7 +83,7 @@ void add_arrival_resolution_option(CLI::App& cmd, double& seconds) {
                  "Seconds: arrivals at a moving state this close to one already reached are\n"
                  "not searched again (0 = exact search; it can take exponentially long at\n"
                  "fine speed steps). Plans stay feasible; arrivals may be later by about this")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
 }
 

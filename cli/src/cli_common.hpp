@@ -23,6 +23,11 @@ struct ModelFlags {
   bool any() const { return v_max || a_max || d_max || radius || turn_time; }
 };
 
+/// Checks for numeric flags, with one-line messages ("must be a positive
+/// number, found '-3'"); nan and inf are refused as well.
+CLI::Validator positive_number();
+CLI::Validator non_negative_number();
+
 /// "h1", "h2" or "h3"; InputError naming `flag` otherwise.
 planner::Heuristic parse_heuristic(const std::string& name,
                                    const std::string& flag = "--heuristic");

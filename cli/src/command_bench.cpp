@@ -80,6 +80,9 @@ int run(const BenchFlags& f) {
                        "a fixed speed must be in (0, v_max], found " + std::to_string(v));
     }
   }
+  // Outputs are written at the end: refuse a bad path before hours of runs.
+  if (!f.csv.empty()) check_output_path(f.csv);
+  if (!f.plot.empty()) check_output_path(f.plot);
   const bool terminal = stderr_is_terminal();
   const std::vector<BenchRow> rows =
       run_bench(config, terminal ? show_progress : std::function<void(const BenchProgress&)>{});
@@ -120,8 +123,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                   "Agents per instance: one number, or one per --map (comma-separated)")
       ->required()
       ->delimiter(',');
-  cmd->add_option("--instances", f->instances, "Instances per map (seeds seed, seed+1, ...)")
-      ->check(CLI::PositiveNumber)
+  cmd->add_option("--instances", f->instances,
+                  "Instances per map (seeds seed, seed+1, ...), at most 10000")
+      ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   cmd->add_option("--seed", f->seed, "First instance seed")->capture_default_str();
   cmd->add_option("--speed-steps", f->speed_steps,
@@ -137,7 +141,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   f->model.add_to(*cmd);
   cmd->add_option("--time-limit", f->time_limit_s, "Seconds per run (0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   add_arrival_resolution_option(*cmd, f->arrival_resolution_s);
   cmd->add_option("--csv", f->csv, "Write one row per run to this CSV file");
   cmd->add_option("--plot", f->plot, "Write the runtime and cost plots to this PNG file");

@@ -38,9 +38,7 @@ void add_convert_command(CLI::App& app, int& exit_code) {
       ->required()
       ->check(CLI::IsMember({"lacam"}));
   cmd->add_option("--map", flags->map, "The .map file the solution was planned on")->required();
-  cmd->add_option("--dt", flags->dt, "Seconds per timestep")
-      ->required()
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--dt", flags->dt, "Seconds per timestep")->required()->check(positive_number());
   cmd->add_option("-o,--output", flags->out, "The plan to write (mapfkc.plan JSON)")->required();
   flags->model.add_to(*cmd);
   cmd->callback([flags, &exit_code] {

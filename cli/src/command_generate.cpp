@@ -85,7 +85,7 @@ void add_instance_command(CLI::App& generate, int& exit_code) {
   cmd->add_option("--map", flags->map, "The .map file")->required();
   cmd->add_option("--agents", flags->agents, "Number of agents")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--seed", flags->seed, "Random seed; the same seed gives the same bytes")
       ->capture_default_str();
   flags->model.add_to(*cmd);

@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/instance.hpp"
 #include "mapfkc/format/plan.hpp"
@@ -131,7 +132,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--time-limit", flags->time_limit,
                   "Seconds for the whole run; agents not planned by then are listed as\n"
                   "unsolved and left out of the plan (0 = no limit)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   add_arrival_resolution_option(*cmd, flags->arrival_resolution);
   cmd->add_flag("--stats", flags->stats,
@@ -143,6 +144,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ".scen: v_max 2 m/s, a_max = d_max = 1 m/s^2, radius 0.5 m, turn_time 1 s.");
   cmd->callback([flags, &exit_code] {
     const Instance instance = load_instance(*flags);
+    if (!flags->out.empty()) check_output_path(flags->out);  // before a long search, not after
     planner::PlannerOptions options = options_from(*flags);
     ProgressLine progress(stderr_is_terminal());
     options.on_progress = [&progress](const planner::Progress& p) { progress.update(p); };

@@ -117,9 +117,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", flags->out, "Output .mp4 (or .png with --at)")->required();
   cmd->add_option("--size", flags->size, "Frame size WxH in pixels (default 1280x720)");
   cmd->add_option("--fps", flags->fps, "Video frames per second (default 30)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--speed", flags->speed, "Plan seconds per video second (default 1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   CLI::Option* from =
       cmd->add_option("--from", flags->from, "First plan time shown, s (default 0)");
   CLI::Option* to =
@@ -131,7 +131,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--trails", flags->trails,
                   "Trail behind each agent, plan seconds (default 0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   cmd->add_option(
       "--report", flags->report,
       "A validation report (mapfkc.report): ring and describe each violation while it lasts");

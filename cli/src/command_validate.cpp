@@ -74,7 +74,7 @@ void add_validate_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"lacam"}));
   cmd->add_option("--map", flags->map, "The .map file of an imported solution");
   cmd->add_option("--dt", flags->dt, "Seconds per timestep of an imported solution")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--report", flags->report,
                   "Also write the mapfkc.report JSON to this file (written whole or not at all)");
   cmd->add_option(
@@ -84,7 +84,7 @@ void add_validate_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--tolerance", flags->tolerance,
                   "Tolerance in the unit of each quantity (m, s, m/s, m/s^2, degrees)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   flags->model.add_to(*cmd);
   cmd->footer(

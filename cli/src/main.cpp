@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // One line, like every other input error; the usage is one --help away.
+    std::cerr << "mapfkc: error: " << e.what() << " (see --help)\n";
     return 2;
   } catch (const mapfkc::InputError& e) {
     std::cerr << "mapfkc: error: " << e.what() << "\n";

@@ -41,7 +41,9 @@ fs::path temporary_beside(const fs::path& target) {
   return folder / name;
 }
 
-void check_folder(const fs::path& target) {
+}  // namespace
+
+void check_output_path(const fs::path& target) {
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
   if (!fs::is_directory(folder, ec)) {
@@ -50,12 +52,14 @@ void check_folder(const fs::path& target) {
   }
   if (fs::is_directory(target, ec))
     throw InputError(target.string(), "", "cannot write: is a directory");
+  if (::access(folder.c_str(), W_OK) != 0) {
+    throw InputError(target.string(), "",
+                     "cannot write: folder '" + folder.string() + "' is not writable");
+  }
 }
 
-}  // namespace
-
 TemporaryOutput::TemporaryOutput(const fs::path& target) : target_(target) {
-  check_folder(target);
+  check_output_path(target);
   temporary_ = temporary_beside(target);
 }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
@@ -96,7 +97,12 @@ VideoStats render_video(const Plan& plan, const Report* report, const VideoOptio
 void render_frame_png(const Plan& plan, const Report* report, const VideoOptions& options, double t,
                       const std::filesystem::path& out) {
   check_options(options);
-  if (!std::isfinite(t)) throw InputError(kOptions, "at", "must be a finite time");
+  if (!std::isfinite(t) || t < 0.0) {
+    std::ostringstream found;
+    found << t;
+    throw InputError(kOptions, "at",
+                     "must be a time from 0 s on (plans start at 0), found " + found.str());
+  }
   if (!has_extension(out, ".png"))
     throw InputError(out.string(), "", "a frame must be a .png file");
   TemporaryOutput temporary(out);  // checks the folder before the work

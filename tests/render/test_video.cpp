@@ -181,6 +181,9 @@ TEST_CASE("bad video input is an InputError and leaves no file") {
   endless.speed = 1e-9;
   test::expect_input_error([&] { render_video(plan, nullptr, endless, dir / "v.mp4"); }, "frames");
   test::expect_input_error(
-      [&] { render_frame_png(plan, nullptr, options, std::nan(""), dir / "f.png"); }, "finite");
+      [&] { render_frame_png(plan, nullptr, options, std::nan(""), dir / "f.png"); },
+      "from 0 s on");
+  test::expect_input_error([&] { render_frame_png(plan, nullptr, options, -0.5, dir / "f.png"); },
+                           "found -0.5");
   CHECK(std::filesystem::is_empty(dir.path()));
 }

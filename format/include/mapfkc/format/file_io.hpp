@@ -12,6 +12,10 @@ namespace mapfkc {
 /// Reads a file whole; InputError if it is missing, unreadable or too large.
 std::string read_text_file(const std::filesystem::path& path);
 
+/// InputError unless a file can be created at `target` (its folder exists
+/// and is writable, and it is not a folder): long jobs check this first.
+void check_output_path(const std::filesystem::path& target);
+
 /// Writes text atomically; InputError if the target folder cannot be written.
 void write_text_file_atomic(const std::filesystem::path& path, std::string_view text);
 
