@@ -61,7 +61,7 @@ def main(path):
     for v in sorted(fixed):
         runs = fixed[v]
         unsolved = sum(1 for r in runs if r["solved"] != "1")
-        print(f"Fixed speed {v:g} m/s: {runtime(runs)} s, sum of costs "
+        print(f"- Fixed speed {v:g} m/s: {runtime(runs)} s, sum of costs "
               f"{mean_of('sum_of_costs', 1)(runs)} s" + (f", {unsolved} unsolved" if unsolved else ""))
 
 
