@@ -30,6 +30,7 @@ struct PlanFlags {
   double arrival_resolution = planner::PlannerOptions{}.arrival_resolution_s;
   bool stats = false;
   bool sees_endpoints = false;
+  double suboptimality = 1.0;
   ModelFlags model;
 };
 
@@ -44,6 +45,7 @@ planner::PlannerOptions options_from(const PlanFlags& f) {
   o.arrival_resolution_s = f.arrival_resolution;
   o.stats_in_plan = f.stats;
   o.heuristic_sees_endpoints = f.sees_endpoints;
+  o.suboptimality = f.suboptimality;
   return o;
 }
 
@@ -143,6 +145,13 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                 "Not the paper's: the heuristic also routes around the starts and goals held\n"
                 "for agents not planned yet (a reverse Dijkstra per agent). Each agent stays\n"
                 "optimal; ties may break differently (recorded in the plan's \"planner\")");
+  cmd->add_option("--suboptimality", flags->suboptimality,
+                  "Not the paper's: W >= 1 runs each agent's search as weighted A* (f = g + W h);\n"
+                  "each agent arrives at most W times as late as it could against the agents\n"
+                  "planned before it, in far fewer expansions (1 = the paper's optimal search;\n"
+                  "recorded in the plan's \"planner\"). See docs/performance.md")
+      ->check(CLI::Range(1.0, planner::kMaxSuboptimality))
+      ->capture_default_str();
   cmd->add_flag("--stats", flags->stats,
                 "Also record runtime and expansions in the plan's \"planner\" field (the plan's\n"
                 "bytes then depend on the machine)");

@@ -162,6 +162,7 @@ Json planner_metadata(const PlannerOptions& options) {
   meta["heuristic"] = heuristic_name(options.heuristic);
   if (!options.fixed_speed) meta["arrival_resolution"] = options.arrival_resolution_s;
   if (options.heuristic_sees_endpoints) meta["heuristic_sees_endpoints"] = true;
+  if (options.suboptimality != 1.0) meta["suboptimality"] = options.suboptimality;
   if (options.order == Order::random) {
     meta["order"] = "random";
     meta["seed"] = options.seed;
@@ -298,7 +299,8 @@ class PrioritizedRun {
                            options_.heuristic_sees_endpoints ? &reservations_ : nullptr);
     const int start_dir = direction_of_degrees(agent.heading_deg);
     ctx.domain.set_agent(agent.start, start_dir < 0 ? 0 : start_dir, agent.goal, ctx.heuristic);
-    const SearchResult found = sipp_.search(ctx.domain, deadline_, options_.arrival_resolution_s);
+    const SearchResult found =
+        sipp_.search(ctx.domain, {deadline_, options_.arrival_resolution_s, options_.suboptimality});
     stats.expansions += found.expansions;
     if (found.status != SearchStatus::found) {
       hold_endpoints(agent, +1);  // unplanned: reserved as for any agent not planned yet
@@ -344,6 +346,10 @@ PlanResult plan_instance(const Instance& instance, const PlannerOptions& options
   }
   if (!(options.arrival_resolution_s >= 0.0) || !std::isfinite(options.arrival_resolution_s)) {
     bad_option("arrival_resolution_s", "must be zero (exact) or positive");
+  }
+  if (!(options.suboptimality >= 1.0 && options.suboptimality <= kMaxSuboptimality)) {
+    bad_option("suboptimality", "must be in [1, " + number_text(kMaxSuboptimality) + "], found " +
+                                    number_text(options.suboptimality));
   }
   check_instance_agents(instance, "instance");
   return PrioritizedRun(instance, options).run();

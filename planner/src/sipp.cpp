@@ -138,11 +138,11 @@ void Sipp::open_pieces(const Successor& s, std::int32_t parent, std::int32_t reu
     if (reused >= 0) {
       piece.node = reused;
       nodes_[static_cast<std::size_t>(reused)].node = node;
-      open_.update(reused, node.lo + s.h, node.lo);
+      open_.update(reused, node.lo + weight_ * s.h, node.lo);
     } else {
       piece.node = static_cast<std::int32_t>(nodes_.size());
       nodes_.push_back(Record{node, kOpen});
-      open_.push(piece.node, node.lo + s.h, node.lo);
+      open_.push(piece.node, node.lo + weight_ * s.h, node.lo);
     }
   }
 }
@@ -200,10 +200,11 @@ void Sipp::splice(Slot& slot, std::span<const Window> list, std::size_t from, st
   }
 }
 
-SearchResult Sipp::search(SearchDomain& domain, std::optional<Clock::time_point> deadline,
-                          double arrival_resolution_s) {
+SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) {
   reset(domain.state_count());
-  resolution_s_ = arrival_resolution_s;
+  resolution_s_ = settings.arrival_resolution_s;
+  weight_ = settings.weight;
+  const std::optional<Clock::time_point>& deadline = settings.deadline;
   SearchResult result;
   Successor start;
   if (!domain.start(start)) return result;

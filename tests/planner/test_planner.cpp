@@ -437,3 +437,26 @@ TEST_CASE(
           doctest::Approx(plan_instance(one, with(h)).stats.sum_of_costs).epsilon(1e-9));
   }
 }
+
+TEST_CASE("--suboptimality W: feasible, named in the metadata, each agent within W of the optimum") {
+  const Instance instance = generated("map1.map", 20, 7);
+  PlannerOptions weighted = with(Heuristic::h2);
+  weighted.suboptimality = 1.5;
+  const PlanResult r = plan_instance(instance, weighted);
+  CHECK(r.unsolved_ids.empty());
+  test::check_plan(instance, r);
+  CHECK(r.plan.planner["suboptimality"] == 1.5);
+  CHECK(plan_instance(instance, with(Heuristic::h2)).plan.planner.count("suboptimality") == 0);
+  // The first agent sees only held endpoints, the same for both searches.
+  Instance one = instance;
+  one.agents.resize(1);
+  const double optimum = plan_instance(one, with(Heuristic::h2)).stats.sum_of_costs;
+  const double found = plan_instance(one, weighted).stats.sum_of_costs;
+  CHECK(found >= optimum - 1e-9);
+  CHECK(found <= 1.5 * optimum + 1e-9);
+  for (double bad : {0.5, 0.0, 101.0, std::numeric_limits<double>::quiet_NaN()}) {
+    PlannerOptions o = with(Heuristic::h2);
+    o.suboptimality = bad;
+    test::expect_input_error([&] { plan_instance(instance, o); }, "suboptimality: must be in [1, 100]");
+  }
+}

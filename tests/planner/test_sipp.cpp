@@ -100,6 +100,7 @@ TEST_CASE(
   std::uint64_t rng = 11;
   int compared = 0;
   int delayed = 0;
+  int later_when_weighted = 0;
   for (int trial = 0; trial < 150; ++trial) {
     CAPTURE(trial);
     World w(test::random_rows(6, 5, 15, rng), table, trial % 2 == 0 ? 1.0 : 0.5);
@@ -137,6 +138,17 @@ TEST_CASE(
     REQUIRE(coarse.status == SearchStatus::found);
     CHECK(coarse.path.back().arrival_s == doctest::Approx(reference * kTick).epsilon(1e-9));
     check_respects(w, w.domain.trajectory(coarse.path));
+    // Weighted A* (--suboptimality): feasible, never earlier than the
+    // optimum, never later than W times it.
+    for (double weight : {1.5, 3.0}) {
+      const SearchResult weighted = w.plan(start, dir, goal, 0.0, weight);
+      REQUIRE(weighted.status == SearchStatus::found);
+      const double arrival = weighted.path.back().arrival_s;
+      CHECK(arrival >= reference * kTick - 1e-9);
+      CHECK(arrival <= weight * reference * kTick + 1e-9);
+      if (arrival > reference * kTick + 1e-9) ++later_when_weighted;
+      check_respects(w, w.domain.trajectory(weighted.path));
+    }
     const Trajectory tr = w.domain.trajectory(r.path);
     check_respects(w, tr);
     ++compared;
@@ -147,6 +159,7 @@ TEST_CASE(
   }
   CHECK(compared > 80);
   CHECK(delayed > 20);
+  CHECK(later_when_weighted > 0);  // the weight changes what is found
 }
 
 TEST_CASE("a moving agent cannot wait: the optimum departs later and passes at full speed") {
@@ -201,6 +214,6 @@ TEST_CASE("the deadline stops a search") {
   for (int x = 0; x < 48; x += 3) w.reservations.reserve(x, {x * 0.3, x * 0.3 + 2});
   w.heuristic.set_goal(w.grid, w.free, {47, 0});
   w.domain.set_agent({0, 0}, 0, {47, 0}, w.heuristic);
-  const SearchResult r = w.sipp.search(w.domain, Sipp::Clock::now() - std::chrono::seconds(1));
+  const SearchResult r = w.sipp.search(w.domain, {.deadline = Sipp::Clock::now() - std::chrono::seconds(1)});
   CHECK((r.status == SearchStatus::timed_out || r.expansions < 256));
 }

@@ -35,10 +35,11 @@ struct World {
         turn_s(turn) {}
 
   /// The earliest arrival at rest at the goal, or nothing.
-  planner::SearchResult plan(Cell start, int dir, Cell goal, double arrival_resolution_s = 0.0) {
+  planner::SearchResult plan(Cell start, int dir, Cell goal, double arrival_resolution_s = 0.0,
+                             double weight = 1.0) {
     heuristic.set_goal(grid, free, goal);
     domain.set_agent(start, dir, goal, heuristic);
-    return sipp.search(domain, std::nullopt, arrival_resolution_s);
+    return sipp.search(domain, {.arrival_resolution_s = arrival_resolution_s, .weight = weight});
   }
 
   Grid grid;

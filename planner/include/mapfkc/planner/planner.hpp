@@ -25,6 +25,9 @@ struct Progress {
   double elapsed_s = 0;
 };
 
+/// The largest PlannerOptions::suboptimality: beyond it the bound says nothing.
+inline constexpr double kMaxSuboptimality = 100.0;
+
 struct PlannerOptions {
   double speed_step = 0.5;  // m/s, stp of V = {0, stp, ..., floor(v_max/stp) stp}
   Heuristic heuristic = Heuristic::h2;
@@ -40,6 +43,10 @@ struct PlannerOptions {
   // agents not planned yet (see GoalHeuristic). Still optimal per agent;
   // among equal-cost paths it may pick another, so plans can differ.
   bool heuristic_sees_endpoints = false;
+  // Not the paper's: weighted A* (f = g + W h) for each agent, W >= 1; each
+  // agent's arrival is at most W times its earliest against the
+  // reservations. 1 is the paper's optimal search.
+  double suboptimality = 1.0;
   bool stats_in_plan =
       false;  // timings into plan.planner (else the bytes depend only on the input)
   std::function<void(const Progress&)> on_progress;  // after each agent
@@ -75,7 +82,8 @@ struct PlanResult {
 
 /// Plans every agent of the instance. InputError, before any work, on bad
 /// options (speed step not in (0, v_max], fixed speed not in
-/// [speed_min, v_max], negative time limit or arrival resolution, no
+/// [speed_min, v_max], negative time limit or arrival resolution,
+/// suboptimality not in [1, kMaxSuboptimality], no
 /// a_max/d_max for the kinematic planner, a model outside ModelLimits, more
 /// speed levels or transitions than kMaxSpeedLevels / kMaxTransitions, or
 /// more than 2^31 search states) or a bad instance. A time limit bounds the

@@ -33,17 +33,25 @@ struct SearchResult {
   std::uint64_t expansions = 0;
 };
 
+struct SearchSettings {
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  /// 0: exact. Above 0, an arrival at a moving state within that many
+  /// seconds of one already reached is dropped: the paths found stay
+  /// feasible, their arrivals may be later by about that much.
+  double arrival_resolution_s = 0.0;
+  /// f = g + weight * h. Above 1 (weighted A*, never reopening a closed
+  /// node) the arrival found is at most weight times the earliest, for
+  /// a consistent heuristic; 1 is A* (Algorithm 1).
+  double weight = 1.0;
+};
+
 class Sipp {
  public:
   using Clock = std::chrono::steady_clock;
 
   /// Earliest arrival at a goal node; optimal for an admissible heuristic
-  /// when arrival_resolution_s is 0. Above 0, an arrival at a moving state
-  /// within that many seconds of one already reached is dropped: the paths
-  /// found stay feasible, their arrivals may be later by about that much.
-  SearchResult search(SearchDomain& domain,
-                      std::optional<Clock::time_point> deadline = std::nullopt,
-                      double arrival_resolution_s = 0.0);
+  /// with arrival_resolution_s 0 and weight 1.
+  SearchResult search(SearchDomain& domain, const SearchSettings& settings = {});
 
  private:
   enum Status : std::uint8_t { kOpen, kClosed, kDead };
@@ -96,6 +104,7 @@ class Sipp {
   std::size_t lists_used_ = 0;
   std::uint32_t search_ = 0;
   double resolution_s_ = 0.0;
+  double weight_ = 1.0;
   std::vector<Window> pieces_, kept_, merged_;  // scratch of push() and splice()
 };
 
