@@ -5,6 +5,7 @@ add_library(mapfkc_planner STATIC
   src/open_list.cpp
   src/planner.cpp
   src/reservation_table.cpp
+  src/run_bound.cpp
   src/sipp.cpp
   src/speed_transitions.cpp
   src/straight_run_costs.cpp

@@ -143,8 +143,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   add_arrival_resolution_option(*cmd, flags->arrival_resolution);
   cmd->add_flag("--heuristic-sees-endpoints", flags->sees_endpoints,
                 "Not the paper's: the heuristic also routes around the starts and goals held\n"
-                "for agents not planned yet (a reverse Dijkstra per agent). Each agent stays\n"
-                "optimal; ties may break differently (recorded in the plan's \"planner\")");
+                "for agents not planned yet and charges each detour's stops and turns (a\n"
+                "reverse Dijkstra per agent). Each agent stays optimal; the search takes\n"
+                "other nodes first, so plans differ (recorded in the plan's \"planner\")");
   cmd->add_option("--suboptimality", flags->suboptimality,
                   "Not the paper's: W >= 1 runs each agent's search as weighted A* (f = g + W h);\n"
                   "each agent arrives at most W times as late as it could against the agents\n"

@@ -19,20 +19,24 @@ int direction_of(int dx, int dy) {
 
 }  // namespace
 
-GoalHeuristic::GoalHeuristic(Heuristic kind, const StraightRunCosts* runs, double top_speed,
-                             double turn_time_s)
+GoalHeuristic::GoalHeuristic(Heuristic kind, const StraightRunCosts* runs, int levels,
+                             double top_speed, double turn_time_s)
     : kind_(kind), runs_(runs), top_speed_(top_speed), turn_s_(turn_time_s) {
   assert(kind == Heuristic::h3 || runs != nullptr);
+  if (runs != nullptr) run_bound_ = std::make_unique<RunBound>(*runs, levels, top_speed, turn_time_s);
 }
 
 void GoalHeuristic::set_goal(const Grid& grid, const FreeSpace& free_space, Cell goal,
                              const ReservationTable* held) {
   goal_ = goal;
   width_ = grid.width();
-  use_reverse_ = kind_ == Heuristic::h3 || held != nullptr;
-  if (!use_reverse_) return;
-  auto blocked = [held](int cell) { return held != nullptr && held->held(cell); };
-  // Reverse Dijkstra over (cell, heading): a move costs 1/top speed, a
+  sees_held_ = held != nullptr;
+  if (sees_held_) {
+    assert(run_bound_ && "built with the runs the bound needs");
+    run_bound_->set_goal(grid, free_space, goal, *held);
+  }
+  if (kind_ != Heuristic::h3) return;
+  // H3: reverse Dijkstra over (cell, heading): a move costs 1/top speed, a
   // quarter turn turn_time. dist(c, d) = least time from (c, d) to the goal.
   // With two edge weights, one FIFO queue per weight pops in order.
   const std::size_t n = static_cast<std::size_t>(grid.cell_count()) * kDirections;
@@ -68,19 +72,18 @@ void GoalHeuristic::set_goal(const Grid& grid, const FreeSpace& free_space, Cell
     const Cell c = grid.cell(cell);
     const int px = c.x - kDirX[dir];
     const int py = c.y - kDirY[dir];
-    if (blocked(cell)) continue;  // nobody moves into or out of it
-    if (grid.in_bounds(px, py) && free_space.move_free(grid.index({px, py}), dir) &&
-        !blocked(grid.index({px, py}))) {
+    if (grid.in_bounds(px, py) && free_space.move_free(grid.index({px, py}), dir)) {
       relax(grid.index({px, py}) * kDirections + dir, dist + move_s, 0);
     }
   }
 }
 
 double GoalHeuristic::operator()(Cell cell, int dir, int level) const {
-  if (!use_reverse_) return manhattan(cell, dir, level);
-  const double reverse =
-      reverse_[static_cast<std::size_t>((cell.y * width_ + cell.x) * kDirections + dir)];
-  return kind_ == Heuristic::h3 ? reverse : std::max(reverse, manhattan(cell, dir, level));
+  const int index = cell.y * width_ + cell.x;
+  const double paper = kind_ == Heuristic::h3
+                           ? reverse_[static_cast<std::size_t>(index * kDirections + dir)]
+                           : manhattan(cell, dir, level);
+  return sees_held_ ? std::max(paper, (*run_bound_)(index, dir, level)) : paper;
 }
 
 // At rest, heading `dir`, goal at (dx, dy): each axis is one run at best

@@ -44,7 +44,7 @@ struct Motion {
   Motion(const Model& m, const Grid& grid, const PlannerOptions& options, double reach_m)
       : table(table_for(m, options)),
         sweeps(table, reach_m),
-        runs(options.heuristic == Heuristic::h3
+        runs(options.heuristic == Heuristic::h3 && !options.heuristic_sees_endpoints
                  ? nullptr
                  : std::make_unique<StraightRunCosts>(table,
                                                       options.heuristic == Heuristic::h1
@@ -71,7 +71,8 @@ struct ModelContext {
       : model(m),
         motion(std::move(mo)),
         free_space(std::move(free)),
-        heuristic(kind, motion->runs.get(), motion->table.top_speed(), m.turn_time_s),
+        heuristic(kind, motion->runs.get(), motion->table.level_count(),
+                  motion->table.top_speed(), m.turn_time_s),
         domain(grid, *free_space, motion->table, motion->sweeps, reservations, m.turn_time_s) {}
 
   Model model;

@@ -30,7 +30,7 @@ struct World {
              kind == planner::Heuristic::h1 ? planner::StraightRunCosts::Kind::continuous
                                             : planner::StraightRunCosts::Kind::discrete,
              std::max(grid.width(), grid.height()) + 1),
-        heuristic(kind, &runs, table.top_speed(), turn),
+        heuristic(kind, &runs, table.level_count(), table.top_speed(), turn),
         domain(grid, free, table, sweeps, reservations, turn),
         turn_s(turn) {}
 

@@ -3,17 +3,20 @@
 // turns; H3 is a reverse Dijkstra from the goal over the static map at the
 // top speed with infinite acceleration, computed once per goal. All three
 // are admissible, also for an agent that is moving and must go straight on.
-// An option (not the paper's) also runs that Dijkstra around the cells held
-// for all time (the endpoints of agents not planned yet) and takes the
-// larger bound: still admissible, since no feasible path enters them.
+// An option (not the paper's) also takes RunBound, which routes around the
+// cells held for all time (the endpoints of agents not planned yet) and
+// charges every stop a detour forces: still admissible (the larger of two
+// lower bounds), not the paper's ranking of nodes.
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "mapfkc/format/grid.hpp"
 #include "mapfkc/planner/free_space.hpp"
 #include "mapfkc/planner/planner.hpp"
 #include "mapfkc/planner/reservation_table.hpp"
+#include "mapfkc/planner/run_bound.hpp"
 #include "mapfkc/planner/speed_transitions.hpp"
 #include "mapfkc/planner/straight_run_costs.hpp"
 
@@ -22,12 +25,14 @@ namespace mapfkc::planner {
 class GoalHeuristic {
  public:
   /// H1/H2 use `runs` (built for the matching kind); H3 needs `free_space`
-  /// and uses the table's top speed. `turn_time_s` is per 90 degrees.
-  GoalHeuristic(Heuristic kind, const StraightRunCosts* runs, double top_speed, double turn_time_s);
+  /// and uses the table's top speed. `turn_time_s` is per 90 degrees. With
+  /// `runs` (any kind) it can also see held cells; `levels` is the table's.
+  GoalHeuristic(Heuristic kind, const StraightRunCosts* runs, int levels, double top_speed,
+                double turn_time_s);
 
   /// Aims at a new goal (for H3 this runs the reverse Dijkstra). With
-  /// `held`, the Dijkstra avoids its held cells and, for H1/H2 too, bounds
-  /// from below with the Manhattan bound.
+  /// `held`, also the larger of that and RunBound around its held cells
+  /// (needs `runs`).
   void set_goal(const Grid& grid, const FreeSpace& free_space, Cell goal,
                 const ReservationTable* held = nullptr);
 
@@ -45,8 +50,9 @@ class GoalHeuristic {
   double turn_s_;
   Cell goal_;
   int width_ = 0;
-  bool use_reverse_ = false;
-  std::vector<double> reverse_;  // H3 or with held cells: [cell * 4 + dir]
+  std::vector<double> reverse_;  // H3: [cell * 4 + dir]
+  bool sees_held_ = false;
+  std::unique_ptr<RunBound> run_bound_;  // where runs are given
 };
 
 }  // namespace mapfkc::planner
