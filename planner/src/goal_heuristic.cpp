@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cstdlib>
 
+#include "fifo_dijkstra.hpp"
 #include "mapfkc/planner/direction.hpp"
 #include "mapfkc/planner/time_interval.hpp"
 
@@ -21,9 +22,8 @@ int direction_of(int dx, int dy) {
 
 GoalHeuristic::GoalHeuristic(Heuristic kind, const StraightRunCosts* runs, int levels,
                              double top_speed, double turn_time_s)
-    : kind_(kind), runs_(runs), top_speed_(top_speed), turn_s_(turn_time_s) {
+    : kind_(kind), runs_(runs), levels_(levels), top_speed_(top_speed), turn_s_(turn_time_s) {
   assert(kind == Heuristic::h3 || runs != nullptr);
-  if (runs != nullptr) run_bound_ = std::make_unique<RunBound>(*runs, levels, top_speed, turn_time_s);
 }
 
 void GoalHeuristic::set_goal(const Grid& grid, const FreeSpace& free_space, Cell goal,
@@ -32,50 +32,31 @@ void GoalHeuristic::set_goal(const Grid& grid, const FreeSpace& free_space, Cell
   width_ = grid.width();
   sees_held_ = held != nullptr;
   if (sees_held_) {
-    assert(run_bound_ && "built with the runs the bound needs");
+    assert(runs_ && "built with the runs the bound needs");
+    // Built on first use: only the option needs it.
+    if (!run_bound_) run_bound_ = std::make_unique<RunBound>(*runs_, levels_, top_speed_, turn_s_);
     run_bound_->set_goal(grid, free_space, goal, *held);
   }
   if (kind_ != Heuristic::h3) return;
   // H3: reverse Dijkstra over (cell, heading): a move costs 1/top speed, a
   // quarter turn turn_time. dist(c, d) = least time from (c, d) to the goal.
-  // With two edge weights, one FIFO queue per weight pops in order.
-  const std::size_t n = static_cast<std::size_t>(grid.cell_count()) * kDirections;
-  reverse_.assign(n, kInfinity);
-  const double move_s = kCellM / top_speed_;
-  using Entry = std::pair<double, int>;  // (time, cell * 4 + dir)
-  std::vector<Entry> queue[2];           // reached by a move, by a turn
-  std::size_t head[2] = {0, 0};
+  reverse_.assign(static_cast<std::size_t>(grid.cell_count()) * kDirections, kInfinity);
+  enum Edge : std::size_t { kMove, kTurn };
+  FifoDijkstra<2> dijkstra(reverse_, {kCellM / top_speed_, turn_s_});
   const int g = grid.index(goal);
-  for (int d = 0; d < kDirections; ++d) {
-    reverse_[static_cast<std::size_t>(g * kDirections + d)] = 0.0;
-    queue[0].emplace_back(0.0, g * kDirections + d);
-  }
-  auto relax = [&](int other, double dist, int which) {
-    if (dist < reverse_[static_cast<std::size_t>(other)]) {
-      reverse_[static_cast<std::size_t>(other)] = dist;
-      queue[which].emplace_back(dist, other);
-    }
-  };
-  for (;;) {
-    const bool more0 = head[0] < queue[0].size();
-    const bool more1 = head[1] < queue[1].size();
-    if (!more0 && !more1) break;
-    const int which =
-        !more0 || (more1 && queue[1][head[1]].first < queue[0][head[0]].first) ? 1 : 0;
-    const auto [dist, id] = queue[which][head[which]++];
-    if (dist > reverse_[static_cast<std::size_t>(id)]) continue;
+  for (int d = 0; d < kDirections; ++d) dijkstra.seed(g * kDirections + d);
+  dijkstra.run([&](int id, double dist) {
     const int cell = id / kDirections;
     const int dir = id % kDirections;
-    relax(cell * kDirections + (dir + 1) % kDirections, dist + turn_s_, 1);
-    relax(cell * kDirections + (dir + 3) % kDirections, dist + turn_s_, 1);
+    dijkstra.relax(cell * kDirections + (dir + 1) % kDirections, dist, kTurn);
+    dijkstra.relax(cell * kDirections + (dir + 3) % kDirections, dist, kTurn);
     // Predecessor: the cell behind, moving in `dir` into this one.
     const Cell c = grid.cell(cell);
     const int px = c.x - kDirX[dir];
     const int py = c.y - kDirY[dir];
-    if (grid.in_bounds(px, py) && free_space.move_free(grid.index({px, py}), dir)) {
-      relax(grid.index({px, py}) * kDirections + dir, dist + move_s, 0);
-    }
-  }
+    if (grid.in_bounds(px, py) && free_space.move_free(grid.index({px, py}), dir))
+      dijkstra.relax(grid.index({px, py}) * kDirections + dir, dist, kMove);
+  });
 }
 
 double GoalHeuristic::operator()(Cell cell, int dir, int level) const {

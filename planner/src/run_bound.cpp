@@ -1,9 +1,8 @@
 #include "mapfkc/planner/run_bound.hpp"
 
 #include <algorithm>
-#include <array>
-#include <utility>
 
+#include "fifo_dijkstra.hpp"
 #include "mapfkc/planner/direction.hpp"
 #include "mapfkc/planner/time_interval.hpp"
 
@@ -35,54 +34,35 @@ void RunBound::set_goal(const Grid& grid, const FreeSpace& free_space, Cell goal
       can_move_[static_cast<std::size_t>(c * 4 + d)] = !held.held(to);
     }
   }
-  // Four edge weights, one FIFO queue each: every queue receives its keys
-  // in order, so the least head is the least key (Dijkstra in O(1) a step).
-  enum Edge { kStop, kTurn, kCruise, kStart };
-  const std::array<double, 4> weight = {0.0, turn_s_, move_s_, penalty_[0] + move_s_};
-  std::array<std::vector<std::pair<double, int>>, 4> queue;
-  std::array<std::size_t, 4> head = {0, 0, 0, 0};
-  auto relax = [&](int n, double d, Edge edge) {
-    d += weight[edge];
-    if (d < dist_[static_cast<std::size_t>(n)]) {
-      dist_[static_cast<std::size_t>(n)] = d;
-      queue[edge].emplace_back(d, n);
-    }
-  };
+  enum Edge : std::size_t { kStop, kTurn, kCruise, kStart };
+  FifoDijkstra<4> dijkstra(dist_, {0.0, turn_s_, move_s_, penalty_[0] + move_s_});
   const int g = grid.index(goal);
   for (int d = 0; d < kDirections; ++d) {
-    relax(node(g, d, kRest), 0.0, kStop);
-    relax(node(g, d, kRun), 0.0, kStop);
+    dijkstra.seed(node(g, d, kRest));
+    dijkstra.seed(node(g, d, kRun));
   }
-  for (;;) {
-    std::size_t which = queue.size();
-    for (std::size_t q = 0; q < queue.size(); ++q) {
-      if (head[q] == queue[q].size()) continue;
-      if (which == queue.size() || queue[q][head[q]].first < queue[which][head[which]].first)
-        which = q;
-    }
-    if (which == queue.size()) break;
-    const auto [d, n] = queue[which][head[which]++];
-    if (d > dist_[static_cast<std::size_t>(n)]) continue;
+  dijkstra.run([&](int n, double d) {
     const int cell = n / 8;
     const int dir = (n / 2) % 4;
     if (n % 2 == kRest) {
       // Forward into here: a turn in place, or a run that stops here.
-      relax(node(cell, (dir + 1) % 4, kRest), d, kTurn);
-      relax(node(cell, (dir + 3) % 4, kRest), d, kTurn);
-      if (free_space.rest_free(cell) && !held.rest_held(cell)) relax(node(cell, dir, kRun), d, kStop);
-      continue;
+      dijkstra.relax(node(cell, (dir + 1) % 4, kRest), d, kTurn);
+      dijkstra.relax(node(cell, (dir + 3) % 4, kRest), d, kTurn);
+      if (free_space.rest_free(cell) && !held.rest_held(cell))
+        dijkstra.relax(node(cell, dir, kRun), d, kStop);
+      return;
     }
     // Mid-run here, heading dir: from the cell behind, mid-run or starting
     // from rest there.
     const Cell at = grid.cell(cell);
     const int px = at.x - kDirX[dir];
     const int py = at.y - kDirY[dir];
-    if (!grid.in_bounds(px, py)) continue;
+    if (!grid.in_bounds(px, py)) return;
     const int behind = grid.index({px, py});
-    if (!can_move_[static_cast<std::size_t>(behind * 4 + dir)]) continue;
-    relax(node(behind, dir, kRun), d, kCruise);
-    relax(node(behind, dir, kRest), d, kStart);
-  }
+    if (!can_move_[static_cast<std::size_t>(behind * 4 + dir)]) return;
+    dijkstra.relax(node(behind, dir, kRun), d, kCruise);
+    dijkstra.relax(node(behind, dir, kRest), d, kStart);
+  });
 }
 
 double RunBound::operator()(int cell, int dir, int level) const {

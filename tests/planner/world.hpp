@@ -39,7 +39,10 @@ struct World {
                              double weight = 1.0) {
     heuristic.set_goal(grid, free, goal);
     domain.set_agent(start, dir, goal, heuristic);
-    return sipp.search(domain, {.arrival_resolution_s = arrival_resolution_s, .weight = weight});
+    planner::SearchSettings settings;
+    settings.arrival_resolution_s = arrival_resolution_s;
+    settings.weight = weight;
+    return sipp.search(domain, settings);
   }
 
   Grid grid;

@@ -46,13 +46,14 @@ class GoalHeuristic {
 
   Heuristic kind_;
   const StraightRunCosts* runs_;
+  int levels_;
   double top_speed_;
   double turn_s_;
   Cell goal_;
   int width_ = 0;
   std::vector<double> reverse_;  // H3: [cell * 4 + dir]
   bool sees_held_ = false;
-  std::unique_ptr<RunBound> run_bound_;  // where runs are given
+  std::unique_ptr<RunBound> run_bound_;  // once a goal is set with held cells
 };
 
 }  // namespace mapfkc::planner
