@@ -71,8 +71,8 @@ struct ModelContext {
       : model(m),
         motion(std::move(mo)),
         free_space(std::move(free)),
-        heuristic(kind, motion->runs.get(), motion->table.level_count(),
-                  motion->table.top_speed(), m.turn_time_s),
+        heuristic(kind, motion->runs.get(), motion->table.level_count(), motion->table.top_speed(),
+                  m.turn_time_s),
         domain(grid, *free_space, motion->table, motion->sweeps, reservations, m.turn_time_s) {}
 
   Model model;
@@ -300,8 +300,8 @@ class PrioritizedRun {
                            options_.heuristic_sees_endpoints ? &reservations_ : nullptr);
     const int start_dir = direction_of_degrees(agent.heading_deg);
     ctx.domain.set_agent(agent.start, start_dir < 0 ? 0 : start_dir, agent.goal, ctx.heuristic);
-    const SearchResult found =
-        sipp_.search(ctx.domain, {deadline_, options_.arrival_resolution_s, options_.suboptimality});
+    const SearchResult found = sipp_.search(
+        ctx.domain, {deadline_, options_.arrival_resolution_s, options_.suboptimality});
     stats.expansions += found.expansions;
     if (found.status != SearchStatus::found) {
       hold_endpoints(agent, +1);  // unplanned: reserved as for any agent not planned yet

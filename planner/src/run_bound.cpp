@@ -9,7 +9,9 @@
 namespace mapfkc::planner {
 
 RunBound::RunBound(const StraightRunCosts& runs, int levels, double top_speed, double turn_time_s)
-    : move_s_(kCellM / top_speed), turn_s_(turn_time_s), penalty_(static_cast<std::size_t>(levels)) {
+    : move_s_(kCellM / top_speed),
+      turn_s_(turn_time_s),
+      penalty_(static_cast<std::size_t>(levels)) {
   // cost(l, m) >= m cells at the top speed + penalty_[l], for every m >= 1.
   for (int l = 0; l < levels; ++l) {
     double least = kInfinity;

@@ -36,11 +36,13 @@ std::vector<Setup> setups() {
 // obstacles, the bound that sees held cells as held.
 std::vector<std::string> with_held_blocked(std::vector<std::string> rows, const Grid& grid,
                                            const std::vector<int>& held) {
-  for (int c : held) rows[static_cast<std::size_t>(grid.cell(c).y)][static_cast<std::size_t>(grid.cell(c).x)] = '@';
+  for (int c : held)
+    rows[static_cast<std::size_t>(grid.cell(c).y)][static_cast<std::size_t>(grid.cell(c).x)] = '@';
   return rows;
 }
 
-TEST_CASE("H1, H2, H3 and the bound that sees held cells never exceed the optimal cost to the goal") {
+TEST_CASE(
+    "H1, H2, H3 and the bound that sees held cells never exceed the optimal cost to the goal") {
   std::uint64_t rng = 3;
   for (const Setup& s : setups()) {
     for (int map = 0; map < 4; ++map) {
@@ -63,8 +65,8 @@ TEST_CASE("H1, H2, H3 and the bound that sees held cells never exceed the optima
           for (int goal_cell = 0; goal_cell < w.grid.cell_count(); goal_cell += 7) {
             const Cell goal = w.grid.cell(goal_cell);
             if (!reference.grid.passable(goal)) continue;
-            const auto opt = test::optimal_cost_to_go(reference.grid, reference.free, reference.table,
-                                                      reference.turn_s, goal);
+            const auto opt = test::optimal_cost_to_go(reference.grid, reference.free,
+                                                      reference.table, reference.turn_s, goal);
             w.heuristic.set_goal(w.grid, w.free, goal, sees_held ? &w.reservations : nullptr);
             for (int cell = 0; cell < w.grid.cell_count(); ++cell) {
               if (!reference.grid.passable(w.grid.cell(cell))) continue;
@@ -109,8 +111,8 @@ TEST_CASE("the bound that sees held cells charges a detour's stops and turns") {
   const double seen = w.heuristic({5, 0}, 0, 0);
   const test::World reference(with_held_blocked(rows, w.grid, wall), table, 1.0);
   const double best = test::optimal_cost_to_go(reference.grid, reference.free, reference.table, 1.0,
-                                               goal)[static_cast<std::size_t>(test::state_index(
-      reference.grid, reference.grid.index({5, 0}), 0, 0, table.level_count()))];
+                                               goal)[static_cast<std::size_t>(
+      test::state_index(reference.grid, reference.grid.index({5, 0}), 0, 0, table.level_count()))];
   CAPTURE(paper);
   CAPTURE(seen);
   CAPTURE(best);
@@ -194,8 +196,9 @@ TEST_CASE("H1, H2, H3 and the bound that sees held cells are consistent along ev
             for (int dir = 0; dir < 4; ++dir) {
               for (int level = 0; level < levels; ++level) {
                 const bool rest = level == 0;
-                planner::SearchNode node{0.0,   0.0, rest ? kInfinity : 0.0, 0.0, -1,
-                                         w.domain.state_id(cell, dir, level), 0, rest};
+                planner::SearchNode node{0.0, 0.0, rest ? kInfinity : 0.0,
+                                         0.0, -1,  w.domain.state_id(cell, dir, level),
+                                         0,   rest};
                 const double h = w.heuristic(w.grid.cell(cell), dir, level);
                 if (!std::isfinite(h)) continue;
                 out.clear();

@@ -438,7 +438,8 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("--suboptimality W: feasible, named in the metadata, each agent within W of the optimum") {
+TEST_CASE(
+    "--suboptimality W: feasible, named in the metadata, each agent within W of the optimum") {
   const Instance instance = generated("map1.map", 20, 7);
   PlannerOptions weighted = with(Heuristic::h2);
   weighted.suboptimality = 1.5;
@@ -457,6 +458,7 @@ TEST_CASE("--suboptimality W: feasible, named in the metadata, each agent within
   for (double bad : {0.5, 0.0, 101.0, std::numeric_limits<double>::quiet_NaN()}) {
     PlannerOptions o = with(Heuristic::h2);
     o.suboptimality = bad;
-    test::expect_input_error([&] { plan_instance(instance, o); }, "suboptimality: must be in [1, 100]");
+    test::expect_input_error([&] { plan_instance(instance, o); },
+                             "suboptimality: must be in [1, 100]");
   }
 }

@@ -214,6 +214,7 @@ TEST_CASE("the deadline stops a search") {
   for (int x = 0; x < 48; x += 3) w.reservations.reserve(x, {x * 0.3, x * 0.3 + 2});
   w.heuristic.set_goal(w.grid, w.free, {47, 0});
   w.domain.set_agent({0, 0}, 0, {47, 0}, w.heuristic);
-  const SearchResult r = w.sipp.search(w.domain, {.deadline = Sipp::Clock::now() - std::chrono::seconds(1)});
+  const SearchResult r =
+      w.sipp.search(w.domain, {.deadline = Sipp::Clock::now() - std::chrono::seconds(1)});
   CHECK((r.status == SearchStatus::timed_out || r.expansions < 256));
 }
