@@ -24,7 +24,6 @@ RunBound::RunBound(const StraightRunCosts& runs, int levels, double top_speed, d
 void RunBound::set_goal(const Grid& grid, const FreeSpace& free_space, Cell goal,
                         const ReservationTable& held) {
   width_ = grid.width();
-  height_ = grid.height();
   const int cells = grid.cell_count();
   dist_.assign(static_cast<std::size_t>(cells) * 8, kInfinity);
   can_move_.assign(static_cast<std::size_t>(cells) * 4, false);

@@ -41,7 +41,6 @@ class RunBound {
   double turn_s_;                // one quarter turn
   std::vector<double> penalty_;  // per level: least extra time of the run under way
   int width_ = 0;
-  int height_ = 0;
   std::vector<double> dist_;    // [node]
   std::vector<bool> can_move_;  // [cell * 4 + dir]: no held cell ahead
 };
