@@ -16,6 +16,10 @@ NODE_DEPS := nodejs npm
 BROWSER_TESTS := tests/browser
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+# ccache, where installed, makes rebuilding unchanged sources nearly free
+# (CI's Release, Debug, sanitizer and fuzz builds share most translation units).
+CCACHE := $(shell command -v ccache 2>/dev/null)
+LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
 
 .PHONY: all deps node-deps fuzz-deps build demo test test-debug test-asan fuzz fuzz-build format clean
 
@@ -53,7 +57,7 @@ fuzz-deps:
 	$(call install_missing,$(FUZZ_DEPS))
 
 build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) >/dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(LAUNCHER) >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 
 demo: build
@@ -66,7 +70,7 @@ test-debug:
 	$(MAKE) test BUILD=build-debug BUILD_TYPE=Debug
 
 test-asan: deps
-	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAPFKC_SANITIZE=ON >/dev/null
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAPFKC_SANITIZE=ON $(LAUNCHER) >/dev/null
 	@cmake --build build-asan -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
@@ -74,7 +78,7 @@ test-asan: deps
 
 fuzz-build: deps fuzz-deps
 	@cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DMAPFKC_FUZZ=ON -DMAPFKC_TESTS=OFF >/dev/null
+	  -DMAPFKC_FUZZ=ON -DMAPFKC_TESTS=OFF $(LAUNCHER) >/dev/null
 	@cmake --build build-fuzz -j$(JOBS) --target fuzz_targets
 
 # Each reader's fuzzer runs FUZZ_SECONDS, seeded from samples/ and tests/data/.
