@@ -18,6 +18,7 @@ add_executable(mapfkc
   src/command_generate.cpp
   src/command_plan.cpp
   src/command_validate.cpp
+  src/junit_report.cpp
   src/import_flags.cpp
   src/draw_module.cpp
   src/parallel_runs.cpp

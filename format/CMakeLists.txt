@@ -18,6 +18,7 @@ add_library(mapfkc_format
   src/movingai.cpp
   src/paths_import.cpp
   src/plan.cpp
+  src/plan_digest.cpp
   src/report.cpp
   src/section_path.cpp
   src/signal_cleanup.cpp

@@ -19,6 +19,7 @@ add_library(mapfkc_render STATIC
   src/osmesa_context.cpp
   src/output_file.cpp
   src/replay_frames.cpp
+  src/output_folder.cpp
   src/review.cpp
   src/review_page.cpp
   src/review_sheet.cpp

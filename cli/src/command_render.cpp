@@ -12,6 +12,7 @@
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/render/sheet.hpp"
 #include "mapfkc/render/video.hpp"
@@ -121,7 +122,10 @@ int run_render(const RenderFlags& f) {
   Plan plan = f.import.load(f.plan);
   apply_model_flags(f.model, plan);
   std::optional<Report> report;
-  if (!f.report.empty()) report = read_report(f.report);
+  if (!f.report.empty()) {
+    report = read_report(f.report);
+    check_report_of_plan(*report, f.report, plan, f.plan);
+  }
   const Report* judged = report ? &*report : nullptr;
 
   if (!f.sheet.empty()) {

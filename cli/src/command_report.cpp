@@ -14,6 +14,7 @@
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/render/review.hpp"
 #include "mapfkc/validator/validator.hpp"
@@ -40,7 +41,9 @@ Report report_for(const Plan& plan, const ReportFlags& f) {
       throw InputError("--report", "",
                        "the model flags judge the plan here; a given report has its own limits");
     }
-    return read_report(f.report);
+    Report report = read_report(f.report);
+    check_report_of_plan(report, f.report, plan, f.plan);
+    return report;
   }
   validator::ValidatorOptions o;
   o.radius_m = f.model.radius;

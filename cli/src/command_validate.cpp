@@ -8,6 +8,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "import_flags.hpp"
+#include "junit_report.hpp"
+#include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/report.hpp"
@@ -24,8 +26,37 @@ struct ValidateFlags {
   std::string format = "text";
   double tolerance = 1e-6;
   std::size_t listed_per_type = validator::ValidatorOptions{}.listed_per_type;
+  bool summary = false;
+  std::string junit;
+  std::vector<std::string> fail_on;  // class names; empty = every class
   ModelFlags model;
 };
+
+/// Which classes make the exit code 1 (and are <failure>s in --junit).
+JunitOptions junit_options(const ValidateFlags& f) {
+  JunitOptions o;
+  if (f.fail_on.empty()) return o;
+  o.failing = ClassCounts{};
+  for (const std::string& name : f.fail_on) {
+    for (const ViolationClass klass : kViolationClasses)
+      if (name_of(klass) == name) o.failing[static_cast<std::size_t>(klass)] = 1;
+  }
+  return o;
+}
+
+/// 1 when the report has a violation of a failing class, else 0.
+int exit_code_of(const Report& report, const JunitOptions& o) {
+  const ClassCounts counts = report.counts_by_class();
+  for (const ViolationClass klass : kViolationClasses) {
+    const auto k = static_cast<std::size_t>(klass);
+    if (counts[k] > 0 && o.failing[k] != 0) return 1;
+  }
+  return 0;
+}
+
+void write_junit(const ValidateFlags& f, const std::vector<JunitCase>& cases) {
+  if (!f.junit.empty()) write_text_file_atomic(f.junit, format_junit(cases, junit_options(f)));
+}
 
 validator::ValidatorOptions options_from(const ValidateFlags& f) {
   validator::ValidatorOptions o;
@@ -40,17 +71,17 @@ validator::ValidatorOptions options_from(const ValidateFlags& f) {
 }
 
 int validate_one(const ValidateFlags& f) {
+  if (!f.junit.empty()) check_output_path(f.junit);
   const Plan plan = f.import.load(f.inputs.front());
   const Report report = validator::validate(plan, options_from(f));
   if (!f.report.empty()) write_report(report, f.report);
+  write_junit(f, {JunitCase{f.inputs.front(), report, ""}});
   if (f.format == "json") {
     std::cout << format_report(report);
   } else {
-    for (const Violation& v : report.violations) std::cout << validator::violation_line(v) << "\n";
-    for (const std::string& line : validator::omitted_lines(report)) std::cout << line << "\n";
-    std::cout << validator::verdict_line(report) << "\n";
+    std::cout << validator::report_text(report, {.summary_only = f.summary});
   }
-  return report.valid ? 0 : 1;
+  return exit_code_of(report, junit_options(f));
 }
 
 /// Several plans: one verdict line each ("FILE: feasible: …"), a malformed
@@ -61,18 +92,23 @@ int validate_many(const ValidateFlags& f) {
   if (!f.report.empty()) throw InputError("--report", "", found);
   if (f.import.importing()) throw InputError("--import", "", found);
   if (f.format == "json") throw InputError("--format json", "", found);
+  if (!f.junit.empty()) check_output_path(f.junit);
   int exit_code = 0;
+  std::vector<JunitCase> cases;
   for (const std::string& input : f.inputs) {
     try {
       const Report report = validator::validate(f.import.load(input), options_from(f));
       std::cout << input << ": " << validator::verdict_line(report) << std::endl;
-      if (!report.valid) exit_code = std::max(exit_code, 1);
+      exit_code = std::max(exit_code, exit_code_of(report, junit_options(f)));
+      cases.push_back({input, report, ""});
     } catch (const InputError& e) {
       std::cout << std::flush;
       std::cerr << "mapfkc: error: " << e.what() << std::endl;
       exit_code = 2;
+      cases.push_back({input, std::nullopt, e.what()});
     }
   }
+  write_junit(f, cases);
   return exit_code;
 }
 
@@ -84,8 +120,10 @@ void add_validate_command(CLI::App& app, int& exit_code) {
       "validate",
       "Check a plan for feasibility in continuous time: speed, acceleration, turning,\n"
       "consistency of every segment, start and goal, obstacles, the map's border and\n"
-      "collisions between agents. Exit 0 feasible, 1 infeasible, 2 bad input.\n"
-      "  mapfkc validate PLAN.json [--report R.json] [--format text|json]\n"
+      "collisions between agents. Exit 0 feasible, 1 infeasible (only for the\n"
+      "classes --fail-on names, when given), 2 bad input.\n"
+      "  mapfkc validate PLAN.json [--report R.json] [--format text|json] [--summary]\n"
+      "  mapfkc validate A.json B.json … --junit results.xml [--fail-on contact]\n"
       "  mapfkc validate A.json B.json …   (one verdict line each; exit 2 if any is\n"
       "                                     malformed, else 1 if any is infeasible)\n"
       "  mapfkc validate --import KIND|auto FILE --map FILE.map [--dt S] [--a-max A …]");
@@ -101,6 +139,19 @@ void add_validate_command(CLI::App& app, int& exit_code) {
          "What to print: text (one line per violation, then the verdict) or json (the report)")
       ->check(CLI::IsMember({"text", "json"}))
       ->capture_default_str();
+  cmd->add_flag("--summary", flags->summary,
+                "Text: print only the counts per type and class, the agents with most\n"
+                "violations and the verdict, not one line per violation");
+  cmd->add_option("--junit", flags->junit,
+                  "Also write the verdicts as JUnit XML (one testcase per plan, a failure per\n"
+                  "violation class, an error for a plan that cannot be read) for CI servers");
+  cmd->add_option("--fail-on", flags->fail_on,
+                  "Exit 1 (and JUnit failures) only for violations of these classes:\n"
+                  "contact (collision, obstacle, out_of_bounds), limit (speed, acceleration,\n"
+                  "deceleration, turn_rate), consistency (the rest); comma-separated.\n"
+                  "Default: every class")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"contact", "limit", "consistency"}));
   cmd->add_option("--tolerance", flags->tolerance,
                   "Tolerance in the unit of each quantity (m, s, m/s, m/s^2, degrees)")
       ->check(non_negative_number())

@@ -1,11 +1,16 @@
 #include "mapfkc/format/report.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <tuple>
 
 #include "mapfkc/format/common_fields.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/json_cursor.hpp"
+#include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/plan_digest.hpp"
 
 namespace mapfkc {
 
@@ -15,6 +20,13 @@ bool operator<(const Violation& a, const Violation& b) {
 }
 
 namespace {
+
+// A number for a message: short whatever its magnitude ("1e+300", not 300 digits).
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
 
 Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
@@ -42,9 +54,34 @@ Json violation_json(const Violation& v) {
   return j;
 }
 
+// Times and places of a report come from a plan, which keeps them within
+// kMaxStateMagnitude; a report beyond it was not written by a validator.
+double bounded_number(const JsonCursor& c) {
+  const double value = c.number();
+  if (std::abs(value) > limits::kMaxStateMagnitude)
+    c.fail("beyond the plan bound of 1e9 (found " + number_text(value) + ")");
+  return value;
+}
+
 std::optional<double> optional_field(const JsonCursor& c, std::string_view key) {
   if (auto f = c.find(key)) return f->number();
   return std::nullopt;
+}
+
+std::optional<double> optional_bounded(const JsonCursor& c, std::string_view key) {
+  if (auto f = c.find(key)) return bounded_number(*f);
+  return std::nullopt;
+}
+
+int agent_id(const JsonCursor& c) {
+  const int id = c.integer();
+  if (id < 0) c.fail("agent ids are not negative (found " + std::to_string(id) + ")");
+  return id;
+}
+
+Point bounded_point(const JsonCursor& c) {
+  if (c.array_size(2) != 2) c.fail("expected [x, y]");
+  return {bounded_number(c[0]), bounded_number(c[1])};
 }
 
 Violation read_violation(const JsonCursor& c) {
@@ -57,23 +94,28 @@ Violation read_violation(const JsonCursor& c) {
   v.type = *known;
   if (auto pair = c.find("agents")) {
     if (pair->array_size(1) > 2) pair->fail("expected one or two agent ids");
-    for (std::size_t i = 0; i < pair->value().size(); ++i) v.agents.push_back((*pair)[i].integer());
+    for (std::size_t i = 0; i < pair->value().size(); ++i) v.agents.push_back(agent_id((*pair)[i]));
   } else {
-    v.agents.push_back(c["agent"].integer());
+    v.agents.push_back(agent_id(c["agent"]));
   }
-  if (auto s = c.find("state")) v.state = s->integer();
+  if (auto s = c.find("state")) {
+    v.state = s->integer();
+    if (*v.state < 0) s->fail("a state index is not negative");
+  }
   if (auto begin = c.find("t_begin")) {
-    v.t = begin->number();
-    v.t_end = c["t_end"].number();
+    v.t = bounded_number(*begin);
+    const JsonCursor end = c["t_end"];
+    v.t_end = bounded_number(end);
+    if (*v.t_end < v.t) end.fail("ends before t_begin");
   } else {
-    v.t = c["t"].number();
+    v.t = bounded_number(c["t"]);
   }
-  v.t_worst = optional_field(c, "t_worst");
+  v.t_worst = optional_bounded(c, "t_worst");
   v.min_distance = optional_field(c, "min_distance");
   v.required = optional_field(c, "required");
   v.value = optional_field(c, "value");
   v.limit = optional_field(c, "limit");
-  if (auto at = c.find("at")) v.at = read_point(*at);
+  if (auto at = c.find("at")) v.at = bounded_point(*at);
   if (auto cell = c.find("cell")) v.cell = read_cell(*cell);
   if (auto d = c.find("detail")) v.detail = d->string();
   return v;
@@ -81,7 +123,22 @@ Violation read_violation(const JsonCursor& c) {
 
 std::optional<double> limit_or_null(const JsonCursor& c) {
   if (c.is_null()) return std::nullopt;
-  return c.number();
+  return c.positive_number();
+}
+
+double non_negative(const JsonCursor& c) {
+  const double value = c.number();
+  if (value < 0) c.fail("must not be negative (found " + number_text(value) + ")");
+  return value;
+}
+
+void read_limits(const JsonCursor& limits, ReportLimits& l) {
+  l.radius_m = limits["radius"].positive_number();
+  l.v_max = limits["v_max"].positive_number();
+  l.a_max = limit_or_null(limits["a_max"]);
+  l.d_max = limit_or_null(limits["d_max"]);
+  l.turn_time_s = non_negative(limits["turn_time"]);
+  l.tolerance = non_negative(limits["tolerance"]);
 }
 
 }  // namespace
@@ -111,7 +168,9 @@ namespace {
 // The summary; a cut list adds how many were found of each type and how many
 // are listed (optional fields, formats.md "Validation report").
 Json summary_json(const Report& r) {
-  Json summary{{"agents", r.agents}, {"states", r.states}, {"violations", r.violation_total()}};
+  Json summary{{"agents", r.agents}, {"states", r.states}};
+  if (r.plan_digest) summary["plan_digest"] = *r.plan_digest;
+  summary["violations"] = r.violation_total();
   if (r.violation_total() > r.violations.size()) {
     Json by_type = Json::object();
     for (const auto& [type, n] : r.counts_by_type()) by_type[std::string(name_of(type))] = n;
@@ -121,6 +180,12 @@ Json summary_json(const Report& r) {
   return summary;
 }
 
+std::size_t count_field(const JsonCursor& c) {
+  const int n = c.integer();
+  if (n < 0) c.fail("must not be negative");
+  return static_cast<std::size_t>(n);
+}
+
 void read_counts(const JsonCursor& summary, Report& r) {
   const auto by_type = summary.find("violations_by_type");
   if (!by_type) return;
@@ -128,9 +193,43 @@ void read_counts(const JsonCursor& summary, Report& r) {
   for (auto it = by_type->value().begin(); it != by_type->value().end(); ++it) {
     const std::optional<ViolationType> type = parse_violation_type(it.key());
     if (!type) by_type->fail("unknown violation type \"" + it.key() + "\"");
-    const int n = (*by_type)[it.key()].integer();
-    if (n < 0) (*by_type)[it.key()].fail("must not be negative");
-    r.violation_counts[*type] = static_cast<std::size_t>(n);
+    const std::size_t n = count_field((*by_type)[it.key()]);
+    if (n > 0) r.violation_counts[*type] = n;
+  }
+}
+
+// What a validator writes agrees with itself; a report that does not was
+// edited or made by something else, and drawing it would show a wrong verdict.
+void check_consistency(const JsonCursor& root, const Report& r) {
+  const JsonCursor summary = root["summary"];
+  std::map<ViolationType, std::size_t> listed;
+  for (const Violation& v : r.violations) ++listed[v.type];
+  const auto by_type = summary.find("violations_by_type");
+  if (by_type) {
+    for (const auto& [type, n] : listed) {
+      const std::size_t counted = r.violation_counts.contains(type) ? r.violation_counts.at(type) : 0;
+      if (counted < n) {
+        throw InputError(root.file(), by_type->pointer() + "/" + std::string(name_of(type)),
+                         "counts " + std::to_string(counted) + " " + std::string(name_of(type)) +
+                             " violations, the list has " + std::to_string(n));
+      }
+    }
+  }
+  if (auto n_listed = summary.find("violations_listed")) {
+    if (count_field(*n_listed) != r.violations.size())
+      n_listed->fail("says " + std::to_string(count_field(*n_listed)) +
+                     " violations are listed, the list has " +
+                     std::to_string(r.violations.size()));
+  }
+  const JsonCursor total = summary["violations"];
+  const std::size_t found = r.violation_total();
+  if (count_field(total) != found) {
+    total.fail("says " + std::to_string(count_field(total)) + " violations, " +
+               (by_type ? "violations_by_type counts " : "the list has ") + std::to_string(found));
+  }
+  if (r.valid != (found == 0)) {
+    root["valid"].fail(std::string(r.valid ? "true" : "false") + " with " + std::to_string(found) +
+                       (found == 1 ? " violation" : " violations"));
   }
 }
 
@@ -167,23 +266,23 @@ Report parse_report(std::string_view text, const std::string& file) {
   const JsonCursor valid = root["valid"];
   if (!valid.value().is_boolean()) valid.fail("expected true or false");
   r.valid = valid.value().get<bool>();
-  const JsonCursor limits = root["limits"];
-  r.limits.radius_m = limits["radius"].number();
-  r.limits.v_max = limits["v_max"].number();
-  r.limits.a_max = limit_or_null(limits["a_max"]);
-  r.limits.d_max = limit_or_null(limits["d_max"]);
-  r.limits.turn_time_s = limits["turn_time"].number();
-  r.limits.tolerance = limits["tolerance"].number();
+  read_limits(root["limits"], r.limits);
   if (auto o = root.find("overridden")) {
     for (std::size_t i = 0; i < o->array_size(); ++i) r.overridden.push_back((*o)[i].string());
   }
   const JsonCursor summary = root["summary"];
-  r.agents = static_cast<std::size_t>(std::max(0, summary["agents"].integer()));
-  r.states = static_cast<std::size_t>(std::max(0, summary["states"].integer()));
+  r.agents = count_field(summary["agents"]);
+  r.states = count_field(summary["states"]);
+  if (auto digest = summary.find("plan_digest")) {
+    r.plan_digest = digest->string();
+    if (!is_plan_digest(*r.plan_digest))
+      digest->fail("expected \"fnv1a64:\" and 16 lowercase hex digits");
+  }
   read_counts(summary, r);
   const JsonCursor violations = root["violations"];
   for (std::size_t i = 0; i < violations.array_size(); ++i)
     r.violations.push_back(read_violation(violations[i]));
+  check_consistency(root, r);
   return r;
 }
 

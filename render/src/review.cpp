@@ -5,6 +5,7 @@
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/render/review_page.hpp"
+#include "output_folder.hpp"
 
 namespace mapfkc::render {
 namespace fs = std::filesystem;
@@ -18,28 +19,24 @@ constexpr const char* kSheet = "sheet.png";
 constexpr const char* kHeatmap = "heatmap.png";
 constexpr const char* kIndex = "index.html";
 
-void make_folder(const fs::path& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir, ec))
-    throw InputError(
-        dir.string(), "",
-        "cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
-  check_output_path(dir / kIndex);
-}
-
 }  // namespace
 
 ReviewFiles write_review(const Plan& plan, const Report& report, const ReviewOptions& options,
-                         const fs::path& dir,
+                         const fs::path& out_dir,
                          const std::function<void(std::size_t, std::size_t)>& progress) {
-  make_folder(dir);
+  check_video_options(options.video);  // before any work
+  // Written into a sibling folder that then takes out_dir's place: a failure
+  // anywhere below leaves out_dir as it was.
+  TemporaryFolder folder(out_dir, {kIndex, kReport});
+  const fs::path& dir = folder.path();
   ReviewFiles files;
   write_report(report, dir / kReport);
+  // The video first: its checks that need the plan (the frame count) come
+  // before the other pictures' work.
+  files.video = render_video(plan, &report, options.video, dir / kVideo, progress);
   files.chart = render_chart(plan, &report, options.chart, dir / kChart);
   files.sheet = render_violation_sheet(plan, report, options.sheet, dir / kSheet);
   files.heatmap = render_heatmap(plan, options.heatmap, dir / kHeatmap);
-  files.video = render_video(plan, &report, options.video, dir / kVideo, progress);
 
   ReviewPageAssets assets;
   assets.title = options.title;
@@ -55,8 +52,9 @@ ReviewFiles write_review(const Plan& plan, const Report& report, const ReviewOpt
     assets.sheet_info = files.sheet;
   }
   assets.report_file = kReport;
-  files.index = dir / kIndex;
-  write_text_file_atomic(files.index, format_review_page(plan, report, assets));
+  write_text_file_atomic(dir / kIndex, format_review_page(plan, report, assets));
+  folder.commit();
+  files.index = out_dir / kIndex;
   return files;
 }
 

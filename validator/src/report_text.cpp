@@ -1,5 +1,7 @@
 #include "mapfkc/validator/report_text.hpp"
 
+#include <algorithm>
+
 #include "violation_fields.hpp"
 
 namespace mapfkc::validator {
@@ -79,6 +81,53 @@ std::vector<std::string> omitted_lines(const Report& report) {
                     std::string(name_of(type)) + " violations, counted but not listed");
   }
   return lines;
+}
+
+std::vector<std::string> summary_lines(const Report& report, std::size_t top_agents) {
+  if (report.violation_total() == 0) return {};
+  std::string by_type = "by type:";
+  for (const auto& [type, n] : report.counts_by_type()) {
+    if (n == 0) continue;
+    by_type += (by_type.back() == ':' ? " " : ", ") + std::string(name_of(type)) + " " +
+               std::to_string(n);
+  }
+  std::string by_class = "by class:";
+  const ClassCounts classes = report.counts_by_class();
+  for (const ViolationClass klass : kViolationClasses) {
+    by_class += (by_class.back() == ':' ? " " : ", ") + std::string(name_of(klass)) + " " +
+                std::to_string(classes[static_cast<std::size_t>(klass)]);
+  }
+  std::vector<std::string> lines{by_type, by_class};
+
+  std::map<int, std::size_t> per_agent;
+  for (const Violation& v : report.violations)
+    for (const int id : v.agents) ++per_agent[id];
+  std::vector<std::pair<int, std::size_t>> ranked(per_agent.begin(), per_agent.end());
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.second > b.second; });
+  if (ranked.empty() || top_agents == 0) return lines;
+  std::string most = "most violations";
+  if (report.violations.size() < report.violation_total())
+    most += " (among the " + std::to_string(report.violations.size()) + " listed)";
+  most += ":";
+  for (std::size_t i = 0; i < std::min(top_agents, ranked.size()); ++i) {
+    most += (i == 0 ? " agent " : ", agent ") + std::to_string(ranked[i].first) + " (" +
+            std::to_string(ranked[i].second) + ")";
+  }
+  if (ranked.size() > top_agents)
+    most += ", " + count(ranked.size() - top_agents, "other agent");
+  lines.push_back(most);
+  return lines;
+}
+
+std::string report_text(const Report& report, const ReportTextOptions& options) {
+  std::string text;
+  if (!options.summary_only) {
+    for (const Violation& v : report.violations) text += violation_line(v) + "\n";
+    for (const std::string& line : omitted_lines(report)) text += line + "\n";
+  }
+  for (const std::string& line : summary_lines(report)) text += line + "\n";
+  return text + verdict_line(report) + "\n";
 }
 
 }  // namespace mapfkc::validator

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "mapfkc/format/plan_digest.hpp"
+
 #include "mapfkc/validator/collisions.hpp"
 #include "mapfkc/validator/kinematics.hpp"
 #include "mapfkc/validator/motion.hpp"
@@ -112,6 +114,7 @@ Report validate(const Plan& plan, const ValidatorOptions& options) {
   report.overridden = overridden_names(options);
   report.agents = plan.agents.size();
   report.states = plan.state_count();
+  report.plan_digest = plan_digest(plan);
 
   std::vector<AgentLimits> limits;
   limits.reserve(plan.agents.size());

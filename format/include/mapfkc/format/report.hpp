@@ -50,6 +50,9 @@ struct Report {
   std::vector<std::string> overridden;  // limits given on the command line
   std::size_t agents = 0;
   std::size_t states = 0;
+  /// plan_digest() of the plan judged (plan_digest.hpp); absent in reports
+  /// written before it existed, which are then matched by their counts only.
+  std::optional<std::string> plan_digest;
   std::vector<Violation> violations;  // sorted; the validator lists the first ones of each type
   /// How many violations of each type were found: all of them, also those
   /// beyond the first ones that `violations` lists. Empty means `violations`
@@ -66,6 +69,12 @@ struct Report {
 
 inline constexpr std::string_view kReportFormat = "mapfkc.report";
 
+/// The readers refuse a report that contradicts itself, each with the file
+/// and the JSON path: `valid` against the violations found, the counts of
+/// the summary against the rows, negative agent ids, a radius that is not
+/// positive, a negative tolerance, numbers beyond the plan's own bounds
+/// (limits::kMaxStateMagnitude). Whether it is the report of a given plan
+/// is check_report_of_plan() (plan_digest.hpp).
 Report read_report(const std::filesystem::path& path);
 Report parse_report(std::string_view text, const std::string& file);
 std::string format_report(const Report& report);

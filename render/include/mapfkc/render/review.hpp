@@ -38,9 +38,12 @@ struct ReviewFiles {
 
 /// Writes DIR/index.html, DIR/replay.mp4, DIR/chart.png, DIR/sheet.png,
 /// DIR/heatmap.png and DIR/report.json (creating DIR if needed); a report
-/// without violations has its sheet written but not shown. Each file is written whole or not at
-/// all, the page last; the same input gives the same bytes. InputError for bad options or an
-/// unwritable DIR. `progress` follows the video's frames.
+/// without violations has its sheet written but not shown. The folder is replaced whole or not
+/// at all: everything is written into a temporary sibling folder that then takes DIR's place, so
+/// a failure leaves DIR as it was. DIR must be new, empty or an earlier review (regular files,
+/// index.html or report.json among them): no folder of other files is ever replaced. The same
+/// input gives the same bytes. InputError for bad options or an unwritable DIR. `progress`
+/// follows the video's frames.
 ReviewFiles write_review(
     const Plan& plan, const Report& report, const ReviewOptions& options,
     const std::filesystem::path& dir,

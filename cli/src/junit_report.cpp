@@ -1,0 +1,123 @@
+#include "junit_report.hpp"
+
+#include "mapfkc/format/message_text.hpp"
+#include "mapfkc/validator/report_text.hpp"
+
+namespace mapfkc::cli {
+namespace {
+
+// Text for an XML attribute or element: printable() leaves valid UTF-8
+// without control bytes; XML 1.0 also excludes U+FFFE and U+FFFF.
+std::string xml_text(std::string_view raw) {
+  const std::string text = printable(raw, 4000);
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\xEF' && i + 2 < text.size() && text[i + 1] == '\xBF' &&
+        (text[i + 2] == '\xBE' || text[i + 2] == '\xBF')) {
+      out += text[i + 2] == '\xBE' ? "\\uFFFE" : "\\uFFFF";
+      i += 2;
+      continue;
+    }
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+bool fails(const Report& report, const JunitOptions& options) {
+  const ClassCounts counts = report.counts_by_class();
+  for (const ViolationClass klass : kViolationClasses) {
+    const auto k = static_cast<std::size_t>(klass);
+    if (counts[k] > 0 && options.failing[k] != 0) return true;
+  }
+  return false;
+}
+
+// "3 contact violations: collision 2, obstacle 1"
+std::string class_message(const Report& report, ViolationClass klass, std::size_t n) {
+  std::string text = std::to_string(n) + " " + std::string(name_of(klass)) +
+                     (n == 1 ? " violation:" : " violations:");
+  bool first = true;
+  for (const auto& [type, count] : report.counts_by_type()) {
+    if (class_of(type) != klass || count == 0) continue;
+    text += (first ? " " : ", ") + std::string(name_of(type)) + " " + std::to_string(count);
+    first = false;
+  }
+  return text;
+}
+
+std::string class_lines(const Report& report, ViolationClass klass, std::size_t cap) {
+  std::string text;
+  std::size_t shown = 0;
+  std::size_t listed = 0;
+  for (const Violation& v : report.violations) {
+    if (class_of(v.type) != klass) continue;
+    ++listed;
+    if (shown < cap) {
+      text += validator::violation_line(v) + "\n";
+      ++shown;
+    }
+  }
+  const std::size_t total = report.counts_by_class()[static_cast<std::size_t>(klass)];
+  if (total > shown) text += "... and " + std::to_string(total - shown) + " more\n";
+  return text;
+}
+
+std::string testcase(const JunitCase& c, const JunitOptions& options) {
+  std::string xml = "    <testcase name=\"" + xml_text(c.plan) + "\" classname=\"mapfkc.validate\"";
+  if (!c.report) {
+    return xml + ">\n      <error type=\"input\" message=\"" + xml_text(c.error) + "\"/>\n" +
+           "    </testcase>\n";
+  }
+  const Report& r = *c.report;
+  const ClassCounts counts = r.counts_by_class();
+  std::string failures;
+  std::string passed;  // classes found but not failing the run
+  for (const ViolationClass klass : kViolationClasses) {
+    const auto k = static_cast<std::size_t>(klass);
+    if (counts[k] == 0) continue;
+    const std::string message = class_message(r, klass, counts[k]);
+    if (options.failing[k] == 0) {
+      passed += "not failing (--fail-on): " + message + "\n";
+      continue;
+    }
+    failures += "      <failure type=\"" + std::string(name_of(klass)) + "\" message=\"" +
+                xml_text(message) + "\">" +
+                xml_text(class_lines(r, klass, options.lines_per_failure)) + "</failure>\n";
+  }
+  const std::string out = passed + validator::verdict_line(r) + "\n";
+  return xml + ">\n" + failures + "      <system-out>" + xml_text(out) + "</system-out>\n" +
+         "    </testcase>\n";
+}
+
+}  // namespace
+
+std::string format_junit(const std::vector<JunitCase>& cases, const JunitOptions& options) {
+  std::size_t failures = 0;
+  std::size_t errors = 0;
+  for (const JunitCase& c : cases) {
+    if (!c.report)
+      ++errors;
+    else if (fails(*c.report, options))
+      ++failures;
+  }
+  const std::string counts = " tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
+                             std::to_string(failures) + "\" errors=\"" + std::to_string(errors) +
+                             "\"";
+  std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  xml += "<testsuites name=\"mapfkc validate\"" + counts + ">\n";
+  xml += "  <testsuite name=\"mapfkc validate\"" + counts + " skipped=\"0\">\n";
+  for (const JunitCase& c : cases) xml += testcase(c, options);
+  xml += "  </testsuite>\n</testsuites>\n";
+  return xml;
+}
+
+}  // namespace mapfkc::cli
