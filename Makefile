@@ -9,7 +9,8 @@ OUT         ?= out
 FUZZ_SECONDS ?= 60
 
 DEPS := g++ cmake pkg-config make libopencv-dev libosmesa6-dev nlohmann-json3-dev \
-        libcli11-dev doctest-dev ffmpeg libyaml-cpp-dev libpugixml-dev chromium
+        libcli11-dev doctest-dev ffmpeg libyaml-cpp-dev libpugixml-dev chromium \
+        libxml2-utils
 FUZZ_DEPS := clang libclang-rt-14-dev
 # Node for the browser test, from Debian, only where no node/npm is installed.
 NODE_DEPS := nodejs npm

@@ -10,6 +10,7 @@
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/render/chart.hpp"
 
@@ -59,7 +60,10 @@ int run_chart(const ChartFlags& f) {
   Plan plan = f.import.load(f.plan);
   apply_model_flags(f.model, plan);
   std::optional<Report> report;
-  if (!f.report.empty()) report = read_report(f.report);
+  if (!f.report.empty()) {
+    report = read_report(f.report);
+    check_report_of_plan(*report, f.report, plan, f.plan);
+  }
   const render::ChartInfo info =
       render::render_chart(plan, report ? &*report : nullptr, options, f.out);
   std::cout << "wrote " << f.out << ": " << (info.agents.size() == 1 ? "agent" : "agents");

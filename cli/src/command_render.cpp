@@ -30,6 +30,7 @@ struct RenderFlags {
   std::optional<double> to;
   std::optional<double> at;
   std::string labels = "on";
+  std::string goals = "plain";
   double trails = 0;
   std::string report;
   std::optional<int> cell_px;
@@ -98,6 +99,7 @@ render::VideoOptions video_options(const RenderFlags& f) {
   options.from_s = f.from;
   options.to_s = f.to;
   options.labels = f.labels == "on";
+  options.goal_labels = f.goals == "labelled";
   options.trails_s = f.trails;
   options.cell_px = f.cell_px;
   options.follow = f.follow;
@@ -183,8 +185,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 512));
   cmd->add_option("--region", flags->region, "Show only cells X0,Y0,X1,Y1 (corners included)");
   cmd->add_option("--follow", flags->follow,
-                  "Keep agent ID centred (the view clamped to the map or region); "
-                  "the frame is --size");
+                  "Keep agent ID centred (the view clamped to the map or region), marked with\n"
+                  "a white ring and labelled; the frame is --size");
   cmd->add_option("--agents", flags->agents,
                   "Select agents ID,ID,...: highlighted, labelled and trailed, the others dimmed");
   cmd->add_option("--fps", flags->fps, "Video frames per second, 1 to 1000 (default 30)")
@@ -198,8 +200,14 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--at", flags->at, "Write only the frame at this plan time, s, as a PNG")
       ->excludes(from)
       ->excludes(to);
-  cmd->add_option("--labels", flags->labels, "Agent id labels where they fit: on (default) or off")
+  cmd->add_option("--labels", flags->labels,
+                  "Agent id labels where they fit: on (default) or off; an agent in a\n"
+                  "violation showing, selected or followed is labelled either way (beside\n"
+                  "its disk when the label does not fit inside)")
       ->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--goals", flags->goals,
+                  "Goal marks: plain crosses (default) or labelled with their agent's id")
+      ->check(CLI::IsMember({"plain", "labelled"}));
   cmd->add_option("--trails", flags->trails,
                   "Trail behind each agent, plan seconds (default 0: none)")
       ->check(non_negative_number());

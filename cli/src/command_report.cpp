@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
@@ -34,6 +35,30 @@ struct ReportFlags {
   double tolerance = 1e-6;
   ModelFlags model;
 };
+
+/// `value` with every string and key that is not UTF-8 escaped (printable()):
+/// an importer copies the file's name into the plan's metadata, and the page
+/// embeds that as JSON, which must be UTF-8 (issue 26, item 5).
+Json valid_utf8(const Json& value) {
+  if (value.is_string()) {
+    const std::string& text = value.get_ref<const std::string&>();
+    return is_valid_utf8(text) ? value : Json(printable(text, text.size() * 4 + 4));
+  }
+  if (value.is_array()) {
+    Json out = Json::array();
+    for (const Json& item : value) out.push_back(valid_utf8(item));
+    return out;
+  }
+  if (value.is_object()) {
+    Json out = Json::object();
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string& key = it.key();
+      out[is_valid_utf8(key) ? key : printable(key, key.size() * 4 + 4)] = valid_utf8(it.value());
+    }
+    return out;
+  }
+  return value;
+}
 
 Report report_for(const Plan& plan, const ReportFlags& f) {
   if (!f.report.empty()) {
@@ -61,8 +86,10 @@ int run_report(const ReportFlags& f) {
   options.video.fps = f.fps;
   options.video.speed = f.speed;
   options.lead_s = f.lead;
-  options.title = std::filesystem::path(f.plan).filename().string();
-  const Plan plan = f.import.load(f.plan);
+  // The page and its JSON need valid UTF-8; a file name need not be one.
+  options.title = printable(std::filesystem::path(f.plan).filename().string(), 200);
+  Plan plan = f.import.load(f.plan);
+  plan.planner = valid_utf8(plan.planner);
   const Report report = report_for(plan, f);
   const render::ReviewFiles files = render::write_review(plan, report, options, f.out);
   for (const std::string& warning : files.video.warnings)

@@ -25,19 +25,22 @@ constexpr std::array<Rgb, 7> kHeatKeys{{{0, 0, 4},
                                         {251, 180, 26},
                                         {252, 255, 164}}};
 
-// Saturated, mutually distinct colours that read on white and in print.
+// Mutually distinct colours that read on white and in print: blues, greens,
+// teals and an ochre, none within CIELAB distance 40 of a
+// violation class's red, orange or violet (tests/render/test_chart.cpp), so
+// that a line is never read as a violation mark.
 constexpr std::array<Rgb, 12> kSeries{{{31, 119, 180},
-                                       {255, 127, 14},
                                        {44, 160, 44},
-                                       {148, 103, 189},
-                                       {214, 39, 40},
                                        {23, 190, 207},
-                                       {140, 86, 75},
-                                       {227, 119, 194},
                                        {188, 189, 34},
                                        {0, 90, 60},
-                                       {100, 60, 200},
-                                       {200, 100, 0}}};
+                                       {13, 60, 140},
+                                       {0, 150, 136},
+                                       {120, 160, 200},
+                                       {100, 130, 20},
+                                       {80, 200, 255},
+                                       {0, 200, 120},
+                                       {110, 90, 20}}};
 
 std::uint8_t mix(std::uint8_t a, std::uint8_t b, double w) {
   return static_cast<std::uint8_t>(std::lround(a + (b - a) * w));

@@ -44,6 +44,7 @@ inline constexpr Rgb kBlocked{112, 118, 128};      // blocked cell
 inline constexpr Rgb kStation{206, 226, 247};      // passable cell of the station column x = 0
 inline constexpr Rgb kGridLine{222, 222, 216};     // cell borders, when cells are large
 inline constexpr Rgb kGoal{120, 120, 120};         // goal marks
+inline constexpr Rgb kGoalText{70, 70, 76};        // the agent ids beside them
 inline constexpr Rgb kTrail{60, 90, 140};          // trails behind agents
 inline constexpr Rgb kViolation{224, 32, 32};      // rings and text of contact violations
 inline constexpr Rgb kLimit{245, 150, 20};         // of limit violations

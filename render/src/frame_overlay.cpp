@@ -84,17 +84,52 @@ void draw_label(cv::Mat& image, const AgentLabel& label, double x, double y, Rgb
 }
 
 void draw_label_beside(cv::Mat& image, const std::string& text, double x, double y,
-                       double radius_px, const FrameLayout& layout) {
+                       double radius_px, const FrameLayout& layout, bool prefer_left) {
   const TextStyle style = text_style(std::clamp(layout.bar_height * 0.34, 8.0, 14.0));
   const cv::Size size = text_size(text, style);
   const int pad = 2;
-  const int left = static_cast<int>(std::lround(x + radius_px + 2));
-  const int top = static_cast<int>(std::lround(y - size.height / 2.0)) - pad;
+  const int w = size.width + 2 * pad;
+  const int h = size.height + 2 * pad;
+  const int gap = static_cast<int>(std::lround(radius_px)) + 2;
+  const int cx = static_cast<int>(std::lround(x));
+  const int cy = static_cast<int>(std::lround(y));
+  const cv::Rect right(cx + gap, cy - h / 2, w, h);
+  const cv::Rect left(cx - gap - w, cy - h / 2, w, h);
+  const cv::Rect below(cx - w / 2, cy + gap, w, h);
+  const cv::Rect above(cx - w / 2, cy - gap - h, w, h);
   const cv::Rect view(layout.view_left, layout.view_top, layout.view_width, layout.view_height);
-  const cv::Rect box = cv::Rect(left, top, size.width + 2 * pad, size.height + 2 * pad) & view;
-  if (box.width < size.width + 2 * pad || box.height < size.height + 2 * pad) return;
-  image(box).setTo(bgr(palette::kBar));
-  draw_text(image, text, left + pad, top + pad + size.height, style, palette::kWhite);
+  for (const cv::Rect& box : {prefer_left ? left : right, prefer_left ? right : left, below, above}) {
+    if ((box & view) != box) continue;
+    image(box).setTo(bgr(palette::kBar));
+    draw_text(image, text, box.x + pad, box.y + pad + size.height, style, palette::kWhite);
+    return;
+  }
+}
+
+void draw_follow_mark(cv::Mat& image, double x, double y, double radius_px,
+                      const FrameLayout& layout) {
+  const cv::Rect view(layout.view_left, layout.view_top, layout.view_width, layout.view_height);
+  cv::Mat area = image(view);
+  const cv::Point centre = fixed_point(x - view.x, y - view.y);
+  const double r = radius_px + std::max(2.0, radius_px * 0.25);
+  const int width = std::max(2, static_cast<int>(std::lround(radius_px * 0.2)));
+  cv::circle(area, centre, fixed_length(r + width / 2.0),
+             bgr(palette::kBar), width + 2, cv::LINE_AA, kShift);
+  cv::circle(area, centre, fixed_length(r + width / 2.0),
+             bgr(palette::kWhite), width, cv::LINE_AA, kShift);
+}
+
+void draw_goal_labels(const Plan& plan, const FrameLayout& layout, cv::Mat& image) {
+  const double px = std::clamp(layout.scale * 0.32, 0.0, 13.0);
+  if (px < 7.0) return;  // smaller than a readable digit
+  const TextStyle style = text_style(px);
+  const double half = std::max(1.5, 0.2 * layout.scale);
+  for (const PlanAgent& agent : plan.agents) {
+    const double x = layout.px(agent.goal.x) + half + 1;
+    const double y = layout.py(agent.goal.y) + half + text_size("0", style).height / 2.0;
+    draw_text(image, std::to_string(agent.id), static_cast<int>(std::lround(x)),
+              static_cast<int>(std::lround(y)), style, palette::kGoalText);
+  }
 }
 
 void draw_notes_panel(cv::Mat& image, const FrameLayout& layout, const ClassCounts& counts) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "frame_layout.hpp"
+#include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/report.hpp"
 #include "text_drawing.hpp"
 
@@ -34,9 +35,21 @@ AgentLabel fit_label(int id, double radius_px);
 void draw_label(cv::Mat& image, const AgentLabel& label, double x, double y, Rgb fill);
 
 /// An id label beside a disk of radius `radius_px` at (x, y), on a dark
-/// box, for selected agents whose label does not fit inside.
+/// box, for agents whose label does not fit inside but must be named
+/// (selected, followed, or in a violation showing). The box goes right of
+/// the disk (left first when `prefer_left`), else on the other side, below
+/// or above: the first place inside the view.
 void draw_label_beside(cv::Mat& image, const std::string& text, double x, double y,
-                       double radius_px, const FrameLayout& layout);
+                       double radius_px, const FrameLayout& layout, bool prefer_left = false);
+
+/// The followed agent's mark (`--follow`): a white ring with a dark edge
+/// just outside its disk, unlike any class's ring.
+void draw_follow_mark(cv::Mat& image, double x, double y, double radius_px,
+                      const FrameLayout& layout);
+
+/// Each goal's agent id beside its mark (`--goals labelled`), drawn into a
+/// background at the layout's scale; nothing where a cell is too small for text.
+void draw_goal_labels(const Plan& plan, const FrameLayout& layout, cv::Mat& image);
 
 /// Paints the notes panel's fixed part into the static background: its
 /// background and the legend line, each class's colour with its count.

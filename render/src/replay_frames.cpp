@@ -19,7 +19,7 @@ constexpr double kMaxWholeMapPixels = 64e6;  // the moving camera's whole-map im
 
 /// The whole map at `scale`, its top-left corner at pixel (0, 0), or an
 /// empty image when it would exceed kMaxWholeMapPixels.
-cv::Mat whole_map_image(const Plan& plan, double scale) {
+cv::Mat whole_map_image(const Plan& plan, double scale, bool goal_labels) {
   const Grid& grid = plan.map.grid;
   const int width = static_cast<int>(std::ceil(grid.width() * scale));
   const int height = static_cast<int>(std::ceil(grid.height() * scale));
@@ -32,6 +32,7 @@ cv::Mat whole_map_image(const Plan& plan, double scale) {
   cv::Mat image(height, width, CV_8UC3, bgr(palette::kOutside));
   draw_grid(grid, l, image);
   draw_goals(plan, l, image);
+  if (goal_labels) draw_goal_labels(plan, l, image);
   return image;
 }
 
@@ -61,7 +62,8 @@ ReplayFrames::ReplayFrames(const Plan& plan, const Report* report, const VideoOp
       sampler_(plan),
       // An instantaneous violation stays on screen for one second of video.
       timeline_(report, plan, options.speed),
-      ring_(plan.agents.size(), 0) {
+      ring_(plan.agents.size(), 0),
+      prefer_left_(plan.agents.size(), 0) {
   for (std::size_t i = 0; i < plan.agents.size(); ++i) index_of_id_.emplace(plan.agents[i].id, i);
   if (options.follow) followed_ = index_of(*options.follow, "follow");
   if (!options.agents.empty()) {
@@ -82,9 +84,10 @@ ReplayFrames::ReplayFrames(const Plan& plan, const Report* report, const VideoOp
       cv::Rect(layout_.view_left, layout_.view_top, layout_.view_width, layout_.view_height));
   draw_grid(plan.map.grid, layout_.view_local(), view);
   draw_goals(plan, layout_.view_local(), view);
+  if (options.goal_labels) draw_goal_labels(plan, layout_.view_local(), view);
   scene_ = std::make_unique<SceneRenderer>(background_);
   if (followed_ || chrome == FrameChrome::map_only)
-    whole_map_ = whole_map_image(plan, layout_.scale);
+    whole_map_ = whole_map_image(plan, layout_.scale, options.goal_labels);
   scene_->set_clip(layout_.view_left, layout_.view_top, layout_.view_width, layout_.view_height);
 }
 
@@ -111,11 +114,14 @@ void ReplayFrames::frame(double t, cv::Mat& out) {
   draw(t, poses, out);
 }
 
-void ReplayFrames::frame_centred(double t, double x, double y, cv::Mat& out) {
+void ReplayFrames::frame_centred(double t, double x, double y, cv::Mat& out,
+                                 const std::optional<FrameFocus>& focus) {
   context_.make_current();
   const std::vector<AgentPose>& poses = sampler_.sample(t);
   move_camera(centred_on(layout_, region_, x, y));
+  focus_ = focus;
   draw(t, poses, out);
+  focus_.reset();
 }
 
 void ReplayFrames::move_camera(const FrameLayout& layout) {
@@ -128,6 +134,7 @@ void ReplayFrames::move_camera(const FrameLayout& layout) {
   if (whole_map_.empty()) {
     draw_grid(plan_.map.grid, layout.view_local(), view);
     draw_goals(plan_, layout.view_local(), view);
+    if (options_.goal_labels) draw_goal_labels(plan_, layout.view_local(), view);
   } else {
     // The view's pixel (i, j) is the whole map's (i - left, j - top), both whole numbers.
     const int left = static_cast<int>(layout.map_left) - layout.view_left;
@@ -144,7 +151,7 @@ void ReplayFrames::move_camera(const FrameLayout& layout) {
 
 void ReplayFrames::draw(double t, const std::vector<AgentPose>& poses, cv::Mat& out) {
   const std::vector<const Violation*>& showing = timeline_.at(t);
-  mark_violators(showing);
+  mark_violators(showing, poses);
   collect_disks(poses);
   collect_trails(poses, t);
   const double trail_half_width = std::max(0.75, 0.15 * plan_.model.radius_m * drawn_.scale);
@@ -156,6 +163,9 @@ void ReplayFrames::draw(double t, const std::vector<AgentPose>& poses, cv::Mat& 
   }
 }
 
+// Labels inside the disks where they fit; beside the disk for the agents
+// that must be named whatever their size: selected, followed, or in a
+// violation showing (issue 24.3: a culprit is always labelled).
 void ReplayFrames::draw_labels(const std::vector<AgentPose>& poses, cv::Mat& out) const {
   cv::Mat view =
       out(cv::Rect(drawn_.view_left, drawn_.view_top, drawn_.view_width, drawn_.view_height));
@@ -163,30 +173,50 @@ void ReplayFrames::draw_labels(const std::vector<AgentPose>& poses, cv::Mat& out
   for (std::size_t i = 0; i < poses.size(); ++i) {
     if (!poses[i].present) continue;
     const bool selected = !selected_.empty() && selected_[i];
-    if (!selected_.empty() && !selected) continue;
+    const bool followed = followed_ == i;
+    const bool named = selected || followed || ring_[i] != 0;
+    if (!selected_.empty() && !named) continue;
+    const double radius_px = plan_.model_of(plan_.agents[i]).radius_m * drawn_.scale;
+    if (followed) draw_follow_mark(out, drawn_.px(poses[i].x), drawn_.py(poses[i].y), radius_px,
+                                   drawn_);
     const double x = local.px(poses[i].x);
     const double y = local.py(poses[i].y);
     if (labels_[i].fits) {
       draw_label(view, labels_[i], x, y, speed_colour(poses[i].v / v_max_));
-    } else if (selected) {
-      const double radius_px = plan_.model_of(plan_.agents[i]).radius_m * drawn_.scale;
+    } else if (named) {
       draw_label_beside(out, std::to_string(plan_.agents[i].id), drawn_.px(poses[i].x),
-                        drawn_.py(poses[i].y), radius_px, drawn_);
+                        drawn_.py(poses[i].y), radius_px, drawn_, prefer_left_[i] != 0);
     }
   }
 }
 
-void ReplayFrames::mark_violators(const std::vector<const Violation*>& showing) {
+void ReplayFrames::mark_violators(const std::vector<const Violation*>& showing,
+                                  const std::vector<AgentPose>& poses) {
   std::fill(ring_.begin(), ring_.end(), 0);
-  for (const Violation* v : showing) {
-    const auto ring = static_cast<std::uint8_t>(1 + static_cast<int>(class_of(v->type)));
-    for (int id : v->agents) {
+  std::fill(prefer_left_.begin(), prefer_left_.end(), 0);
+  auto mark = [&](const std::vector<int>& agents, ViolationClass klass) {
+    const auto ring = static_cast<std::uint8_t>(1 + static_cast<int>(klass));
+    std::size_t first = poses.size();
+    for (int id : agents) {
       const auto found = index_of_id_.find(id);
       if (found == index_of_id_.end()) continue;
-      std::uint8_t& mark = ring_[found->second];
-      mark = mark == 0 ? ring : std::min(mark, ring);  // the most severe class wins
+      std::uint8_t& m = ring_[found->second];
+      m = m == 0 ? ring : std::min(m, ring);  // the most severe class wins
+      // A pair's labels go on the sides away from each other.
+      if (first == poses.size()) {
+        first = found->second;
+      } else if (poses[found->second].x < poses[first].x) {
+        prefer_left_[found->second] = 1;
+      } else {
+        prefer_left_[first] = 1;
+      }
     }
+  };
+  if (focus_) {  // a sheet's thumbnail: its episode's agents alone
+    mark(focus_->agents, focus_->klass);
+    return;
   }
+  for (const Violation* v : showing) mark(v->agents, class_of(v->type));
 }
 
 void ReplayFrames::collect_disks(const std::vector<AgentPose>& poses) {

@@ -27,6 +27,13 @@ namespace mapfkc::render {
 /// status bar nor notes panel.
 enum class FrameChrome { full, map_only };
 
+/// The agents a sheet's thumbnail is about: they alone are ringed (in their
+/// class's colour) and labelled, whatever else is violating at that time.
+struct FrameFocus {
+  std::vector<int> agents;
+  ViolationClass klass = ViolationClass::contact;
+};
+
 class ReplayFrames {
  public:
   /// Keeps references to `plan` and `report` (which may be null). Owns the
@@ -42,8 +49,9 @@ class ReplayFrames {
   void frame(double t, cv::Mat& out);
 
   /// The same with the view centred on world point (x, y) (clamped to the
-  /// region), whatever the options say.
-  void frame_centred(double t, double x, double y, cv::Mat& out);
+  /// region), whatever the options say; with `focus`, only its agents ringed.
+  void frame_centred(double t, double x, double y, cv::Mat& out,
+                     const std::optional<FrameFocus>& focus = std::nullopt);
 
   /// The layout the last frame was drawn with (the camera's place).
   const FrameLayout& last_layout() const { return drawn_; }
@@ -53,7 +61,8 @@ class ReplayFrames {
   void move_camera(const FrameLayout& layout);
   void collect_disks(const std::vector<AgentPose>& poses);
   void collect_trails(const std::vector<AgentPose>& poses, double t);
-  void mark_violators(const std::vector<const Violation*>& showing);
+  void mark_violators(const std::vector<const Violation*>& showing,
+                      const std::vector<AgentPose>& poses);
   void draw_labels(const std::vector<AgentPose>& poses, cv::Mat& out) const;
   std::size_t index_of(int id, const char* what) const;
 
@@ -75,6 +84,8 @@ class ReplayFrames {
   std::vector<std::uint8_t> selected_;                // per plan index; empty = no selection
   // Per-frame scratch, kept to avoid allocations.
   std::vector<std::uint8_t> ring_;  // per plan index: 0 or 1 + the most severe class showing
+  std::vector<std::uint8_t> prefer_left_;  // per plan index: its outside label goes left
+  std::optional<FrameFocus> focus_;        // during frame_centred() with a focus
   std::vector<DiskInstance> disks_;
   std::vector<TrailSegment> trails_;
   std::vector<TrailPoint> trail_points_;

@@ -55,13 +55,12 @@ std::vector<Episode> episodes_of(const Report& report) {
   return episodes;
 }
 
-/// Where the thumbnail looks: the contact point if the report gives one,
-/// else the middle of the agents' positions at the episode's time.
-std::pair<double, double> focus_of(const Plan& plan, const Violation& v) {
-  if (v.at) return {v.at->x, v.at->y};
-  if (v.cell) return {static_cast<double>(v.cell->x), static_cast<double>(v.cell->y)};
+/// Where the thumbnail looks at time `t`: the middle of the episode's agents
+/// there (so the culprit is at the centre), else the contact point or the
+/// cell the report gives, else the map's middle.
+std::pair<double, double> focus_of(const Plan& plan, const Violation& v, double t) {
   MotionSampler sampler(plan);
-  const std::vector<AgentPose>& poses = sampler.sample(v.t);
+  const std::vector<AgentPose>& poses = sampler.sample(t);
   double x = 0, y = 0;
   int n = 0;
   for (std::size_t i = 0; i < plan.agents.size(); ++i) {
@@ -72,8 +71,10 @@ std::pair<double, double> focus_of(const Plan& plan, const Violation& v) {
     y += p.present ? p.y : first.y;
     ++n;
   }
-  if (n == 0) return {plan.map.grid.width() / 2.0, plan.map.grid.height() / 2.0};
-  return {x / n, y / n};
+  if (n > 0) return {x / n, y / n};
+  if (v.at) return {v.at->x, v.at->y};
+  if (v.cell) return {static_cast<double>(v.cell->x), static_cast<double>(v.cell->y)};
+  return {plan.map.grid.width() / 2.0, plan.map.grid.height() / 2.0};
 }
 
 std::string agents_text(const std::vector<int>& agents) {
@@ -151,8 +152,10 @@ SheetInfo render_violation_sheet(const Plan& plan, const Report& report,
     cv::Mat picture;
     for (std::size_t k : order) {
       const Episode& e = episodes[k];
-      const auto [x, y] = focus_of(plan, report.violations[e.first]);
-      frames.frame_centred(e.t, x, y, picture);
+      const auto [x, y] = focus_of(plan, report.violations[e.first], e.t);
+      // The episode's agents alone ringed and labelled: in a grid plan many
+      // others violate at the same time and would hide which one this is.
+      frames.frame_centred(e.t, x, y, picture, FrameFocus{e.agents, class_of(e.type)});
       const int left = kGap + static_cast<int>(k % columns) * (options.thumb_px + kGap);
       const int top =
           kGap + line + static_cast<int>(k / columns) * (options.thumb_px + caption + kGap);

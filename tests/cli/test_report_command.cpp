@@ -104,3 +104,107 @@ TEST_CASE("mapfkc report --import judges a classical plan against the given limi
     ++marked;
   CHECK(marked == 2);
 }
+
+namespace {
+
+std::size_t leftovers(const std::filesystem::path& dir) {
+  std::size_t n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().filename().string().starts_with(".")) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("mapfkc report refuses the report of another plan, naming both files (issue 24.5)") {
+  ScratchDir dir;
+  const std::string other = quoted(mapfkc::test::data("validator/golden_plan.json"));
+  REQUIRE(run_mapfkc("validate " + other + " --report other.json", dir.path()).exit_code == 1);
+  const auto r = run_mapfkc("report " + kPlan + " --report other.json -o page" + kSmall, dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("other.json: /summary: a report of another plan than ") != std::string::npos);
+  CHECK(r.err.find("head_on_plan.json: 9 agents, 25 states against the plan's 3 agents, 13 states") !=
+        std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(std::filesystem::exists(dir / "page"));
+  // Its own report is shown.
+  REQUIRE(run_mapfkc("validate " + kPlan + " --report own.json", dir.path()).exit_code == 1);
+  CHECK(run_mapfkc("report " + kPlan + " --report own.json -o page" + kSmall, dir.path())
+            .exit_code == 1);
+}
+
+TEST_CASE("mapfkc report checks its options before writing anything (issue 26.6)") {
+  ScratchDir dir;
+  for (const char* options :
+       {" --size 100000x100000", " --speed 1e-9 --size 320x180", " --fps 5000 --size 320x180"}) {
+    INFO(options);
+    const auto r = run_mapfkc("report " + kPlan + " -o page" + options, dir.path());
+    CHECK(r.exit_code == 2);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(dir / "page"));
+    CHECK(leftovers(dir.path()) == 0);
+  }
+  // Missing parent folders are not left behind either.
+  CHECK(run_mapfkc("report " + kPlan + " -o a/b/page --fps 5000", dir.path()).exit_code == 2);
+  CHECK_FALSE(std::filesystem::exists(dir / "a"));
+}
+
+TEST_CASE("mapfkc report replaces a review folder whole or not at all (issue 26.6)") {
+  ScratchDir dir;
+  REQUIRE(run_mapfkc("report " + kPlan + " -o page" + kSmall, dir.path()).exit_code == 1);
+  const std::string index = slurp(dir / "page" / "index.html");
+  const std::string report = slurp(dir / "page" / "report.json");
+  // A plan that fails (no agents to chart) changes nothing in the folder.
+  mapfkc::test::write_file(dir / "empty.json",
+                           R"({"format": "mapfkc.plan", "version": 1, "map": ")" +
+                               mapfkc::test::data("review/open.map").string() +
+                               R"(", "model": {"radius": 0.5, "v_max": 2, "a_max": 1, "d_max": 1,
+                                 "turn_time": 1}, "agents": []})");
+  const auto failed = run_mapfkc("report empty.json -o page" + std::string(kSmall), dir.path());
+  INFO(failed.err);
+  CHECK(failed.exit_code == 2);
+  CHECK(slurp(dir / "page" / "index.html") == index);
+  CHECK(slurp(dir / "page" / "report.json") == report);
+  CHECK(leftovers(dir.path()) == 0);
+  // A new review replaces every file of the old one.
+  mapfkc::test::write_file(dir / "page" / "stale.png", "old");
+  const std::string feasible = quoted(mapfkc::test::data("validator/spec_example.json"));
+  const auto replaced = run_mapfkc("report " + feasible + " -o page" + kSmall, dir.path());
+  INFO(replaced.err);
+  CHECK(replaced.exit_code == 0);
+  CHECK_FALSE(std::filesystem::exists(dir / "page" / "stale.png"));
+  CHECK(mapfkc::read_report(dir / "page" / "report.json").valid);
+  CHECK(leftovers(dir.path()) == 0);
+}
+
+TEST_CASE("mapfkc report never replaces a folder that is not a review") {
+  ScratchDir dir;
+  std::filesystem::create_directories(dir / "work" / "src");
+  mapfkc::test::write_file(dir / "work" / "thesis.tex", "mine");
+  auto r = run_mapfkc("report " + kPlan + " -o work" + kSmall, dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("work") != std::string::npos);
+  std::filesystem::remove_all(dir / "work" / "src");
+  r = run_mapfkc("report " + kPlan + " -o work" + kSmall, dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("not an earlier review") != std::string::npos);
+  CHECK(slurp(dir / "work" / "thesis.tex") == "mine");
+}
+
+TEST_CASE("mapfkc report --import with a file name that is not UTF-8 writes a whole page (26.5)") {
+  ScratchDir dir;
+  std::filesystem::copy_file(mapfkc::test::data("validator/lacam_small.txt"),
+                             dir / "bad\xff\xfe\x07.txt");
+  const std::string map = quoted(mapfkc::test::data("validator/small.map"));
+  const auto r = run_mapfkc("report --import lacam \"$(printf 'bad\\377\\376\\007.txt')\" --map " + map +
+                                " --dt 1 -o page" + kSmall,
+                            dir.path());
+  INFO(r.err);
+  CHECK((r.exit_code == 0 || r.exit_code == 1));
+  const std::string page = slurp(dir / "page" / "index.html");
+  REQUIRE(!page.empty());
+  CHECK(page.find('\xff') == std::string::npos);
+  CHECK(page.find('\x07') == std::string::npos);
+  CHECK(page.find("bad\\xff\\xfe\\x07.txt") != std::string::npos);
+  CHECK(leftovers(dir.path()) == 0);
+}

@@ -1,3 +1,5 @@
+#include <array>
+#include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
 #include "chart_axes.hpp"
@@ -149,4 +151,39 @@ TEST_CASE("bad chart input is an InputError and leaves no file") {
   test::expect_input_error([&] { render_chart(plan, nullptr, options, dir / "missing" / "c.png"); },
                            (dir / "missing" / "c.png").string());
   CHECK(std::filesystem::is_empty(dir.path()));
+}
+
+namespace {
+
+// CIE 1976 L*a*b* of an sRGB colour (D65), for colour distances as people see them.
+std::array<double, 3> lab_of(Rgb c) {
+  auto linear = [](std::uint8_t u) {
+    const double v = u / 255.0;
+    return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+  };
+  const double r = linear(c.r), g = linear(c.g), b = linear(c.b);
+  const double x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047;
+  const double y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+  const double z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883;
+  auto f = [](double t) { return t > 216.0 / 24389 ? std::cbrt(t) : (24389.0 / 27 * t + 16) / 116; };
+  return {116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))};
+}
+
+double lab_distance(Rgb a, Rgb b) {
+  const auto p = lab_of(a);
+  const auto q = lab_of(b);
+  return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+}
+
+}  // namespace
+
+TEST_CASE("chart line colours are far from every violation class colour (issue 24.3)") {
+  for (std::size_t i = 0; i < 12; ++i) {
+    for (const ViolationClass klass : kViolationClasses) {
+      INFO("series " << i << " against " << name_of(klass));
+      CHECK(lab_distance(series_colour(i), class_colour(klass)) >= 40.0);
+    }
+    // And from the grey of the limit lines.
+    CHECK(lab_distance(series_colour(i), palette::kChartLimit) >= 30.0);
+  }
 }

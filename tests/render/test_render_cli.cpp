@@ -137,3 +137,48 @@ TEST_CASE("mapfkc chart writes a chart, and refuses unknown agents") {
         2);
   CHECK_FALSE(std::filesystem::exists(dir / "d.png"));
 }
+
+TEST_CASE("mapfkc render, render --sheet and chart refuse the report of another plan (24.5)") {
+  ScratchDir dir;
+  const std::string other = quoted(mapfkc::test::data("validator/golden_plan.json"));
+  REQUIRE(run(dir, "validate " + other + " --report " + quoted(dir / "other.json")).exit_code == 1);
+  for (const std::string& command :
+       {"render " + kPlan + " --at 2 -o " + quoted(dir / "f.png"),
+        "render " + kPlan + " --sheet " + quoted(dir / "s.png"),
+        "chart " + kPlan + " -o " + quoted(dir / "c.png")}) {
+    INFO(command);
+    const Run r = run(dir, command + " --report " + quoted(dir / "other.json"));
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("other.json: /summary: a report of another plan than ") != std::string::npos);
+    CHECK(r.err.find("small_plan.json: 9 agents, 25 states against the plan's 4 agents, 21 states") !=
+          std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  CHECK_FALSE(std::filesystem::exists(dir / "f.png"));
+  CHECK_FALSE(std::filesystem::exists(dir / "s.png"));
+  CHECK_FALSE(std::filesystem::exists(dir / "c.png"));
+  // The same counts, other states: the digest tells them apart.
+  std::string moved = mapfkc::test::file_bytes(mapfkc::test::data("render/small_plan.json"));
+  moved.replace(moved.find("[4, 7, 5, 180, 0]"), 17, "[4, 7, 4, 180, 0]");
+  mapfkc::test::write_file(dir / "moved.json", moved);
+  std::filesystem::copy_file(mapfkc::test::data("render/small.map"), dir / "small.map");
+  REQUIRE(run(dir, "validate " + quoted(dir / "moved.json") + " --report " +
+                       quoted(dir / "moved_report.json"))
+              .exit_code != 2);
+  const Run r = run(dir, "render " + kPlan + " --at 2 -o " + quoted(dir / "f.png") + " --report " +
+                             quoted(dir / "moved_report.json"));
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("/summary/plan_digest: a report of another plan than") != std::string::npos);
+  // The older report of the fixture (no digest, the same counts) is still accepted.
+  CHECK(run(dir, "render " + kPlan + " --at 2 -o " + quoted(dir / "f.png") + " --report " + kReport)
+            .exit_code == 0);
+}
+
+TEST_CASE("mapfkc render --goals labelled and --goals nonsense") {
+  ScratchDir dir;
+  CHECK(run(dir, "render " + kPlan + " --at 1 --goals labelled --size 320x180 -o " +
+                     quoted(dir / "g.png"))
+            .exit_code == 0);
+  CHECK(run(dir, "render " + kPlan + " --at 1 --goals named -o " + quoted(dir / "h.png"))
+            .exit_code == 2);
+}

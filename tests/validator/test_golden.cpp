@@ -18,9 +18,7 @@ TEST_CASE("validator golden: the report of a plan with many violations") {
   CHECK_FALSE(report.valid);
   const std::string json = format_report(report);
   mapfkc::test::check_golden_text("validator/golden_plan.report.json", json);
-  std::string text;
-  for (const Violation& v : report.violations) text += validator::violation_line(v) + "\n";
-  text += validator::verdict_line(report) + "\n";
+  const std::string text = validator::report_text(report);
   mapfkc::test::check_golden_text("validator/golden_plan.report.txt", text);
   // The report reads back to the same bytes.
   CHECK(format_report(parse_report(json, "golden")) == json);

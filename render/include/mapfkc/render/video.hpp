@@ -36,6 +36,7 @@ struct VideoOptions {
   std::optional<double> from_s;      // first plan time shown; default 0
   std::optional<double> to_s;        // last plan time shown; default the plan's end
   bool labels = true;                // id labels where they fit inside the disks
+  bool goal_labels = false;          // each goal mark names its agent (`--goals labelled`)
   double trails_s = 0;               // length of the trail behind each agent, plan s; 0 = none
 };
 
