@@ -14,13 +14,13 @@
 namespace mapfkc::cli {
 
 struct JunitCase {
-  std::string plan;             // the file as given: the testcase name
+  std::string plan;              // the file as given: the testcase name
   std::optional<Report> report;  // nullopt when the plan could not be read
-  std::string error;            // the one-line message then
+  std::string error;             // the one-line message then
 };
 
 struct JunitOptions {
-  ClassCounts failing{1, 1, 1};  // non-zero: that class is a failure (`--fail-on`)
+  ClassCounts failing{1, 1, 1};        // non-zero: that class is a failure (`--fail-on`)
   std::size_t lines_per_failure = 50;  // violation lines in a failure's text
 };
 

@@ -90,9 +90,9 @@ void check_report_of_plan(const Report& report, const std::string& report_file, 
       if (ids.contains(v.agents[k])) continue;
       const std::string where = "/violations/" + std::to_string(i) +
                                 (v.agents.size() == 1 ? "/agent" : "/agents/" + std::to_string(k));
-      throw InputError(report_file, where,
-                       "agent " + std::to_string(v.agents[k]) + " is not in " +
-                           printable(plan_file, 200));
+      throw InputError(
+          report_file, where,
+          "agent " + std::to_string(v.agents[k]) + " is not in " + printable(plan_file, 200));
     }
   }
 }

@@ -7,9 +7,9 @@
 
 #include "mapfkc/format/common_fields.hpp"
 #include "mapfkc/format/file_io.hpp"
+#include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/json_cursor.hpp"
 #include "mapfkc/format/limits.hpp"
-#include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/plan_digest.hpp"
 
 namespace mapfkc {
@@ -207,7 +207,8 @@ void check_consistency(const JsonCursor& root, const Report& r) {
   const auto by_type = summary.find("violations_by_type");
   if (by_type) {
     for (const auto& [type, n] : listed) {
-      const std::size_t counted = r.violation_counts.contains(type) ? r.violation_counts.at(type) : 0;
+      const std::size_t counted =
+          r.violation_counts.contains(type) ? r.violation_counts.at(type) : 0;
       if (counted < n) {
         throw InputError(root.file(), by_type->pointer() + "/" + std::string(name_of(type)),
                          "counts " + std::to_string(counted) + " " + std::string(name_of(type)) +
@@ -218,8 +219,7 @@ void check_consistency(const JsonCursor& root, const Report& r) {
   if (auto n_listed = summary.find("violations_listed")) {
     if (count_field(*n_listed) != r.violations.size())
       n_listed->fail("says " + std::to_string(count_field(*n_listed)) +
-                     " violations are listed, the list has " +
-                     std::to_string(r.violations.size()));
+                     " violations are listed, the list has " + std::to_string(r.violations.size()));
   }
   const JsonCursor total = summary["violations"];
   const std::size_t found = r.violation_total();

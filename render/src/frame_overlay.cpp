@@ -98,7 +98,8 @@ void draw_label_beside(cv::Mat& image, const std::string& text, double x, double
   const cv::Rect below(cx - w / 2, cy + gap, w, h);
   const cv::Rect above(cx - w / 2, cy - gap - h, w, h);
   const cv::Rect view(layout.view_left, layout.view_top, layout.view_width, layout.view_height);
-  for (const cv::Rect& box : {prefer_left ? left : right, prefer_left ? right : left, below, above}) {
+  for (const cv::Rect& box :
+       {prefer_left ? left : right, prefer_left ? right : left, below, above}) {
     if ((box & view) != box) continue;
     image(box).setTo(bgr(palette::kBar));
     draw_text(image, text, box.x + pad, box.y + pad + size.height, style, palette::kWhite);
@@ -113,10 +114,10 @@ void draw_follow_mark(cv::Mat& image, double x, double y, double radius_px,
   const cv::Point centre = fixed_point(x - view.x, y - view.y);
   const double r = radius_px + std::max(2.0, radius_px * 0.25);
   const int width = std::max(2, static_cast<int>(std::lround(radius_px * 0.2)));
-  cv::circle(area, centre, fixed_length(r + width / 2.0),
-             bgr(palette::kBar), width + 2, cv::LINE_AA, kShift);
-  cv::circle(area, centre, fixed_length(r + width / 2.0),
-             bgr(palette::kWhite), width, cv::LINE_AA, kShift);
+  cv::circle(area, centre, fixed_length(r + width / 2.0), bgr(palette::kBar), width + 2,
+             cv::LINE_AA, kShift);
+  cv::circle(area, centre, fixed_length(r + width / 2.0), bgr(palette::kWhite), width, cv::LINE_AA,
+             kShift);
 }
 
 void draw_goal_labels(const Plan& plan, const FrameLayout& layout, cv::Mat& image) {

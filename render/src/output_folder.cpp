@@ -1,8 +1,7 @@
 #include "output_folder.hpp"
 
-#include <unistd.h>
-
 #include <fcntl.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -66,9 +65,9 @@ TemporaryFolder::TemporaryFolder(const fs::path& target,
   fs::remove_all(temporary_, ec);  // a leftover of a killed run with the same pid
   if (!fs::create_directory(temporary_, ec)) {
     if (!created_parent_.empty()) fs::remove_all(created_parent_, ec);
-    throw InputError(target_.string(), "",
-                     "cannot create the output folder" +
-                         (ec ? ": " + ec.message() : std::string()));
+    throw InputError(
+        target_.string(), "",
+        "cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
   }
 }
 

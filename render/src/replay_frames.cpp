@@ -177,8 +177,8 @@ void ReplayFrames::draw_labels(const std::vector<AgentPose>& poses, cv::Mat& out
     const bool named = selected || followed || ring_[i] != 0;
     if (!selected_.empty() && !named) continue;
     const double radius_px = plan_.model_of(plan_.agents[i]).radius_m * drawn_.scale;
-    if (followed) draw_follow_mark(out, drawn_.px(poses[i].x), drawn_.py(poses[i].y), radius_px,
-                                   drawn_);
+    if (followed)
+      draw_follow_mark(out, drawn_.px(poses[i].x), drawn_.py(poses[i].y), radius_px, drawn_);
     const double x = local.px(poses[i].x);
     const double y = local.py(poses[i].y);
     if (labels_[i].fits) {

@@ -83,7 +83,7 @@ class ReplayFrames {
   std::optional<std::size_t> followed_;               // plan index
   std::vector<std::uint8_t> selected_;                // per plan index; empty = no selection
   // Per-frame scratch, kept to avoid allocations.
-  std::vector<std::uint8_t> ring_;  // per plan index: 0 or 1 + the most severe class showing
+  std::vector<std::uint8_t> ring_;         // per plan index: 0 or 1 + the most severe class showing
   std::vector<std::uint8_t> prefer_left_;  // per plan index: its outside label goes left
   std::optional<FrameFocus> focus_;        // during frame_centred() with a focus
   std::vector<DiskInstance> disks_;

@@ -41,8 +41,7 @@ int schema_check(const fs::path& xml, const fs::path& dir) {
 
 std::size_t occurrences(const std::string& text, const std::string& what) {
   std::size_t n = 0;
-  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1))
-    ++n;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
 }
 
@@ -53,8 +52,9 @@ TEST_CASE("validate: the text ends with counts per type and class and the worst 
   const auto r = run_mapfkc("validate " + kHeadOn, dir.path());
   CHECK(r.exit_code == 1);
   INFO(r.out);
-  const std::string tail = "by type: collision 1, speed 2\n"
-                           "by class: contact 1, limit 2, consistency 0\n";
+  const std::string tail =
+      "by type: collision 1, speed 2\n"
+      "by class: contact 1, limit 2, consistency 0\n";
   CHECK(r.out.find(tail) != std::string::npos);
   CHECK(r.out.find("\nmost violations: agent ") != std::string::npos);
   CHECK(r.out.ends_with(" violations\n"));
@@ -86,7 +86,8 @@ TEST_CASE("validate --fail-on: exit 1 only for violations of the classes named")
   CHECK(bad.err.find("contacts") != std::string::npos);
 }
 
-TEST_CASE("validate --junit: one testcase per plan, a failure per class, valid against the schema") {
+TEST_CASE(
+    "validate --junit: one testcase per plan, a failure per class, valid against the schema") {
   ScratchDir dir;
   mapfkc::test::write_file(dir / "broken & <odd>.json", "{\"format\": \"mapfkc.plan\"");
   const auto r = run_mapfkc("validate " + kFeasible + " " + kHeadOn + " " + kGolden +
@@ -110,8 +111,8 @@ TEST_CASE("validate --junit: one testcase per plan, a failure per class, valid a
   INFO(slurp(dir / "xmllint.txt"));
 
   // With --fail-on, the other classes are not failures; and the bytes are stable.
-  const auto contact = run_mapfkc(
-      "validate " + kHeadOn + " --junit contact.xml --fail-on contact", dir.path());
+  const auto contact =
+      run_mapfkc("validate " + kHeadOn + " --junit contact.xml --fail-on contact", dir.path());
   CHECK(contact.exit_code == 1);
   const std::string only = slurp(dir / "contact.xml");
   CHECK(occurrences(only, "<failure ") == 1);
@@ -128,8 +129,8 @@ TEST_CASE("validate --junit: a file name with invalid UTF-8 or control bytes giv
   plan.replace(plan.find("../../../samples/maps/map1.map"), 30,
                (fs::path(MAPFKC_SAMPLES) / "maps" / "map1.map").string());
   mapfkc::test::write_file(dir / name, plan);
-  const auto r = run_mapfkc(
-      "validate \"$(printf 'bad\\377\\376\\033[31m.json')\" --junit out.xml", dir.path());
+  const auto r = run_mapfkc("validate \"$(printf 'bad\\377\\376\\033[31m.json')\" --junit out.xml",
+                            dir.path());
   INFO(r.err);
   CHECK(r.exit_code == 0);
   const std::string xml = slurp(dir / "out.xml");
@@ -141,8 +142,8 @@ TEST_CASE("validate --junit: a file name with invalid UTF-8 or control bytes giv
 
 TEST_CASE("validate --junit: the schema check itself refuses what CI servers would not read") {
   ScratchDir dir;
-  mapfkc::test::write_file(dir / "wrong.xml",
-                           "<testsuites><testsuite name=\"s\"><testcase/></testsuite></testsuites>");
+  mapfkc::test::write_file(
+      dir / "wrong.xml", "<testsuites><testsuite name=\"s\"><testcase/></testsuite></testsuites>");
   CHECK(schema_check(dir / "wrong.xml", dir.path()) != 0);  // tests= and name= missing
 }
 

@@ -120,17 +120,20 @@ TEST_CASE("mapfkc report refuses the report of another plan, naming both files (
   ScratchDir dir;
   const std::string other = quoted(mapfkc::test::data("validator/golden_plan.json"));
   REQUIRE(run_mapfkc("validate " + other + " --report other.json", dir.path()).exit_code == 1);
-  const auto r = run_mapfkc("report " + kPlan + " --report other.json -o page" + kSmall, dir.path());
+  const auto r =
+      run_mapfkc("report " + kPlan + " --report other.json -o page" + kSmall, dir.path());
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("other.json: /summary: a report of another plan than ") != std::string::npos);
-  CHECK(r.err.find("head_on_plan.json: 9 agents, 25 states against the plan's 3 agents, 13 states") !=
-        std::string::npos);
+  CHECK(
+      r.err.find("head_on_plan.json: 9 agents, 25 states against the plan's 3 agents, 13 states") !=
+      std::string::npos);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK_FALSE(std::filesystem::exists(dir / "page"));
   // Its own report is shown.
   REQUIRE(run_mapfkc("validate " + kPlan + " --report own.json", dir.path()).exit_code == 1);
-  CHECK(run_mapfkc("report " + kPlan + " --report own.json -o page" + kSmall, dir.path())
-            .exit_code == 1);
+  CHECK(
+      run_mapfkc("report " + kPlan + " --report own.json -o page" + kSmall, dir.path()).exit_code ==
+      1);
 }
 
 TEST_CASE("mapfkc report checks its options before writing anything (issue 26.6)") {
@@ -196,8 +199,8 @@ TEST_CASE("mapfkc report --import with a file name that is not UTF-8 writes a wh
   std::filesystem::copy_file(mapfkc::test::data("validator/lacam_small.txt"),
                              dir / "bad\xff\xfe\x07.txt");
   const std::string map = quoted(mapfkc::test::data("validator/small.map"));
-  const auto r = run_mapfkc("report --import lacam \"$(printf 'bad\\377\\376\\007.txt')\" --map " + map +
-                                " --dt 1 -o page" + kSmall,
+  const auto r = run_mapfkc("report --import lacam \"$(printf 'bad\\377\\376\\007.txt')\" --map " +
+                                map + " --dt 1 -o page" + kSmall,
                             dir.path());
   INFO(r.err);
   CHECK((r.exit_code == 0 || r.exit_code == 1));

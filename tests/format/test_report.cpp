@@ -119,16 +119,19 @@ TEST_CASE("a report whose verdict contradicts its violations is refused (issue 2
 TEST_CASE("a report whose counts disagree with its rows is refused") {
   expect_refused(R"("violations": 2})", R"("violations": 3})",
                  "r.json: /summary/violations: says 3 violations, the list has 2");
-  expect_refused(R"("violations": 2})",
-                 R"("violations": 2, "violations_listed": 2, "violations_by_type": {"speed": 0, "collision": 0}})",
-                 "r.json: /summary/violations_by_type/collision: counts 0 collision violations, "
-                 "the list has 1");
-  expect_refused(R"("violations": 2})",
-                 R"("violations": 9, "violations_listed": 2, "violations_by_type": {"speed": 1, "collision": 1}})",
-                 "r.json: /summary/violations: says 9 violations, violations_by_type counts 2");
-  expect_refused(R"("violations": 2})",
-                 R"("violations": 5, "violations_listed": 3, "violations_by_type": {"speed": 4, "collision": 1}})",
-                 "r.json: /summary/violations_listed: says 3 violations are listed, the list has 2");
+  expect_refused(
+      R"("violations": 2})",
+      R"("violations": 2, "violations_listed": 2, "violations_by_type": {"speed": 0, "collision": 0}})",
+      "r.json: /summary/violations_by_type/collision: counts 0 collision violations, "
+      "the list has 1");
+  expect_refused(
+      R"("violations": 2})",
+      R"("violations": 9, "violations_listed": 2, "violations_by_type": {"speed": 1, "collision": 1}})",
+      "r.json: /summary/violations: says 9 violations, violations_by_type counts 2");
+  expect_refused(
+      R"("violations": 2})",
+      R"("violations": 5, "violations_listed": 3, "violations_by_type": {"speed": 4, "collision": 1}})",
+      "r.json: /summary/violations_listed: says 3 violations are listed, the list has 2");
   // A cut list that agrees with itself reads.
   const std::string cut = edited(
       R"("violations": 2})",
@@ -146,9 +149,11 @@ TEST_CASE("a report with impossible agents, limits or times is refused with its 
                  "r.json: /limits/tolerance: must not be negative (found -5)");
   expect_refused(R"("t": 1.0)", R"("t": 1e300)",
                  "r.json: /violations/0/t: beyond the plan bound of 1e9 (found 1e+300)");
-  expect_refused(R"("t_end": 2.61)", R"("t_end": 1.0)", "r.json: /violations/1/t_end: ends before t_begin");
+  expect_refused(R"("t_end": 2.61)", R"("t_end": 1.0)",
+                 "r.json: /violations/1/t_end: ends before t_begin");
   expect_refused(R"("at": [4.5, 2.0])", R"("at": [4.5, -2e12])",
                  "r.json: /violations/1/at/1: beyond the plan bound");
   expect_refused(R"("state": 3)", R"("state": -1)", "r.json: /violations/0/state:");
-  expect_refused(R"("states": 9)", R"("states": -9)", "r.json: /summary/states: must not be negative");
+  expect_refused(R"("states": 9)", R"("states": -9)",
+                 "r.json: /summary/states: must not be negative");
 }

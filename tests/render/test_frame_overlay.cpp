@@ -7,9 +7,10 @@
 
 #include "colour_map.hpp"
 #include "frame_overlay.hpp"
+#include "mapfkc/format/map_ref.hpp"
 #include "mapfkc/render/sheet.hpp"
-#include "render_test_support.hpp"
 #include "motion_sampler.hpp"
+#include "render_test_support.hpp"
 #include "replay_frames.hpp"
 
 using namespace mapfkc;
@@ -58,8 +59,9 @@ VideoOptions small_frame() {
 /// Pixels of `rgb` within a few radii of agent `i`'s disk at the frame's time.
 int near_agent(const cv::Mat& image, const FrameLayout& l, const AgentPose& pose, Rgb rgb) {
   const double r = 0.5 * l.scale;
-  const cv::Rect around(static_cast<int>(l.px(pose.x) - 4 * r), static_cast<int>(l.py(pose.y) - 2 * r),
-                        static_cast<int>(8 * r), static_cast<int>(4 * r));
+  const cv::Rect around(static_cast<int>(l.px(pose.x) - 4 * r),
+                        static_cast<int>(l.py(pose.y) - 2 * r), static_cast<int>(8 * r),
+                        static_cast<int>(4 * r));
   return count_colour(image, around & view_of(l), rgb);
 }
 
@@ -142,8 +144,8 @@ TEST_CASE("--goals labelled writes each agent's id beside its goal mark") {
       for (const PlanAgent& a : plan.agents) {
         const double dx = x - l.px(a.goal.x);
         const double dy = y - l.py(a.goal.y);
-        near_goal = near_goal || (dx > 0 && dx < l.scale * 1.2 && dy > -l.scale * 0.2 &&
-                                  dy < l.scale * 0.8);
+        near_goal = near_goal ||
+                    (dx > 0 && dx < l.scale * 1.2 && dy > -l.scale * 0.2 && dy < l.scale * 0.8);
       }
       CAPTURE(x);
       CAPTURE(y);
@@ -171,4 +173,53 @@ TEST_CASE("a sheet's thumbnail rings its episode's agents alone") {
   const cv::Rect speed_picture(speed.left, speed.top, speed.width, speed.width);
   CHECK(count_near(sheet, speed_picture, palette::kLimit, 30) > 20);
   CHECK(count_near(sheet, speed_picture, palette::kViolation, 30) == 0);
+}
+
+TEST_CASE("a sheet's thumbnail is centred on its culprits at the time it shows") {
+  ScratchDir dir;
+  Plan plan;
+  plan.map = map_ref_from_file(std::filesystem::path(MAPFKC_SAMPLES) / "maps" / "map1.map");
+  for (int id : {0, 1}) {
+    PlanAgent a;
+    a.id = id;
+    a.goal = {20.0 + id, 12};
+    a.states = {{0, 20.0 + id, 12, 0, 0}, {4, 20.0 + id, 12, 0, 0}};
+    plan.agents.push_back(a);
+  }
+  Report report;
+  report.valid = false;
+  report.agents = 2;
+  report.states = 4;
+  Violation v;
+  v.type = ViolationType::collision;
+  v.agents = {0, 1};
+  v.t = 1;
+  v.t_end = 3;
+  v.t_worst = 2;
+  v.min_distance = 1.0;
+  v.required = 1.0;
+  v.at = Point{40, 20};  // far from both (a report's point need not be where they are drawn)
+  report.violations = {v};
+  const SheetInfo info = render_violation_sheet(plan, report, {}, dir / "sheet.png");
+  const cv::Mat sheet = cv::imread((dir / "sheet.png").string());
+  REQUIRE(info.tiles.size() == 1);
+  const SheetTile& tile = info.tiles[0];
+  const cv::Rect picture(tile.left, tile.top, tile.width, tile.width);
+  double sx = 0, sy = 0;
+  int n = 0;
+  for (int y = picture.y; y < picture.y + picture.height; ++y) {
+    for (int x = picture.x; x < picture.x + picture.width; ++x) {
+      const cv::Vec3b c = sheet.at<cv::Vec3b>(y, x);
+      if (std::abs(c[2] - palette::kViolation.r) > 30 ||
+          std::abs(c[1] - palette::kViolation.g) > 30 ||
+          std::abs(c[0] - palette::kViolation.b) > 30)
+        continue;
+      sx += x;
+      sy += y;
+      ++n;
+    }
+  }
+  REQUIRE(n > 20);
+  CHECK(std::abs(sx / n - (picture.x + picture.width / 2.0)) < picture.width * 0.05);
+  CHECK(std::abs(sy / n - (picture.y + picture.height / 2.0)) < picture.height * 0.05);
 }

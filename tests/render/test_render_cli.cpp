@@ -142,16 +142,16 @@ TEST_CASE("mapfkc render, render --sheet and chart refuse the report of another 
   ScratchDir dir;
   const std::string other = quoted(mapfkc::test::data("validator/golden_plan.json"));
   REQUIRE(run(dir, "validate " + other + " --report " + quoted(dir / "other.json")).exit_code == 1);
-  for (const std::string& command :
-       {"render " + kPlan + " --at 2 -o " + quoted(dir / "f.png"),
-        "render " + kPlan + " --sheet " + quoted(dir / "s.png"),
-        "chart " + kPlan + " -o " + quoted(dir / "c.png")}) {
+  for (const std::string& command : {"render " + kPlan + " --at 2 -o " + quoted(dir / "f.png"),
+                                     "render " + kPlan + " --sheet " + quoted(dir / "s.png"),
+                                     "chart " + kPlan + " -o " + quoted(dir / "c.png")}) {
     INFO(command);
     const Run r = run(dir, command + " --report " + quoted(dir / "other.json"));
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("other.json: /summary: a report of another plan than ") != std::string::npos);
-    CHECK(r.err.find("small_plan.json: 9 agents, 25 states against the plan's 4 agents, 21 states") !=
-          std::string::npos);
+    CHECK(
+        r.err.find("small_plan.json: 9 agents, 25 states against the plan's 4 agents, 21 states") !=
+        std::string::npos);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
   CHECK_FALSE(std::filesystem::exists(dir / "f.png"));
@@ -179,6 +179,7 @@ TEST_CASE("mapfkc render --goals labelled and --goals nonsense") {
   CHECK(run(dir, "render " + kPlan + " --at 1 --goals labelled --size 320x180 -o " +
                      quoted(dir / "g.png"))
             .exit_code == 0);
-  CHECK(run(dir, "render " + kPlan + " --at 1 --goals named -o " + quoted(dir / "h.png"))
-            .exit_code == 2);
+  CHECK(
+      run(dir, "render " + kPlan + " --at 1 --goals named -o " + quoted(dir / "h.png")).exit_code ==
+      2);
 }

@@ -88,8 +88,8 @@ std::vector<std::string> summary_lines(const Report& report, std::size_t top_age
   std::string by_type = "by type:";
   for (const auto& [type, n] : report.counts_by_type()) {
     if (n == 0) continue;
-    by_type += (by_type.back() == ':' ? " " : ", ") + std::string(name_of(type)) + " " +
-               std::to_string(n);
+    by_type +=
+        (by_type.back() == ':' ? " " : ", ") + std::string(name_of(type)) + " " + std::to_string(n);
   }
   std::string by_class = "by class:";
   const ClassCounts classes = report.counts_by_class();
@@ -114,8 +114,7 @@ std::vector<std::string> summary_lines(const Report& report, std::size_t top_age
     most += (i == 0 ? " agent " : ", agent ") + std::to_string(ranked[i].first) + " (" +
             std::to_string(ranked[i].second) + ")";
   }
-  if (ranked.size() > top_agents)
-    most += ", " + count(ranked.size() - top_agents, "other agent");
+  if (ranked.size() > top_agents) most += ", " + count(ranked.size() - top_agents, "other agent");
   lines.push_back(most);
   return lines;
 }

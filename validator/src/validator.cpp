@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "mapfkc/format/plan_digest.hpp"
-
 #include "mapfkc/validator/collisions.hpp"
 #include "mapfkc/validator/kinematics.hpp"
 #include "mapfkc/validator/motion.hpp"
