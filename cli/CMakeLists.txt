@@ -24,7 +24,7 @@ add_executable(mapfkc
 )
 target_compile_definitions(mapfkc PRIVATE MAPFKC_VERSION="${PROJECT_VERSION}"
   MAPFKC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MAPFKC_DRAW_MODULE_DIR="${MAPFKC_DRAW_MODULE_DIR}")
-target_link_libraries(mapfkc PRIVATE mapfkc::format mapfkc::generate mapfkc::planner
+target_link_libraries(mapfkc PRIVATE mapfkc::format mapfkc::import mapfkc::generate mapfkc::planner
   mapfkc::validator CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS})
 mapfkc_warnings(mapfkc)
 # The binary sits at build/mapfkc, where the Makefile and the docs look.
@@ -45,7 +45,7 @@ add_library(mapfkc_draw MODULE
 )
 target_compile_definitions(mapfkc_draw PRIVATE MAPFKC_VERSION="${PROJECT_VERSION}"
   MAPFKC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(mapfkc_draw PRIVATE mapfkc::format mapfkc::planner mapfkc::validator
+target_link_libraries(mapfkc_draw PRIVATE mapfkc::format mapfkc::import mapfkc::planner mapfkc::validator
   mapfkc::render CLI11::CLI11)
 target_link_options(mapfkc_draw PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 set_target_properties(mapfkc_draw PROPERTIES PREFIX "" OUTPUT_NAME mapfkc-draw

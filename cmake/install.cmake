@@ -1,5 +1,5 @@
-# Installing mapfkc: the libraries mapfkc::format, ::generate, ::planner,
-# ::validator and ::render with their public headers, and a CMake package
+# Installing mapfkc: the libraries mapfkc::format, ::import, ::generate,
+# ::planner, ::validator and ::render with their public headers, and a CMake package
 # (find_package(mapfkc 0.2 REQUIRED COMPONENTS validator)) whose components
 # are those libraries. Each component's find_dependency() calls are derived
 # from what its target links, so a dependency added to a component's
@@ -9,7 +9,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(MAPFKC_COMPONENTS format generate planner validator render)  # dependencies first
+set(MAPFKC_COMPONENTS format import generate planner validator render)  # dependencies first
 set(MAPFKC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mapfkc)
 
 # The CMake lines that make `dep` (one entry of a target's LINK_LIBRARIES)

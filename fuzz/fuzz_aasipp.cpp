@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "mapfkc/format/aasipp_import.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/import/aasipp_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

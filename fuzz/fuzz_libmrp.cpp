@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/libmrp_import.hpp"
+#include "mapfkc/import/libmrp_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -6,7 +6,7 @@
 
 #include "huge_counts.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/lorr_import.hpp"
+#include "mapfkc/import/lorr_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   mapfkc::MapRef map;

@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/paths_import.hpp"
+#include "mapfkc/import/paths_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   mapfkc::MapRef map;

@@ -7,7 +7,7 @@
 
 #include "huge_counts.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/tracker_import.hpp"
+#include "mapfkc/import/tracker_import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);

@@ -17,7 +17,7 @@ function(mapfkc_test name)
   doctest_discover_tests(${name} ADD_LABELS 1)
 endfunction()
 
-foreach(component format generate planner validator render cli browser)
+foreach(component format import generate planner validator render cli browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()
@@ -40,4 +40,6 @@ add_test(NAME library_consumer COMMAND ${CMAKE_COMMAND}
   "-D CXX_FLAGS=${consumer_flags}"
   -D FEASIBLE=${PROJECT_SOURCE_DIR}/tests/data/validator/spec_example.json
   -D INFEASIBLE=${PROJECT_SOURCE_DIR}/tests/data/validator/golden_plan.json
+  -D IMPORT_PATHS=${PROJECT_SOURCE_DIR}/tests/data/import/eecbs/paths.txt
+  -D IMPORT_MAP=${PROJECT_SOURCE_DIR}/tests/data/import/import_grid.map
   -P ${PROJECT_SOURCE_DIR}/tests/consumer/run.cmake)

@@ -2,8 +2,8 @@
 
 #include <iostream>
 
-#include "mapfkc/format/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/import/importer.hpp"
 
 namespace mapfkc::cli {
 namespace {

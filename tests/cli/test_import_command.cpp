@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string data(const std::string& name) {
-  return "'" + (fs::path(MAPFKC_TEST_DATA) / "format" / name).string() + "'";
+  return "'" + (fs::path(MAPFKC_TEST_DATA) / "import" / name).string() + "'";
 }
 
 const std::string kMap = " --map " + data("lorr.map");

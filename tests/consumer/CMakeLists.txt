@@ -12,3 +12,9 @@ find_package(mapfkc 0.2 REQUIRED COMPONENTS validator)
 
 add_executable(validate_plan main.cpp)
 target_link_libraries(validate_plan PRIVATE mapfkc::validator)
+
+# The importers are a component of their own; asking for it a second time
+# adds mapfkc::import (and what it needs) to what is already loaded.
+find_package(mapfkc 0.2 REQUIRED COMPONENTS import)
+add_executable(import_plan import_plan.cpp)
+target_link_libraries(import_plan PRIVATE mapfkc::import mapfkc::validator)

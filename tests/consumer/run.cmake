@@ -1,7 +1,8 @@
 # The test `library_consumer`: install the build tree into PREFIX, build
 # tests/consumer against it, and check its verdicts on a feasible and an
 # infeasible plan. Run with cmake -P and -D BUILD_DIR, PREFIX, SOURCE_DIR,
-# CONSUMER_DIR, BUILD_TYPE, CXX, CXX_FLAGS, FEASIBLE, INFEASIBLE.
+# CONSUMER_DIR, BUILD_TYPE, CXX, CXX_FLAGS, FEASIBLE, INFEASIBLE, IMPORT_PATHS,
+# IMPORT_MAP.
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
@@ -25,3 +26,10 @@ function(expect plan code text)
 endfunction()
 expect(${FEASIBLE} 0 "^feasible: ")
 expect(${INFEASIBLE} 1 "^infeasible: [1-9][0-9]* violations, first ")
+
+execute_process(COMMAND ${CONSUMER_DIR}/import_plan ${IMPORT_PATHS} ${IMPORT_MAP}
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "^feasible: 3 agents")
+  message(FATAL_ERROR "import_plan ${IMPORT_PATHS}: exit ${rc} (expected 0), output:\n${out}${err}")
+endif()
+message(STATUS "import_plan ${IMPORT_PATHS}: ${out}")

@@ -4,8 +4,6 @@
 #include <unistd.h>
 
 #include "mapfkc/format/file_io.hpp"
-#include "mapfkc/format/importer.hpp"
-#include "mapfkc/format/map_file.hpp"
 #include "mapfkc/format/movingai.hpp"
 #include "test_support.hpp"
 
@@ -57,7 +55,6 @@ TEST_CASE("a FIFO or a device is refused as input instead of blocking") {
   expect_input_error([&] { read_text_file(fifo); }, "is not a regular file");
   expect_input_error([&] { read_text_file("/dev/zero"); }, "is not a regular file");
   expect_input_error([&] { read_file_head(fifo, 4096); }, "is not a regular file");
-  expect_input_error([&] { detect_importer(fifo); }, "is not a regular file");  // --import auto
 }
 
 TEST_CASE("a file's head is its first bytes, or all of a shorter file") {
@@ -142,5 +139,4 @@ TEST_CASE("a .map larger than any map within the limits is refused before it is 
   mapfkc::test::write_file(map, "");
   std::filesystem::resize_file(map, std::uintmax_t{2} << 30);  // sparse: no disk, all NUL bytes
   expect_input_error([&] { read_movingai_map(map); }, "larger than any valid one");
-  expect_input_error([&] { read_map_file(map); }, "larger than any valid one");  // any --map
 }

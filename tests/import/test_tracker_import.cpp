@@ -1,18 +1,18 @@
-// format/tracker_import.hpp: MAPF Tracker solution plans, as downloaded
+// import/tracker_import.hpp: MAPF Tracker solution plans, as downloaded
 // (results CSV) or pasted (one run-length string per line).
 #include <doctest/doctest.h>
 
 #include <string>
 
-#include "mapfkc/format/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/tracker_import.hpp"
+#include "mapfkc/import/importer.hpp"
+#include "mapfkc/import/tracker_import.hpp"
 
 using namespace mapfkc;
 
 namespace {
 
-const std::string kData = std::string(MAPFKC_TEST_DATA) + "/format/";
+const std::string kData = std::string(MAPFKC_TEST_DATA) + "/import/";
 
 MapRef lorr_map() { return map_ref_from_file(kData + "lorr.map"); }
 
@@ -29,7 +29,7 @@ std::string error_of(const std::string& text, std::optional<int> agents = std::n
 
 }  // namespace
 
-TEST_CASE("format tracker: run-length moves from the scenario's starts, u = row - 1") {
+TEST_CASE("import tracker: run-length moves from the scenario's starts, u = row - 1") {
   const Plan plan =
       read_tracker_solution(kData + "tracker.txt", lorr_map(), kData + "lorr-even-1.scen", {}, 1.0);
   CHECK(plan.model.radius_m == import_defaults::kClassicalRadius);
@@ -43,7 +43,7 @@ TEST_CASE("format tracker: run-length moves from the scenario's starts, u = row 
   CHECK(plan.agents[2].goal == Point{2, 0});
 }
 
-TEST_CASE("format tracker: the results CSV row is chosen by the scenario name and agent count") {
+TEST_CASE("import tracker: the results CSV row is chosen by the scenario name and agent count") {
   const Plan from_csv =
       read_tracker_solution(kData + "tracker.csv", lorr_map(), kData + "lorr-even-1.scen", {}, 1.0);
   const Plan from_txt =
@@ -58,7 +58,7 @@ TEST_CASE("format tracker: the results CSV row is chosen by the scenario name an
   CHECK_FALSE(tracker_recognises("{\"actionModel\":1}"));
 }
 
-TEST_CASE("format tracker: malformed plans name the line and column") {
+TEST_CASE("import tracker: malformed plans name the line and column") {
   CHECK(error_of("rd\ndx\nu2l\n").find("plan.csv: line 2, column 2: expected a move") !=
         std::string::npos);
   CHECK(error_of("rd\n3\n").find("line 2, column 1: a count must be followed") !=

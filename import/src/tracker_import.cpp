@@ -1,13 +1,13 @@
-#include "mapfkc/format/tracker_import.hpp"
+#include "mapfkc/import/tracker_import.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-#include "mapfkc/format/classical_path.hpp"
 #include "mapfkc/format/file_io.hpp"
-#include "mapfkc/format/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/import/classical_path.hpp"
+#include "mapfkc/import/importer.hpp"
 
 namespace mapfkc {
 namespace {

@@ -1,10 +1,10 @@
-#include "mapfkc/format/map_file.hpp"
+#include "mapfkc/import/map_file.hpp"
 
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/libmrp_import.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/text_lines.hpp"
+#include "mapfkc/import/libmrp_import.hpp"
 #include "xml_input.hpp"
 
 namespace mapfkc {

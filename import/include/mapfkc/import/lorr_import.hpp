@@ -10,9 +10,9 @@
 #include <string>
 #include <string_view>
 
-#include "mapfkc/format/importer.hpp"
 #include "mapfkc/format/map_ref.hpp"
 #include "mapfkc/format/plan.hpp"
+#include "mapfkc/import/importer.hpp"
 
 namespace mapfkc {
 

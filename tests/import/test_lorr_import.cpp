@@ -1,19 +1,19 @@
-// format/lorr_import.hpp: the three generations of the League of Robot
+// import/lorr_import.hpp: the three generations of the League of Robot
 // Runners output, both action models, replayed from "start".
 #include <doctest/doctest.h>
 
 #include <random>
 #include <string>
 
-#include "mapfkc/format/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/lorr_import.hpp"
+#include "mapfkc/import/importer.hpp"
+#include "mapfkc/import/lorr_import.hpp"
 
 using namespace mapfkc;
 
 namespace {
 
-const std::string kData = std::string(MAPFKC_TEST_DATA) + "/format/";
+const std::string kData = std::string(MAPFKC_TEST_DATA) + "/import/";
 
 MapRef lorr_map() { return map_ref_from_file(kData + "lorr.map"); }
 
@@ -39,7 +39,7 @@ std::string minimal(const std::string& model, const std::string& path,
 }  // namespace
 
 TEST_CASE(
-    "format lorr: 2023 MAPF_T replays F, R and C from the start with quarter turns per tick") {
+    "import lorr: 2023 MAPF_T replays F, R and C from the start with quarter turns per tick") {
   const Plan plan = read("lorr_2023.json");
   CHECK(plan.model.radius_m == import_defaults::kClassicalRadius);
   CHECK(plan.model.v_max == 1.0);
@@ -60,7 +60,7 @@ TEST_CASE(
 }
 
 TEST_CASE(
-    "format lorr: 2024 reads the same paths and ignores schedules; dt scales time and speed") {
+    "import lorr: 2024 reads the same paths and ignores schedules; dt scales time and speed") {
   const Plan y2023 = read("lorr_2023.json", 0.5);
   const Plan y2024 = read("lorr_2024.json", 0.5);
   CHECK(y2024.planner["version"] == "2024");
@@ -71,14 +71,14 @@ TEST_CASE(
   CHECK(y2024.agents[0].states.back().t == 1.5);
 }
 
-TEST_CASE("format lorr: planner paths on request, T is a wait") {
+TEST_CASE("import lorr: planner paths on request, T is a wait") {
   const Plan planned = read("lorr_2023.json", 1.0, LorrPaths::planner);
   CHECK(planned.planner["paths"] == "plannerPaths");
   CHECK(planned.agents[1].states == std::vector<State>{{0, 1, 2, 90, 0}, {3, 1, 2, 90, 0}});
   CHECK(planned.agents[0].states.back() == State{3, 1, 2, 90, 0});
 }
 
-TEST_CASE("format lorr: 2026 replays ticks from start, pauses mid-move, ignores segment heads") {
+TEST_CASE("import lorr: 2026 replays ticks from start, pauses mid-move, ignores segment heads") {
   const Plan plan = read("lorr_2026.json");
   CHECK(plan.planner["version"] == "2026");
   CHECK(plan.planner["agentMaxCounter"] == 2);
@@ -98,7 +98,7 @@ TEST_CASE("format lorr: 2026 replays ticks from start, pauses mid-move, ignores 
             .find("/actualPaths/0: character 22: segment starts at tick 2") != std::string::npos);
 }
 
-TEST_CASE("format lorr: actionModel MAPF moves U = row - 1, D, L, R without orientation") {
+TEST_CASE("import lorr: actionModel MAPF moves U = row - 1, D, L, R without orientation") {
   const Plan plan = read("lorr_mapf.json");
   CHECK(plan.model.turn_time_s == 0.0);
   REQUIRE(plan.agents.size() == 3);
@@ -108,7 +108,7 @@ TEST_CASE("format lorr: actionModel MAPF moves U = row - 1, D, L, R without orie
   CHECK(plan.agents[2].states.front().heading_deg == 270.0);
 }
 
-TEST_CASE("format lorr: malformed files name the JSON path and the character") {
+TEST_CASE("import lorr: malformed files name the JSON path and the character") {
   CHECK(error_of("{").find("out.json: line 1") != std::string::npos);
   CHECK(error_of(minimal("MAPF_X", "F")).find("/actionModel: unknown action model") !=
         std::string::npos);
@@ -142,7 +142,7 @@ TEST_CASE("format lorr: malformed files name the JSON path and the character") {
       InputError);
 }
 
-TEST_CASE("format lorr: random edits of a valid file are refused with InputError, never worse") {
+TEST_CASE("import lorr: random edits of a valid file are refused with InputError, never worse") {
   const std::string base = minimal("MAPF_T", "[(0,2,0,0,0):(F 2,W 1,R 2)]",
                                    "\"version\":\"2026 LoRR\",\"agentMaxCounter\":2,");
   const std::string alphabet = "[](),: 0123456789FRCWTUDL\"{}";

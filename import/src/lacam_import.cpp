@@ -1,16 +1,16 @@
-#include "mapfkc/format/lacam_import.hpp"
+#include "mapfkc/import/lacam_import.hpp"
 
 #include <cctype>
 #include <cmath>
 #include <optional>
 
-#include "mapfkc/format/classical_path.hpp"
 #include "mapfkc/format/file_io.hpp"
-#include "mapfkc/format/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/model.hpp"
 #include "mapfkc/format/text_lines.hpp"
+#include "mapfkc/import/classical_path.hpp"
+#include "mapfkc/import/importer.hpp"
 
 namespace mapfkc {
 namespace {

@@ -1,18 +1,18 @@
 #include <doctest/doctest.h>
 
 #include "import_checks.hpp"
-#include "mapfkc/format/map_file.hpp"
-#include "mapfkc/format/paths_import.hpp"
+#include "mapfkc/import/map_file.hpp"
+#include "mapfkc/import/paths_import.hpp"
 
 using namespace mapfkc;
 using namespace mapfkc::test;
 
 namespace {
-MapRef grid() { return read_map_file(format_data("import_grid.map")); }
+MapRef grid() { return read_map_file(import_data("import_grid.map")); }
 }  // namespace
 
 TEST_CASE("eecbs paths import: (row,col) cells, waits repeat the cell, feasible as planned") {
-  const Plan plan = read_agent_paths(format_data("eecbs/paths.txt"), grid(), 1.0);
+  const Plan plan = read_agent_paths(import_data("eecbs/paths.txt"), grid(), 1.0);
   REQUIRE(plan.agents.size() == 3);
   CHECK(plan.model == Model{0.5, 1.0, std::nullopt, std::nullopt, 0.0});
   CHECK(plan.agents[0].goal == Point{4, 0});                         // (0,4): row 0, column 4
@@ -23,18 +23,18 @@ TEST_CASE("eecbs paths import: (row,col) cells, waits repeat the cell, feasible 
 
 TEST_CASE(
     "eecbs paths import: a colliding plan is infeasible, real limits add acceleration faults") {
-  const Plan plan = read_agent_paths(format_data("eecbs/collide.txt"), grid(), 1.0);
+  const Plan plan = read_agent_paths(import_data("eecbs/collide.txt"), grid(), 1.0);
   CHECK(violation_types(plan) == std::vector<std::string>{"collision"});
   validator::ValidatorOptions robot;
   robot.a_max = 1.0;
   robot.d_max = 1.0;
   const std::vector<std::string> types =
-      violation_types(read_agent_paths(format_data("eecbs/paths.txt"), grid(), 1.0), robot);
+      violation_types(read_agent_paths(import_data("eecbs/paths.txt"), grid(), 1.0), robot);
   CHECK(std::count(types.begin(), types.end(), "acceleration") > 0);
 }
 
 TEST_CASE("eecbs paths import: malformed lines name the line and column") {
-  CHECK(contains(input_error([] { read_agent_paths(format_data("eecbs/bad.txt"), grid(), 1.0); }),
+  CHECK(contains(input_error([] { read_agent_paths(import_data("eecbs/bad.txt"), grid(), 1.0); }),
                  "bad.txt: line 2, column 22: agent 1 jumps more than one cell"));
   auto error = [](const std::string& text) {
     return input_error([&] { parse_agent_paths(text, "p.txt", grid(), 1.0); });

@@ -4,9 +4,9 @@
 #include <random>
 #include <string>
 
-#include "mapfkc/format/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/lacam_import.hpp"
+#include "mapfkc/import/importer.hpp"
+#include "mapfkc/import/lacam_import.hpp"
 #include "mapfkc/validator/validator.hpp"
 #include "validator/plan_builder.hpp"
 

@@ -1,12 +1,12 @@
-// format/classical_path.hpp: one conversion of per-tick grid poses into
+// import/classical_path.hpp: one conversion of per-tick grid poses into
 // states, used by every grid importer.
 #include <doctest/doctest.h>
 
-#include "mapfkc/format/classical_path.hpp"
+#include "mapfkc/import/classical_path.hpp"
 
 using namespace mapfkc;
 
-TEST_CASE("format classical path: oriented cells turn over a timestep, moves follow the heading") {
+TEST_CASE("import classical path: oriented cells turn over a timestep, moves follow the heading") {
   const std::vector<OrientedCell> path{{{0, 0}, 270}, {{0, 0}, 0},  {{1, 0}, 0},
                                        {{1, 0}, 90},  {{1, 1}, 90}, {{1, 1}, 90}};
   const std::vector<State> expected{
@@ -23,7 +23,7 @@ TEST_CASE("format classical path: oriented cells turn over a timestep, moves fol
                                        {2, 1, 0, 90, 0}});
 }
 
-TEST_CASE("format classical path: sub-cell ticks write states at cell centres and changes only") {
+TEST_CASE("import classical path: sub-cell ticks write states at cell centres and changes only") {
   std::vector<Pose> poses;
   for (int k = 0; k <= 8; ++k) poses.push_back({k * 0.25, 0.0, 0.0});
   poses.push_back(poses.back());  // a pause

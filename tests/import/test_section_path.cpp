@@ -1,6 +1,6 @@
 #include <doctest/doctest.h>
 
-#include "mapfkc/format/section_path.hpp"
+#include "mapfkc/import/section_path.hpp"
 
 using namespace mapfkc;
 

@@ -1,13 +1,13 @@
 #include <doctest/doctest.h>
 
 #include "import_checks.hpp"
-#include "mapfkc/format/aasipp_import.hpp"
+#include "mapfkc/import/aasipp_import.hpp"
 
 using namespace mapfkc;
 using namespace mapfkc::test;
 
 TEST_CASE("aasipp import: each agent's own model, in-place rotations, an agent without a path") {
-  const Plan plan = read_aasipp_log(format_data("aasipp/log.xml"), std::nullopt);
+  const Plan plan = read_aasipp_log(import_data("aasipp/log.xml"), std::nullopt);
   REQUIRE(plan.agents.size() == 3);
   CHECK(plan.model == Model{0.3, 1.0, std::nullopt, std::nullopt, 1.0});  // agent 0's
   CHECK_FALSE(plan.agents[0].model.has_value());
@@ -35,10 +35,10 @@ TEST_CASE("aasipp import: each agent's own model, in-place rotations, an agent w
 }
 
 TEST_CASE("aasipp import: a head-on pair collides; malformed numbers name the element") {
-  const std::string map = format_data("import_grid.map");
-  CHECK(violation_types(read_aasipp_log(format_data("aasipp/collide.xml"), map)) ==
+  const std::string map = import_data("import_grid.map");
+  CHECK(violation_types(read_aasipp_log(import_data("aasipp/collide.xml"), map)) ==
         std::vector<std::string>{"collision"});
-  CHECK(contains(input_error([&] { read_aasipp_log(format_data("aasipp/bad_number.xml"), map); }),
+  CHECK(contains(input_error([&] { read_aasipp_log(import_data("aasipp/bad_number.xml"), map); }),
                  "(/root/log/agent): attribute movespeed: expected a finite number, found 'fast'"));
   CHECK(
       contains(input_error([&] { parse_aasipp_log("<root><log/></root>", "l.xml", std::nullopt); }),

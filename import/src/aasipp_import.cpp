@@ -1,10 +1,10 @@
-#include "mapfkc/format/aasipp_import.hpp"
+#include "mapfkc/import/aasipp_import.hpp"
 
 #include <vector>
 
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/map_file.hpp"
+#include "mapfkc/import/map_file.hpp"
 #include "xml_sections.hpp"
 
 namespace mapfkc {

@@ -1,4 +1,4 @@
-#include "mapfkc/format/classical_path.hpp"
+#include "mapfkc/import/classical_path.hpp"
 
 #include <cmath>
 #include <numbers>

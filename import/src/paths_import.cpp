@@ -1,15 +1,15 @@
-#include "mapfkc/format/paths_import.hpp"
+#include "mapfkc/import/paths_import.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <set>
 
-#include "mapfkc/format/classical_path.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/text_lines.hpp"
+#include "mapfkc/import/classical_path.hpp"
 
 namespace mapfkc {
 namespace {

@@ -1,16 +1,16 @@
 #include <doctest/doctest.h>
 
 #include "import_checks.hpp"
-#include "mapfkc/format/libmrp_import.hpp"
-#include "mapfkc/format/map_file.hpp"
+#include "mapfkc/import/libmrp_import.hpp"
+#include "mapfkc/import/map_file.hpp"
 
 using namespace mapfkc;
 using namespace mapfkc::test;
 
 TEST_CASE(
     "libmrp import: the schedule with its input YAML, waits filled, an agent without a path") {
-  const Plan plan = read_lmrp_schedule(format_data("libmrp/schedule.yaml"),
-                                       format_data("libmrp/input.yaml"), 1.0);
+  const Plan plan = read_lmrp_schedule(import_data("libmrp/schedule.yaml"),
+                                       import_data("libmrp/input.yaml"), 1.0);
   CHECK(plan.model == Model{0.5, 1.0, std::nullopt, std::nullopt, 0.0});
   CHECK(plan.map.embedded());
   CHECK(plan.map.grid.rows() == std::vector<std::string>{".....", ".@.@.", "....."});
@@ -30,7 +30,7 @@ TEST_CASE(
 
 TEST_CASE("libmrp import: keys in any order, dt scales time, a .map as the map") {
   const Plan plan =
-      read_lmrp_schedule(format_data("libmrp/schedule.yaml"), format_data("import_grid.map"), 0.5);
+      read_lmrp_schedule(import_data("libmrp/schedule.yaml"), import_data("import_grid.map"), 0.5);
   CHECK(plan.model.v_max == 2.0);
   CHECK_FALSE(plan.map.embedded());
   REQUIRE(plan.agents.size() == 2);  // agent2's start is unknown: left out, still listed
@@ -41,18 +41,18 @@ TEST_CASE("libmrp import: keys in any order, dt scales time, a .map as the map")
 
 TEST_CASE("libmrp import: a colliding schedule is judged infeasible") {
   const Plan plan =
-      read_lmrp_schedule(format_data("libmrp/collide.yaml"), format_data("import_grid.map"), 1.0);
+      read_lmrp_schedule(import_data("libmrp/collide.yaml"), import_data("import_grid.map"), 1.0);
   const std::vector<std::string> types = violation_types(plan);
   CHECK(std::count(types.begin(), types.end(), "collision") == 1);
 }
 
 TEST_CASE("libmrp import: malformed files name the line and column") {
-  const std::string map = format_data("import_grid.map");
+  const std::string map = import_data("import_grid.map");
   CHECK(contains(
-      input_error([&] { read_lmrp_schedule(format_data("libmrp/bad_jump.yaml"), map, 1.0); }),
+      input_error([&] { read_lmrp_schedule(import_data("libmrp/bad_jump.yaml"), map, 1.0); }),
       "bad_jump.yaml: line 4, column 7: agent0 jumps"));
   CHECK(contains(
-      input_error([&] { read_lmrp_schedule(format_data("libmrp/bad_yaml.yaml"), map, 1.0); }),
+      input_error([&] { read_lmrp_schedule(import_data("libmrp/bad_yaml.yaml"), map, 1.0); }),
       "malformed YAML"));
   const MapRef grid = read_map_file(map);
   CHECK(contains(

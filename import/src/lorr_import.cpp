@@ -1,15 +1,15 @@
-#include "mapfkc/format/lorr_import.hpp"
+#include "mapfkc/import/lorr_import.hpp"
 
 #include <array>
 #include <cctype>
 #include <charconv>
 
-#include "mapfkc/format/classical_path.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/json_cursor.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/model.hpp"
+#include "mapfkc/import/classical_path.hpp"
 
 namespace mapfkc {
 namespace {

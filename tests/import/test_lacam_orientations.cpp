@@ -1,18 +1,18 @@
-// format/lacam_import.hpp with Kei18's orientation tokens, and the import
+// import/lacam_import.hpp with Kei18's orientation tokens, and the import
 // limits (states counted as the solution becomes them).
 #include <doctest/doctest.h>
 
 #include <string>
 
-#include "mapfkc/format/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/lacam_import.hpp"
+#include "mapfkc/import/importer.hpp"
+#include "mapfkc/import/lacam_import.hpp"
 
 using namespace mapfkc;
 
 namespace {
 
-const std::string kData = std::string(MAPFKC_TEST_DATA) + "/format/";
+const std::string kData = std::string(MAPFKC_TEST_DATA) + "/import/";
 
 MapRef lorr_map() { return map_ref_from_file(kData + "lorr.map"); }
 
@@ -27,7 +27,7 @@ std::string error_of(const std::string& text, double dt = 1.0) {
 
 }  // namespace
 
-TEST_CASE("format lacam orientations: X_PLUS east, Y_PLUS down, a quarter turn per timestep") {
+TEST_CASE("import lacam orientations: X_PLUS east, Y_PLUS down, a quarter turn per timestep") {
   const Plan plan = read_lacam_solution(kData + "lacam_oriented.txt", lorr_map(), 1.0);
   CHECK(plan.model.turn_time_s == 1.0);
   REQUIRE(plan.agents.size() == 2);
@@ -44,7 +44,7 @@ TEST_CASE("format lacam orientations: X_PLUS east, Y_PLUS down, a quarter turn p
         0.0);
 }
 
-TEST_CASE("format lacam orientations: mixed or unknown tokens are refused at their column") {
+TEST_CASE("import lacam orientations: mixed or unknown tokens are refused at their column") {
   CHECK(error_of("solution=\n0:(0,2,X_PLUS),(1,2),\n")
             .find("line 2, column 16: positions with and without") != std::string::npos);
   CHECK(
@@ -54,7 +54,7 @@ TEST_CASE("format lacam orientations: mixed or unknown tokens are refused at the
   CHECK(error_of("solution=\n0:(0,2,X_PLUS\n").find("expected ')'") != std::string::npos);
 }
 
-TEST_CASE("format lacam: dt outside [1e-6, 1e6] s is refused rather than written as inf") {
+TEST_CASE("import lacam: dt outside [1e-6, 1e6] s is refused rather than written as inf") {
   CHECK(error_of("solution=\n0:(0,0),\n", 5e-324).find("between 1e-06 and 1e+06") !=
         std::string::npos);
   CHECK(error_of("solution=\n0:(0,0),\n", 1e308).find("between") != std::string::npos);

@@ -1,15 +1,15 @@
 #include <doctest/doctest.h>
 
 #include "import_checks.hpp"
-#include "mapfkc/format/map_file.hpp"
+#include "mapfkc/import/map_file.hpp"
 
 using namespace mapfkc;
 using namespace mapfkc::test;
 
 TEST_CASE("map file: MovingAI, XML grid and libMultiRobotPlanning YAML give the same grid") {
-  const MapRef movingai = read_map_file(format_data("import_grid.map"));
-  const MapRef xml = read_map_file(format_data("ccbs/map.xml"));
-  const MapRef yaml = read_map_file(format_data("libmrp/input.yaml"));
+  const MapRef movingai = read_map_file(import_data("import_grid.map"));
+  const MapRef xml = read_map_file(import_data("ccbs/map.xml"));
+  const MapRef yaml = read_map_file(import_data("libmrp/input.yaml"));
   CHECK_FALSE(movingai.embedded());
   CHECK(xml.embedded());
   CHECK(xml.grid == movingai.grid);
@@ -20,6 +20,6 @@ TEST_CASE("map file: MovingAI, XML grid and libMultiRobotPlanning YAML give the 
 }
 
 TEST_CASE("map file: an XML file without a grid is refused") {
-  CHECK(contains(input_error([] { read_map_file(format_data("aasipp/collide.xml")); }),
+  CHECK(contains(input_error([] { read_map_file(import_data("aasipp/collide.xml")); }),
                  "needs a <root><map><grid>"));
 }

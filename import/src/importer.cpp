@@ -1,19 +1,19 @@
-#include "mapfkc/format/importer.hpp"
+#include "mapfkc/import/importer.hpp"
 
 #include <array>
 #include <cmath>
 #include <sstream>
 
-#include "mapfkc/format/aasipp_import.hpp"
-#include "mapfkc/format/ccbs_import.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/lacam_import.hpp"
-#include "mapfkc/format/libmrp_import.hpp"
-#include "mapfkc/format/lorr_import.hpp"
-#include "mapfkc/format/map_file.hpp"
-#include "mapfkc/format/paths_import.hpp"
-#include "mapfkc/format/tracker_import.hpp"
+#include "mapfkc/import/aasipp_import.hpp"
+#include "mapfkc/import/ccbs_import.hpp"
+#include "mapfkc/import/lacam_import.hpp"
+#include "mapfkc/import/libmrp_import.hpp"
+#include "mapfkc/import/lorr_import.hpp"
+#include "mapfkc/import/map_file.hpp"
+#include "mapfkc/import/paths_import.hpp"
+#include "mapfkc/import/tracker_import.hpp"
 
 namespace mapfkc {
 namespace {

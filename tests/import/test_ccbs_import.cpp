@@ -3,14 +3,14 @@
 #include <cmath>
 
 #include "import_checks.hpp"
-#include "mapfkc/format/ccbs_import.hpp"
-#include "mapfkc/format/map_file.hpp"
+#include "mapfkc/import/ccbs_import.hpp"
+#include "mapfkc/import/map_file.hpp"
 
 using namespace mapfkc;
 using namespace mapfkc::test;
 
 TEST_CASE("ccbs import: i is the row, j the column; unit speed, waits, the log's own map") {
-  const Plan plan = read_ccbs_log(format_data("ccbs/log.xml"), std::nullopt);
+  const Plan plan = read_ccbs_log(import_data("ccbs/log.xml"), std::nullopt);
   CHECK(plan.model == Model{std::sqrt(2.0) / 4.0, 1.0, std::nullopt, std::nullopt, 0.0});
   CHECK(plan.map.grid.rows().back() == ".....@");
   REQUIRE(plan.agents.size() == 2);
@@ -32,10 +32,10 @@ TEST_CASE("ccbs import: i is the row, j the column; unit speed, waits, the log's
 }
 
 TEST_CASE("ccbs import: a head-on pair collides; the kinematic branch's headings are y-up") {
-  const std::string map = format_data("import_grid.map");
-  CHECK(violation_types(read_ccbs_log(format_data("ccbs/collide.xml"), map)) ==
+  const std::string map = import_data("import_grid.map");
+  CHECK(violation_types(read_ccbs_log(import_data("ccbs/collide.xml"), map)) ==
         std::vector<std::string>{"collision"});
-  const Plan kinematic = read_ccbs_log(format_data("ccbs/kinematic.xml"), map);
+  const Plan kinematic = read_ccbs_log(import_data("ccbs/kinematic.xml"), map);
   REQUIRE(kinematic.agents.size() == 1);
   const std::vector<State>& s = kinematic.agents[0].states;
   CHECK(s.front() == State{0, 0, 2, 270, 0});  // 90 degrees y-up is north, 270 here
@@ -48,25 +48,25 @@ TEST_CASE("ccbs import: a head-on pair collides; the kinematic branch's headings
 }
 
 TEST_CASE("ccbs import: malformed logs name the line, column and element") {
-  const std::string map = format_data("import_grid.map");
-  CHECK(contains(input_error([&] { read_ccbs_log(format_data("ccbs/bad_attribute.xml"), map); }),
+  const std::string map = import_data("import_grid.map");
+  CHECK(contains(input_error([&] { read_ccbs_log(import_data("ccbs/bad_attribute.xml"), map); }),
                  "bad_attribute.xml: line 6, column 17 (/root/log/agent/path/section): missing "
                  "attribute duration"));
-  CHECK(contains(input_error([&] { read_ccbs_log(format_data("ccbs/bad_xml.xml"), map); }),
+  CHECK(contains(input_error([&] { read_ccbs_log(import_data("ccbs/bad_xml.xml"), map); }),
                  "bad_xml.xml: line 6, column 7: malformed XML"));
   CHECK(contains(input_error([&] {
                    parse_ccbs_log("<root><agent start_id='0' goal_id='2'/><log/></root>", "r.xml",
                                   read_map_file(map));
                  }),
                  "r.xml: line 1, column 7 (/root/agent): a roadmap (graphml) task"));
-  CHECK(contains(input_error([&] { read_ccbs_log(format_data("ccbs/collide.xml"), std::nullopt); }),
+  CHECK(contains(input_error([&] { read_ccbs_log(import_data("ccbs/collide.xml"), std::nullopt); }),
                  "give the map with --map"));
   CHECK(contains(input_error([&] {
                    parse_ccbs_log(
                        "<root><log><agent><path><section start_i='0' start_j='0' goal_i='0' "
                        "goal_j='1' duration='1'/><section start_i='3' start_j='0' goal_i='0' "
                        "goal_j='0' duration='1'/></path></agent></log></root>",
-                       "l.xml", read_map_file(format_data("import_grid.map")));
+                       "l.xml", read_map_file(import_data("import_grid.map")));
                  }),
                  "does not start where the one before ended"));
 }

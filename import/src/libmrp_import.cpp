@@ -1,4 +1,4 @@
-#include "mapfkc/format/libmrp_import.hpp"
+#include "mapfkc/import/libmrp_import.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -7,11 +7,11 @@
 #include <cmath>
 #include <map>
 
-#include "mapfkc/format/classical_path.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
-#include "mapfkc/format/map_file.hpp"
+#include "mapfkc/import/classical_path.hpp"
+#include "mapfkc/import/map_file.hpp"
 
 namespace mapfkc {
 namespace {

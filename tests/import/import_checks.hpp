@@ -13,8 +13,8 @@
 
 namespace mapfkc::test {
 
-inline std::string format_data(const std::string& name) {
-  return std::string(MAPFKC_TEST_DATA) + "/format/" + name;
+inline std::string import_data(const std::string& name) {
+  return std::string(MAPFKC_TEST_DATA) + "/import/" + name;
 }
 
 /// The violation types the validator finds, in its order.

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mapfkc/format/section_path.hpp"
+#include "mapfkc/import/section_path.hpp"
 #include "xml_input.hpp"
 
 namespace mapfkc::xml {

@@ -1,4 +1,4 @@
-#include "mapfkc/format/section_path.hpp"
+#include "mapfkc/import/section_path.hpp"
 
 #include <cassert>
 #include <cmath>

@@ -1,0 +1,24 @@
+# The readers of other planners' outputs (mapfkc::import): each turns one
+# tool's file into a mapfkc Plan, which the validator then judges like any
+# other. The project's own formats stay in mapfkc::format.
+add_library(mapfkc_import
+  src/aasipp_import.cpp
+  src/ccbs_import.cpp
+  src/classical_path.cpp
+  src/importer.cpp
+  src/lacam_import.cpp
+  src/libmrp_import.cpp
+  src/lorr_import.cpp
+  src/map_file.cpp
+  src/paths_import.cpp
+  src/section_path.cpp
+  src/tracker_import.cpp
+  src/xml_input.cpp
+  src/xml_sections.cpp
+)
+add_library(mapfkc::import ALIAS mapfkc_import)
+target_include_directories(mapfkc_import PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(mapfkc_import PUBLIC mapfkc::format)
+# The foreign-format parsers stay private: no public header includes them.
+target_link_libraries(mapfkc_import PRIVATE yaml-cpp pugixml::pugixml)
+mapfkc_warnings(mapfkc_import)
