@@ -90,13 +90,19 @@ int run_report(const ReportFlags& f) {
   options.title = printable(std::filesystem::path(f.plan).filename().string(), 200);
   Plan plan = f.import.load(f.plan);
   plan.planner = valid_utf8(plan.planner);
+  // The page names the map by its file name; the map is read already, so
+  // only that name is made printable.
+  if (!plan.map.embedded()) {
+    const std::string name = plan.map.file.filename().string();
+    plan.map.file.replace_filename(printable(name, name.size() * 4 + 4));
+  }
   const Report report = report_for(plan, f);
   const render::ReviewFiles files = render::write_review(plan, report, options, f.out);
   for (const std::string& warning : files.video.warnings)
     std::cerr << "mapfkc report: warning: " << warning << "\n";
   std::cout << "wrote " << files.index.string() << ": "
-            << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violations.size()
-            << (report.violations.size() == 1 ? " violation" : " violations") << "; "
+            << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violation_total()
+            << (report.violation_total() == 1 ? " violation" : " violations") << "; "
             << files.video.frames << " frames of video, a chart of " << files.chart.agents.size()
             << " agents\n";
   return report.valid ? 0 : 1;

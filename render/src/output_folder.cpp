@@ -27,6 +27,11 @@ void check_replaceable(const fs::path& target, std::initializer_list<std::string
   std::error_code ec;
   const fs::file_status status = fs::symlink_status(target, ec);
   if (!fs::exists(status)) return;
+  // Replacing the folder one stands in would leave the shell in a deleted one.
+  const fs::path here = fs::current_path(ec).lexically_normal();
+  if (!ec && (here == target || here.string().starts_with(target.string() + "/")))
+    throw InputError(target.string(), "",
+                     "is the current folder or holds it; write the review from outside it");
   if (!fs::is_directory(status))
     throw InputError(target.string(), "", "exists and is not a folder");
   bool signed_by_us = false;

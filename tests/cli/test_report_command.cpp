@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/report.hpp"
 #include "run_command.hpp"
 #include "test_support.hpp"
@@ -129,11 +130,14 @@ TEST_CASE("mapfkc report refuses the report of another plan, naming both files (
       std::string::npos);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK_FALSE(std::filesystem::exists(dir / "page"));
-  // Its own report is shown.
-  REQUIRE(run_mapfkc("validate " + kPlan + " --report own.json", dir.path()).exit_code == 1);
-  CHECK(
-      run_mapfkc("report " + kPlan + " --report own.json -o page" + kSmall, dir.path()).exit_code ==
-      1);
+  // Its own report is shown, and its count is of every violation found, not
+  // of those listed (one of each type here: 2 of the 3).
+  REQUIRE(run_mapfkc("validate " + kPlan + " --report own.json --violations-per-type 1", dir.path())
+              .exit_code == 1);
+  const auto own =
+      run_mapfkc("report " + kPlan + " --report own.json -o page" + kSmall, dir.path());
+  CHECK(own.exit_code == 1);
+  CHECK(own.out.find("INFEASIBLE, 3 violations") != std::string::npos);
 }
 
 TEST_CASE("mapfkc report checks its options before writing anything (issue 26.6)") {
@@ -192,13 +196,21 @@ TEST_CASE("mapfkc report never replaces a folder that is not a review") {
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("not an earlier review") != std::string::npos);
   CHECK(slurp(dir / "work" / "thesis.tex") == "mine");
+  // Nor the folder the command runs in, even an earlier review.
+  REQUIRE(run_mapfkc("report " + kPlan + " -o page" + kSmall, dir.path()).exit_code == 1);
+  const std::string index = slurp(dir / "page" / "index.html");
+  r = run_mapfkc("report " + kPlan + " -o ." + kSmall, dir / "page");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("is the current folder") != std::string::npos);
+  CHECK(slurp(dir / "page" / "index.html") == index);
 }
 
 TEST_CASE("mapfkc report --import with a file name that is not UTF-8 writes a whole page (26.5)") {
   ScratchDir dir;
   std::filesystem::copy_file(mapfkc::test::data("validator/lacam_small.txt"),
                              dir / "bad\xff\xfe\x07.txt");
-  const std::string map = quoted(mapfkc::test::data("validator/small.map"));
+  std::filesystem::copy_file(mapfkc::test::data("validator/small.map"), dir / "map\xff.map");
+  const std::string map = "\"$(printf 'map\\377.map')\"";
   const auto r = run_mapfkc("report --import lacam \"$(printf 'bad\\377\\376\\007.txt')\" --map " +
                                 map + " --dt 1 -o page" + kSmall,
                             dir.path());
@@ -206,8 +218,10 @@ TEST_CASE("mapfkc report --import with a file name that is not UTF-8 writes a wh
   CHECK((r.exit_code == 0 || r.exit_code == 1));
   const std::string page = slurp(dir / "page" / "index.html");
   REQUIRE(!page.empty());
+  CHECK(mapfkc::is_valid_utf8(page));
   CHECK(page.find('\xff') == std::string::npos);
   CHECK(page.find('\x07') == std::string::npos);
   CHECK(page.find("bad\\xff\\xfe\\x07.txt") != std::string::npos);
+  CHECK(page.find("map\\xff.map") != std::string::npos);
   CHECK(leftovers(dir.path()) == 0);
 }
