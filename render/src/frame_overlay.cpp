@@ -112,12 +112,14 @@ void draw_follow_mark(cv::Mat& image, double x, double y, double radius_px,
   const cv::Rect view(layout.view_left, layout.view_top, layout.view_width, layout.view_height);
   cv::Mat area = image(view);
   const cv::Point centre = fixed_point(x - view.x, y - view.y);
-  const double r = radius_px + std::max(2.0, radius_px * 0.25);
-  const int width = std::max(2, static_cast<int>(std::lround(radius_px * 0.2)));
-  cv::circle(area, centre, fixed_length(r + width / 2.0), bgr(palette::kBar), width + 2,
-             cv::LINE_AA, kShift);
-  cv::circle(area, centre, fixed_length(r + width / 2.0), bgr(palette::kWhite), width, cv::LINE_AA,
+  // Outside a violation ring (scene_shaders.hpp: its outer edge at
+  // r + max(1, 0.12 r) + max(1.5, 0.3 r)), so that both show.
+  const double class_ring = std::max(1.0, 0.12 * radius_px) + std::max(1.5, 0.3 * radius_px);
+  const int width = std::max(2, static_cast<int>(std::lround(radius_px * 0.15)));
+  const double middle = radius_px + class_ring + 1.5 + width / 2.0;
+  cv::circle(area, centre, fixed_length(middle), bgr(palette::kBar), width + 2, cv::LINE_AA,
              kShift);
+  cv::circle(area, centre, fixed_length(middle), bgr(palette::kWhite), width, cv::LINE_AA, kShift);
 }
 
 void draw_goal_labels(const Plan& plan, const FrameLayout& layout, cv::Mat& image) {
