@@ -21,6 +21,7 @@ add_library(mapfkc_render STATIC
   src/replay_frames.cpp
   src/review.cpp
   src/review_page.cpp
+  src/review_replay.cpp
   src/review_sheet.cpp
   src/review_table.cpp
   src/scene_renderer.cpp
@@ -34,7 +35,8 @@ add_library(mapfkc::render ALIAS mapfkc_render)
 
 # The review page's CSS and script live as files in page/ and are compiled in
 # as string constants (mapfkc_render_page/page_assets.hpp).
-set(page_files ${CMAKE_CURRENT_SOURCE_DIR}/page/review.css ${CMAKE_CURRENT_SOURCE_DIR}/page/review.js)
+set(page_files ${CMAKE_CURRENT_SOURCE_DIR}/page/review.css ${CMAKE_CURRENT_SOURCE_DIR}/page/review.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/page/replay.js)
 set(page_header ${CMAKE_CURRENT_BINARY_DIR}/generated/mapfkc_render_page/page_assets.hpp)
 add_custom_command(OUTPUT ${page_header}
   COMMAND ${CMAKE_COMMAND} "-DINPUTS=${page_files}" -DOUT=${page_header}

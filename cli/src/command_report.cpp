@@ -31,6 +31,7 @@ struct ReportFlags {
   double speed = 1;
   double lead = 3;
   double tolerance = 1e-6;
+  std::string video;  // "on", "off" or empty: on up to kVideoByDefaultMaxAgents agents
   ModelFlags model;
 };
 
@@ -61,14 +62,17 @@ int run_report(const ReportFlags& f) {
   options.title = std::filesystem::path(f.plan).filename().string();
   const Plan plan = f.import.load(f.plan);
   const Report report = report_for(plan, f);
+  options.write_video =
+      f.video.empty() ? plan.agents.size() <= render::kVideoByDefaultMaxAgents : f.video == "on";
   const render::ReviewFiles files = render::write_review(plan, report, options, f.out);
   for (const std::string& warning : files.video.warnings)
     std::cerr << "mapfkc report: warning: " << warning << "\n";
   std::cout << "wrote " << files.index.string() << ": "
-            << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violations.size()
-            << (report.violations.size() == 1 ? " violation" : " violations") << "; "
-            << files.video.frames << " frames of video, a chart of " << files.chart.agents.size()
-            << " agents\n";
+            << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violation_total()
+            << (report.violation_total() == 1 ? " violation" : " violations") << "; "
+            << (options.write_video ? std::to_string(files.video.frames) + " frames of video"
+                                    : std::string("no video"))
+            << ", a chart of " << files.chart.agents.size() << " agents\n";
   return report.valid ? 0 : 1;
 }
 
@@ -95,6 +99,10 @@ void add_report_command(CLI::App& app, int& exit_code) {
       ->check(positive_number());
   cmd->add_option("--speed", flags->speed, "Plan seconds per video second (default 1)")
       ->check(positive_number());
+  cmd->add_option("--video", flags->video,
+                  "Write replay.mp4 beside the page's own replay: on|off (default on up to " +
+                      std::to_string(render::kVideoByDefaultMaxAgents) + " agents, off above)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--lead", flags->lead,
                   "Plan seconds shown before a violation when its row is clicked (default 3)")
       ->check(non_negative_number());

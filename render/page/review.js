@@ -1,6 +1,9 @@
-// The review page's behaviour: sort and filter the violation table, and
-// seek the replay video to a violation when its row (or its thumbnail on the
-// violation sheet) is clicked. No libraries; the page works without it too.
+// The review page's table: sort it, filter it by class, type and agent,
+// fold repeated violations of one type and kind into one row that opens, and
+// show a violation when its row (or its thumbnail on the violation sheet) is
+// clicked: the page's replay (replay.js) seeks to it and rings its agents,
+// and the video, when there is one, seeks there too. No libraries; the page
+// works without it too.
 (function () {
   "use strict";
 
@@ -8,8 +11,14 @@
   var video = document.getElementById("replay");
   if (!table) return;
   var body = table.tBodies[0];
-  var rows = Array.prototype.slice.call(body.rows);
+  var rows = Array.prototype.slice.call(body.querySelectorAll("tr[data-index]"));
+  var ordered = rows.slice();
   var shown = document.getElementById("shown");
+  var typeFilter = document.getElementById("type-filter");
+  var agentFilter = document.getElementById("agent-filter");
+  var foldBox = document.getElementById("fold");
+  // Fewer rows than this of one type and kind stay rows of their own.
+  var kFoldAt = 8;
 
   // Plan time t to the video's time: the video starts at plan time from_s and
   // plays speed plan seconds per second; lead_s plan seconds of run-up.
@@ -22,7 +31,7 @@
     return target;
   }
 
-  function seek(t) {
+  function seekVideo(t) {
     if (!video) return;
     var go = function () {
       video.currentTime = videoTime(t);
@@ -31,28 +40,44 @@
     else video.addEventListener("loadedmetadata", go, { once: true });
   }
 
+  function agentsOf(row) {
+    return row.dataset.agents
+      .split(" ")
+      .filter(function (s) {
+        return s !== "";
+      })
+      .map(function (s) {
+        return parseInt(s, 10);
+      });
+  }
+
   function select(row, scroll) {
     rows.forEach(function (r) {
       r.classList.remove("selected");
       r.removeAttribute("aria-selected");
     });
-    if (row.hidden) showClass(row.dataset.class);
+    reveal(row);
     row.classList.add("selected");
     row.setAttribute("aria-selected", "true");
     if (scroll) row.scrollIntoView({ block: "center" });
-    seek(parseFloat(row.dataset.t));
+    var t = parseFloat(row.dataset.t);
+    seekVideo(t);
+    if (window.mapfkcReplay) window.mapfkcReplay.showViolation(t, agentsOf(row));
   }
 
   body.addEventListener("click", function (event) {
     var row = event.target.closest("tr");
-    if (row) select(row, false);
+    if (!row) return;
+    if (row.classList.contains("group")) toggleGroup(row.dataset.key);
+    else select(row, false);
   });
   body.addEventListener("keydown", function (event) {
     if (event.key !== "Enter" && event.key !== " ") return;
     var row = event.target.closest("tr");
     if (!row) return;
     event.preventDefault();
-    select(row, false);
+    if (row.classList.contains("group")) toggleGroup(row.dataset.key);
+    else select(row, false);
   });
 
   // Thumbnails of the violation sheet name their row's index.
@@ -65,29 +90,147 @@
     });
   });
 
-  // Filters: one checkbox per class of violation.
+  // Filters: a checkbox per class, a type, an agent id.
   var filters = Array.prototype.slice.call(document.querySelectorAll("input.class-filter"));
-  function applyFilters() {
+  function wantedAgent() {
+    var text = agentFilter ? agentFilter.value.trim() : "";
+    if (text === "" || !/^-?\d+$/.test(text)) return null;
+    return parseInt(text, 10);
+  }
+  function passes(row, on, type, agent) {
+    if (!on[row.dataset.class]) return false;
+    if (type && row.dataset.type !== type) return false;
+    if (agent !== null && agentsOf(row).indexOf(agent) < 0) return false;
+    return true;
+  }
+
+  // Folding: rows that pass the filters, grouped by type and kind (the
+  // detail's words before its numbers); a group of kFoldAt or more shows as
+  // one row where its first member would be, until it is opened.
+  var groupRows = new Map();
+  var open = new Set();
+  function keyOf(row) {
+    return row.dataset.type + "|" + (row.dataset.kind || "");
+  }
+  function groupLabel(type, kind) {
+    if (kind === "speed jump" && type === "acceleration") return "speed jumps at starts";
+    if (kind === "speed jump" && type === "deceleration") return "speed jumps at stops";
+    return type + (kind ? ": " + kind : "") + " violations";
+  }
+  function groupRow(key, members) {
+    var row = groupRows.get(key);
+    if (!row) {
+      row = document.createElement("tr");
+      row.className = "group";
+      row.tabIndex = 0;
+      row.dataset.key = key;
+      var cell = document.createElement("td");
+      cell.colSpan = 8;
+      row.appendChild(cell);
+      groupRows.set(key, row);
+    }
+    var first = members[0];
+    var type = first.dataset.type;
+    var agents = new Set();
+    var tMin = Infinity;
+    var tMax = -Infinity;
+    members.forEach(function (r) {
+      agentsOf(r).forEach(function (a) {
+        agents.add(a);
+      });
+      var t = parseFloat(r.dataset.t);
+      tMin = Math.min(tMin, t);
+      tMax = Math.max(tMax, t);
+    });
+    var names = Array.from(agents).sort(function (p, q) {
+      return p - q;
+    });
+    var agentText = names.length === 1 ? "agent " + names[0] : names.length + " agents";
+    var isOpen = open.has(key);
+    row.cells[0].innerHTML = "";
+    var mark = document.createElement("span");
+    mark.className = "fold-mark";
+    mark.textContent = isOpen ? "\u25BE" : "\u25B8";
+    var klass = document.createElement("span");
+    klass.className = "class-" + first.dataset.class;
+    klass.textContent = first.dataset.class;
+    row.cells[0].append(mark, " " + members.length + " " + groupLabel(type, first.dataset.kind) +
+      " (" + type + ", ", klass, "), " + agentText + ", " + tMin.toFixed(2) + "\u2013" +
+      tMax.toFixed(2) + " s \u2014 " + (isOpen ? "click to fold" : "click to list them"));
+    row.setAttribute("aria-expanded", isOpen ? "true" : "false");
+    return row;
+  }
+  function toggleGroup(key) {
+    if (open.has(key)) open.delete(key);
+    else open.add(key);
+    render();
+  }
+
+  function render() {
     var on = {};
     filters.forEach(function (f) {
       on[f.dataset.class] = f.checked;
     });
+    var type = typeFilter ? typeFilter.value : "";
+    var agent = wantedAgent();
+    var members = new Map();
+    ordered.forEach(function (r) {
+      r.dataset.pass = passes(r, on, type, agent) ? "1" : "0";
+      if (r.dataset.pass === "0") return;
+      var key = keyOf(r);
+      if (!members.has(key)) members.set(key, []);
+      members.get(key).push(r);
+    });
+    var fold = !foldBox || foldBox.checked;
+    var placed = new Set();
     var count = 0;
-    rows.forEach(function (r) {
-      r.hidden = !on[r.dataset.class];
-      if (!r.hidden) count += 1;
+    var fragment = document.createDocumentFragment();
+    ordered.forEach(function (r) {
+      var pass = r.dataset.pass === "1";
+      var key = keyOf(r);
+      var folded = pass && fold && members.get(key).length >= kFoldAt;
+      if (folded && !placed.has(key)) {
+        placed.add(key);
+        var g = groupRow(key, members.get(key));
+        g.hidden = false;
+        fragment.appendChild(g);
+      }
+      r.hidden = !pass || (folded && !open.has(key));
+      if (pass) count += 1;
+      fragment.appendChild(r);
     });
-    if (shown) shown.textContent = "showing " + count + " of " + rows.length;
+    groupRows.forEach(function (g, key) {
+      if (!placed.has(key)) {
+        g.hidden = true;
+        fragment.appendChild(g);
+      }
+    });
+    body.appendChild(fragment);
+    if (shown) {
+      shown.textContent = "showing " + count + " of " + rows.length +
+        (placed.size ? ", " + placed.size + (placed.size === 1 ? " group" : " groups") +
+          " folded" : "");
+    }
   }
-  function showClass(klass) {
+
+  // Makes `row` visible: its class, type and agent let through, its group open.
+  function reveal(row) {
     filters.forEach(function (f) {
-      if (f.dataset.class === klass) f.checked = true;
+      if (f.dataset.class === row.dataset.class) f.checked = true;
     });
-    applyFilters();
+    if (typeFilter && typeFilter.value && typeFilter.value !== row.dataset.type) typeFilter.value = "";
+    var agent = wantedAgent();
+    if (agentFilter && agent !== null && agentsOf(row).indexOf(agent) < 0) agentFilter.value = "";
+    open.add(keyOf(row));
+    render();
   }
+
   filters.forEach(function (f) {
-    f.addEventListener("change", applyFilters);
+    f.addEventListener("change", render);
   });
+  if (typeFilter) typeFilter.addEventListener("change", render);
+  if (agentFilter) agentFilter.addEventListener("input", render);
+  if (foldBox) foldBox.addEventListener("change", render);
 
   // Sorting: each header sorts by its column's data-sort values, numbers as
   // numbers; a second click reverses; ties keep the report's order.
@@ -105,7 +248,7 @@
       h.removeAttribute("aria-sort");
     });
     header.setAttribute("aria-sort", ascending ? "ascending" : "descending");
-    var sorted = rows.slice().sort(function (a, b) {
+    ordered = rows.slice().sort(function (a, b) {
       var ka = key(a, column, numeric);
       var kb = key(b, column, numeric);
       var order = ka < kb ? -1 : ka > kb ? 1 : 0;
@@ -113,9 +256,7 @@
       if (!ascending) order = -order;
       return order || parseInt(a.dataset.index, 10) - parseInt(b.dataset.index, 10);
     });
-    sorted.forEach(function (r) {
-      body.appendChild(r);
-    });
+    render();
   }
   headers.forEach(function (h, column) {
     var button = h.querySelector("button");
@@ -125,5 +266,5 @@
       });
   });
 
-  applyFilters();
+  render();
 })();

@@ -41,10 +41,14 @@ double top_speed(const Plan& plan) {
   return v_max > 0.0 ? v_max : 1.0;
 }
 
+/// The notes panel is there only when it has something to say: a feasible
+/// plan's frame is all map and status bar (issue 24, item 7).
+bool has_notes(const Report* report) { return report != nullptr && report->violation_total() > 0; }
+
 FrameLayout initial_layout(const Plan& plan, const Report* report, const VideoOptions& options,
                            FrameChrome chrome) {
   if (chrome == FrameChrome::map_only) return layout_map_only(plan.map.grid, options);
-  return layout_frame(plan.map.grid, options, report != nullptr);
+  return layout_frame(plan.map.grid, options, has_notes(report));
 }
 
 }  // namespace
@@ -75,7 +79,7 @@ ReplayFrames::ReplayFrames(const Plan& plan, const Report* report, const VideoOp
   chrome_background_ = cv::Mat(layout_.height, layout_.width, CV_8UC3, bgr(palette::kOutside));
   if (chrome == FrameChrome::full) {
     draw_status_bar(chrome_background_, layout_, v_max_);
-    if (report != nullptr) draw_notes_panel(chrome_background_, layout_, report->counts_by_class());
+    if (has_notes(report)) draw_notes_panel(chrome_background_, layout_, report->counts_by_class());
   }
   background_ = chrome_background_.clone();
   cv::Mat view = background_(

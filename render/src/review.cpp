@@ -39,11 +39,12 @@ ReviewFiles write_review(const Plan& plan, const Report& report, const ReviewOpt
   files.chart = render_chart(plan, &report, options.chart, dir / kChart);
   files.sheet = render_violation_sheet(plan, report, options.sheet, dir / kSheet);
   files.heatmap = render_heatmap(plan, options.heatmap, dir / kHeatmap);
-  files.video = render_video(plan, &report, options.video, dir / kVideo, progress);
+  if (options.write_video)
+    files.video = render_video(plan, &report, options.video, dir / kVideo, progress);
 
   ReviewPageAssets assets;
   assets.title = options.title;
-  assets.video = kVideo;
+  if (options.write_video) assets.video = kVideo;
   assets.video_from_s = options.video.from_s.value_or(0.0);
   assets.video_speed = options.video.speed;
   assets.lead_s = options.lead_s;

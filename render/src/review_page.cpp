@@ -33,26 +33,62 @@ PlanTotals totals_of(const Plan& plan) {
   return totals;
 }
 
-std::string row(std::string_view header, const std::string& cell, bool numeric = false) {
-  return "<tr><th>" + std::string(header) + "</th><td" + (numeric ? " class=\"num\"" : "") + ">" +
-         cell + "</td></tr>\n";
+// Longest values shown whole in the summary; longer ones are cut, with the
+// whole text on hover.
+constexpr std::size_t kValueChars = 48;
+constexpr std::size_t kKeyChars = 24;
+constexpr std::size_t kPlannerKeys = 12;  // metadata keys listed; then "and N more"
+
+std::string row(std::string_view header, const std::string& cell, bool numeric = false,
+                std::string_view klass = {}) {
+  std::string out = "<tr";
+  if (!klass.empty()) out += " class=\"" + std::string(klass) + "\"";
+  return out + "><th>" + std::string(header) + "</th><td" + (numeric ? " class=\"num\"" : "") +
+         ">" + cell + "</td></tr>\n";
 }
 
 std::string map_name(const Plan& plan) {
   const std::string size =
       std::to_string(plan.map.grid.width()) + "&times;" + std::to_string(plan.map.grid.height());
   if (plan.map.embedded()) return "embedded, " + size;
-  return escape(plan.map.file.filename().string()) + ", " + size;
+  return html::shortened(plan.map.file.filename().string(), kValueChars) + ", " + size;
 }
 
-std::string planner_name(const Plan& plan) {
-  if (const auto it = plan.planner.find("algorithm"); it != plan.planner.end() && it->is_string()) {
-    return escape(it->get<std::string>());
+/// A metadata value as one line of text: strings as they are, the rest as
+/// compact JSON (bytes that are not UTF-8 replaced, never thrown on).
+std::string json_text(const Json& value) {
+  if (value.is_string()) return value.get<std::string>();
+  return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+/// The plan's "planner" object as key/value rows: its algorithm first, each
+/// other key below it; long keys and values cut with the whole on hover.
+std::string planner_rows(const Plan& plan) {
+  const Json& planner = plan.planner;
+  if (!planner.is_object() || planner.empty()) {
+    return row("planner", planner.is_object() || planner.is_null()
+                              ? std::string("not given")
+                              : html::shortened(json_text(planner), kValueChars));
   }
-  if (plan.planner.empty()) return "not given";
-  std::string text = plan.planner.dump();
-  if (text.size() > 160) text = text.substr(0, 157) + "...";
-  return escape(text);
+  std::string out;
+  const auto algorithm = planner.find("algorithm");
+  out += row("planner", algorithm != planner.end()
+                            ? html::shortened(json_text(*algorithm), kValueChars)
+                            : std::string("(no algorithm named)"));
+  std::size_t listed = 0;
+  for (auto it = planner.begin(); it != planner.end(); ++it) {
+    if (it.key() == "algorithm") continue;
+    if (listed == kPlannerKeys) {
+      const std::size_t rest = planner.size() - listed - (algorithm != planner.end() ? 1 : 0);
+      out +=
+          row("&nbsp;&nbsp;&hellip;", "and " + std::to_string(rest) + " more keys", false, "meta");
+      break;
+    }
+    ++listed;
+    out += row("&nbsp;&nbsp;" + html::shortened(it.key(), kKeyChars),
+               html::shortened(json_text(it.value()), kValueChars), false, "meta");
+  }
+  return out;
 }
 
 std::string verdict_html(const Report& report, const ClassCounts& counts) {
@@ -73,16 +109,16 @@ std::string summary_table(const Plan& plan, const Report& report, const ClassCou
                           const ReviewPageAssets& assets) {
   const PlanTotals totals = totals_of(plan);
   std::string out = "<table class=\"summary\" id=\"summary\">\n";
-  out += row("plan", escape(assets.title));
+  out += row("plan", html::shortened(assets.title, kValueChars));
   out += row("map", map_name(plan));
-  out += row("planner", planner_name(plan));
+  out += planner_rows(plan);
   out += row("agents", std::to_string(report.agents), true);
   out += row("states", std::to_string(report.states), true);
   out += row("sum of costs", fixed(totals.sum_of_costs_s, 3) + " s", true);
   out += row("makespan", fixed(totals.makespan_s, 3) + " s", true);
   out += row("violations", std::to_string(report.violation_total()), true);
   if (report.violation_total() > report.violations.size())
-    out += row("&nbsp;&nbsp;listed", std::to_string(report.violations.size()), true);
+    out += row("&nbsp;&nbsp;listed in the report", std::to_string(report.violations.size()), true);
   for (std::size_t k = 0; k < kViolationClasses.size(); ++k) {
     out += row("&nbsp;&nbsp;" + std::string(name_of(kViolationClasses[k])),
                std::to_string(counts[k]), true);
@@ -130,7 +166,7 @@ std::string model_table(const Plan& plan, const Report& report) {
 
 std::string video_section(const ReviewPageAssets& assets) {
   if (assets.video.empty()) return {};
-  return "<section id=\"video-section\">\n<h2>Replay</h2>\n<video id=\"replay\" src=\"" +
+  return "<section id=\"video-section\">\n<h2>Video</h2>\n<video id=\"replay\" src=\"" +
          escape(assets.video) + "\" controls muted preload=\"auto\" data-from-s=\"" +
          html::exact(assets.video_from_s) + "\" data-speed=\"" + html::exact(assets.video_speed) +
          "\" data-lead-s=\"" + html::exact(assets.lead_s) + "\">The replay video: <a href=\"" +
@@ -160,22 +196,26 @@ std::string figures_section(const ReviewPageAssets& assets) {
 std::string format_review_page(const Plan& plan, const Report& report,
                                const ReviewPageAssets& assets) {
   const ClassCounts counts = report.counts_by_class();
+  const std::string title = escape(html::cut(assets.title, 120));
   std::string out =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       "<title>mapfkc review: " +
-      escape(assets.title) + "</title>\n<style>\n" + std::string(page::kReviewCss) +
-      "</style>\n</head>\n<body>\n<h1>Review of " + escape(assets.title) + "</h1>\n" +
-      verdict_html(report, counts) + "<div class=\"top\">\n<section>\n<h2>Summary</h2>\n" +
+      title + "</title>\n<style>\n" + std::string(page::kReviewCss) +
+      "</style>\n</head>\n<body>\n<h1>Review of " + title + "</h1>\n" +
+      verdict_html(report, counts) +
+      "<div class=\"top\">\n<section class=\"summary-section\">\n<h2>Summary</h2>\n" +
       summary_table(plan, report, counts, assets) + "<h2>Model</h2>\n" + model_table(plan, report) +
-      "</section>\n" + video_section(assets) + "</div>\n" + violation_section(report) +
-      sheet_section(report, assets) + figures_section(assets);
+      "</section>\n" + replay_section(plan, assets) + "</div>\n" +
+      violation_section(report, assets) + video_section(assets) + sheet_section(report, assets) +
+      figures_section(assets);
   out += "<footer>Written by <code>mapfkc report</code>";
   if (!assets.report_file.empty()) {
     out += " from the validation report <a href=\"" + escape(assets.report_file) + "\">" +
            escape(assets.report_file) + "</a>";
   }
-  out += ".</footer>\n<script>\n" + std::string(page::kReviewJs) + "</script>\n</body>\n</html>\n";
+  out += ".</footer>\n<script>\n" + std::string(page::kReplayJs) + "</script>\n<script>\n" +
+         std::string(page::kReviewJs) + "</script>\n</body>\n</html>\n";
   return out;
 }
 

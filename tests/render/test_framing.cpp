@@ -140,6 +140,23 @@ TEST_CASE("the notes panel never overlaps the map") {
   CHECK(test::compare_images(panel, plain).mean > 1.0);
 }
 
+TEST_CASE("a feasible plan's frame has no notes panel") {
+  // Issue 24, item 7: "violations: 0 0 0" took a quarter of the frame.
+  const Plan plan = map3_plan();
+  Report feasible;
+  feasible.valid = true;
+  VideoOptions options;
+  options.width = 640;
+  options.height = 360;
+  const FrameLayout with_report = ReplayFrames(plan, &feasible, options).layout();
+  const FrameLayout without = ReplayFrames(plan, nullptr, options).layout();
+  CHECK(with_report.panel_height == 0);
+  CHECK(with_report.view_height == without.view_height);
+  CHECK(with_report.view_width == without.view_width);
+  const Report notes = notes_only_report();
+  CHECK(ReplayFrames(plan, &notes, options).layout().panel_height > 0);
+}
+
 TEST_CASE("a followed agent stays centred while it turns in place") {
   const Plan plan = turning_plan();
   VideoOptions options;

@@ -6,8 +6,10 @@
 
 #include <string>
 
+#include "html_text.hpp"
 #include "mapfkc/render/review_page.hpp"
 #include "render_test_support.hpp"
+#include "review_sections.hpp"
 
 namespace {
 
@@ -41,7 +43,7 @@ TEST_CASE("the review page shows the verdict, the summary and one row per violat
   CHECK(count(page, "<tr id=\"v") == report.violations.size());
   // The report's order: speed at 1.5 s (row 0), the collision from 2.0 s (row 1).
   CHECK(page.find("<tr id=\"v0\" tabindex=\"0\" data-index=\"0\" data-class=\"limit\" "
-                  "data-type=\"speed\" data-t=\"1.5\">") != std::string::npos);
+                  "data-type=\"speed\" data-t=\"1.5\" data-agents=\"1\"") != std::string::npos);
   CHECK(page.find("data-class=\"contact\" data-type=\"collision\" data-t=\"2\"") !=
         std::string::npos);
   CHECK(page.find("2.000&ndash;3.500") != std::string::npos);  // the contact episode
@@ -135,4 +137,124 @@ TEST_CASE("the sheet's thumbnails link to their rows, placed in percent of the s
                   "title=\"speed, agent 1 at 1.50 s\"") != std::string::npos);
   CHECK(count(page, "<a class=\"tile\"") == 2);
   CHECK(page.find("3 more episodes are in the table only.") != std::string::npos);
+}
+
+namespace {
+
+/// True when `text` is well-formed UTF-8 (no stray or cut sequences).
+bool valid_utf8(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    const std::size_t n = b < 0x80             ? 1
+                          : (b & 0xE0) == 0xC0 ? 2
+                          : (b & 0xF0) == 0xE0 ? 3
+                          : (b & 0xF8) == 0xF0 ? 4
+                                               : 0;
+    if (n == 0 || i + n > text.size()) return false;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return false;
+    i += n;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("the summary lists the planner's metadata as keys and values, long ones cut") {
+  mapfkc::Plan plan = mapfkc::test::small_plan();
+  plan.planner = mapfkc::Json::object();
+  plan.planner["algorithm"] = std::string(5000, 'A');  // issue 26, item 21
+  plan.planner["seed"] = 7;
+  plan.planner["notes"] = std::string(300, 'n');
+  plan.map.file = std::string(400, 'm') + ".map";
+  const std::string page = format_review_page(plan, mapfkc::test::small_report(), assets());
+  // Cut to 48 characters with the whole text on hover.
+  CHECK(page.find("<th>planner</th><td><span class=\"cut\" title=\"" + std::string(5000, 'A') +
+                  "\">" + std::string(48, 'A') + "...</span>") != std::string::npos);
+  CHECK(page.find("<tr class=\"meta\"><th>&nbsp;&nbsp;seed</th><td>7</td></tr>") !=
+        std::string::npos);
+  CHECK(page.find(std::string(48, 'n') + "...</span>") != std::string::npos);
+  CHECK(page.find(">" + std::string(48, 'm') + "...</span>, 12&times;7") != std::string::npos);
+  CHECK(page.find(std::string(49, 'A') + "...") == std::string::npos);
+}
+
+TEST_CASE("a cut never splits a UTF-8 character; control bytes are shown, not written") {
+  // Issue 26, item 22: the 160-byte cut of the planner JSON split "é".
+  const std::string e_acute = "\xC3\xA9";
+  std::string accents;
+  for (int i = 0; i < 100; ++i) accents += e_acute;
+  CHECK(mapfkc::render::html::cut(accents, 48).size() == 48 * 2 + 3);
+  CHECK(mapfkc::render::html::cut("ab", 2) == "ab");
+  CHECK(mapfkc::render::html::escape("bell\a esc\x1b[31m nul") == "bell\\x07 esc\\x1B[31m nul");
+  CHECK(mapfkc::render::html::escape("bad \xFF\xFE end") == "bad \\xFF\\xFE end");
+  CHECK(mapfkc::render::html::escape("cut \xC3") == "cut \\xC3");
+  CHECK(mapfkc::render::html::escape("tab\tline\n") == "tab\tline\n");
+  mapfkc::Plan plan = mapfkc::test::small_plan();
+  plan.planner = mapfkc::Json::object();
+  plan.planner["options"] = mapfkc::Json::array();
+  for (int i = 0; i < 100; ++i) plan.planner["options"].push_back(e_acute);
+  plan.map.file = "map\a\x1b.map";
+  ReviewPageAssets a = assets();
+  a.title = "plan\a\x1b[2J\xFF.json";
+  const std::string page = format_review_page(plan, mapfkc::test::small_report(), a);
+  CHECK(valid_utf8(page));
+  CHECK(page.find('\a') == std::string::npos);
+  CHECK(page.find('\x1b') == std::string::npos);
+  CHECK(page.find("plan\\x07\\x1B[2J\\xFF.json") != std::string::npos);
+  CHECK(page.find("map\\x07\\x1B.map") != std::string::npos);
+}
+
+TEST_CASE("a huge report gives a page of capped rows with the counts per type") {
+  // Issue 26, item 12: 499 500 rows made a 241 MB page no browser opened.
+  Report report = mapfkc::test::small_report();
+  const mapfkc::Violation speed = report.violations[0];
+  report.violations.clear();
+  for (int i = 0; i < 1200; ++i) report.violations.push_back(speed);
+  report.violation_counts = {{mapfkc::ViolationType::speed, 499500}};
+  ReviewPageAssets a = assets();
+  a.rows_per_type = 500;
+  const std::string page = format_review_page(mapfkc::test::small_plan(), report, a);
+  CHECK(count(page, "<tr id=\"v") == 500);
+  CHECK(page.find("This page lists 500 of the 499500 violations found (the report lists 1200); "
+                  "by type: speed 499500. The rest are in <a href=\"report.json\">") !=
+        std::string::npos);
+  CHECK(page.find("<th>violations</th><td class=\"num\">499500</td>") != std::string::npos);
+  a.rows_per_type = 0;
+  CHECK(count(format_review_page(mapfkc::test::small_plan(), report, a), "<tr id=\"v") == 1200);
+}
+
+TEST_CASE("the replay's data is the plan's states, compact and safe inside its script") {
+  const mapfkc::Plan plan = mapfkc::test::small_plan();
+  const std::string data = mapfkc::render::replay_data_json(plan, 3);
+  const mapfkc::Json json = mapfkc::Json::parse(data);
+  CHECK(json["format"] == "mapfkc.replay");
+  CHECK(json["width"] == 12);
+  CHECK(json["height"] == 7);
+  REQUIRE(json["ids"].size() == plan.agents.size());
+  REQUIRE(json["offsets"].size() == plan.agents.size() + 1);
+  CHECK(json["states"].size() == 5 * plan.state_count());
+  // Agent 1's third state, exactly.
+  const std::size_t k = json["offsets"][1].get<std::size_t>() + 2;
+  const mapfkc::State& s = plan.agents[1].states[2];
+  CHECK(json["states"][5 * k].get<double>() == s.t);
+  CHECK(json["states"][5 * k + 1].get<double>() == s.x);
+  CHECK(json["states"][5 * k + 4].get<double>() == s.v);
+  // The map's runs cover each row exactly.
+  std::size_t r = 0;
+  for (int y = 0; y < 7; ++y) {
+    const std::size_t runs = json["map"][r++].get<std::size_t>();
+    int cells = 0;
+    for (std::size_t j = 0; j < runs; ++j) {
+      const int run = json["map"][r++].get<int>();
+      for (int x = cells; x < cells + run; ++x) CHECK(plan.map.grid.passable(x, y) == (j % 2 == 0));
+      cells += run;
+    }
+    CHECK(cells == 12);
+  }
+  CHECK(r == json["map"].size());
+  CHECK(data.size() <= 1.5 * mapfkc::format_plan(plan, "plan.json").size());
+  const std::string page = format_review_page(plan, mapfkc::test::small_report(), assets());
+  CHECK(page.find("<script type=\"application/json\" id=\"replay-data\">" + data + "</script>") !=
+        std::string::npos);
+  CHECK(page.find("<canvas id=\"canvas\">") != std::string::npos);
 }

@@ -18,13 +18,19 @@
 
 namespace mapfkc::render {
 
+/// Plans with more agents than this get no video by default (`report
+/// --video on|off` decides): the page's own replay shows them, and a video of
+/// a thousand agents takes minutes to encode and cannot name a dot.
+inline constexpr std::size_t kVideoByDefaultMaxAgents = 200;
+
 struct ReviewOptions {
-  std::string title;       // the page's heading, e.g. the plan's file name
-  VideoOptions video;      // the replay (its report rings are drawn too)
-  ChartOptions chart;      // the velocity chart
-  SheetOptions sheet;      // the violation sheet
-  HeatmapOptions heatmap;  // the occupancy heatmap
-  double lead_s = 3;       // run-up shown before a clicked violation, plan s
+  std::string title;        // the page's heading, e.g. the plan's file name
+  bool write_video = true;  // replay.mp4 beside the page's own replay
+  VideoOptions video;       // the video (its report rings are drawn too)
+  ChartOptions chart;       // the velocity chart
+  SheetOptions sheet;       // the violation sheet
+  HeatmapOptions heatmap;   // the occupancy heatmap
+  double lead_s = 3;        // run-up shown before a clicked violation, plan s
 };
 
 /// What was written, for the caller's summary.
@@ -36,7 +42,7 @@ struct ReviewFiles {
   HeatmapInfo heatmap;
 };
 
-/// Writes DIR/index.html, DIR/replay.mp4, DIR/chart.png, DIR/sheet.png,
+/// Writes DIR/index.html, DIR/replay.mp4 (if `write_video`), DIR/chart.png, DIR/sheet.png,
 /// DIR/heatmap.png and DIR/report.json (creating DIR if needed); a report
 /// without violations has its sheet written but not shown. Each file is written whole or not at
 /// all, the page last; the same input gives the same bytes. InputError for bad options or an

@@ -1,9 +1,11 @@
 // The review page of a plan (issue 15): one static HTML page with the
-// verdict, a summary, the violation table and the replay video, chart,
+// verdict, a summary, an interactive replay drawn in the page from the
+// plan's states (issue 24), the violation table and the replay video, chart,
 // violation sheet and heatmap beside it. Pure text: the images and the video
 // are files the caller wrote beside the page, named here.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -28,6 +30,9 @@ struct ReviewPageAssets {
   std::string sheet;        // the violation sheet (PNG)
   SheetInfo sheet_info;     // its thumbnails: each links to its violation's row
   std::string report_file;  // the report JSON, linked for download
+  /// Table rows per violation type (0: all): a report of half a million
+  /// violations stays a page a browser opens; the rest are in the report.
+  std::size_t rows_per_type = 500;
 };
 
 /// The page's bytes: the same for the same input (no time stamps, no

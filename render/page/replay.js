@@ -1,0 +1,632 @@
+// The review page's replay (issue 24): every agent drawn on a canvas at any
+// time, computed here from the plan's states with the validator's own motion
+// model (formats.md "Plan"; validator/src/motion.cpp, segment_piece): constant
+// acceleration between states, a segment whose length does not match its
+// speeds stretched to join them, turns in place by the smaller angle, parked
+// after the last state, absent before the first. No libraries, nothing
+// fetched: the data is the page's <script id="replay-data">.
+(function () {
+  "use strict";
+
+  var dataNode = document.getElementById("replay-data");
+  var canvas = document.getElementById("canvas");
+  if (!dataNode || !canvas) return;
+  var data = JSON.parse(dataNode.textContent);
+  var stage = document.getElementById("stage");
+  var tip = document.getElementById("tip");
+  var playButton = document.getElementById("play");
+  var slider = document.getElementById("time");
+  var clock = document.getElementById("clock");
+  var rateSelect = document.getElementById("rate");
+  var following = document.getElementById("following");
+  var ctx = canvas.getContext("2d");
+
+  // The plan: state k of agent i is states[5k .. 5k+4] = t, x, y, heading, v
+  // for offsets[i] <= k < offsets[i + 1].
+  var ids = data.ids;
+  var n = ids.length;
+  var states = new Float64Array(data.states);
+  var offsets = new Float64Array(data.offsets);
+  var goals = new Float64Array(data.goals);
+  var radius = new Float64Array(data.radius);
+  var lead = data.lead;
+  var indexOfId = new Map();
+  var begin = Infinity;
+  var end = 0;
+  for (var i = 0; i < n; ++i) {
+    indexOfId.set(ids[i], i);
+    if (offsets[i + 1] > offsets[i]) {
+      begin = Math.min(begin, states[5 * offsets[i]]);
+      end = Math.max(end, states[5 * (offsets[i + 1] - 1)]);
+    }
+  }
+  if (!isFinite(begin)) begin = 0;
+  end = Math.max(end, begin);
+
+  // The state whose piece holds time t: the last state of agent i with
+  // t_k <= t (so a segment of no duration is never the one), or -1 before
+  // the first state, when the agent is not in the world.
+  function stateAt(agent, t) {
+    var lo = offsets[agent];
+    var hi = offsets[agent + 1] - 1;
+    if (hi < lo || !(states[5 * lo] <= t)) return -1;
+    while (lo < hi) {
+      var mid = Math.floor((lo + hi + 1) / 2);
+      if (states[5 * mid] <= t) lo = mid;
+      else hi = mid - 1;
+    }
+    return lo;
+  }
+
+  // The signed smaller angle from `from` to `to`, in (-180, 180].
+  function turnAngle(from, to) {
+    var d = (to - from) % 360;
+    if (d > 180) d -= 360;
+    if (d <= -180) d += 360;
+    return d;
+  }
+
+  // Agent `agent`'s pose at t into out (x, y m; heading deg; speed m/s);
+  // false when it is not in the world yet. The arithmetic is the
+  // validator's, operation for operation, so the positions are its bits.
+  function pose(agent, t, out) {
+    var k = stateAt(agent, t);
+    if (k < 0) return false;
+    var a = 5 * k;
+    if (k + 1 >= offsets[agent + 1]) {
+      out.x = states[a + 1];
+      out.y = states[a + 2];
+      out.heading = states[a + 3];
+      out.speed = 0;
+      return true;
+    }
+    var b = a + 5;
+    var ax = states[a + 1];
+    var ay = states[a + 2];
+    var dx = states[b + 1] - ax;
+    var dy = states[b + 2] - ay;
+    var length = Math.sqrt(dx * dx + dy * dy);
+    var duration = states[b] - states[a];
+    var tau = t - states[a];
+    if (length === 0) {
+      out.x = ax;
+      out.y = ay;
+      var turn = turnAngle(states[a + 3], states[b + 3]);
+      out.heading = (((states[a + 3] + (turn * tau) / duration) % 360) + 360) % 360;
+      out.speed = 0;
+      return true;
+    }
+    var dirX = dx / length;
+    var dirY = dy / length;
+    var va = states[a + 4];
+    var vb = states[b + 4];
+    var bySpeeds = 0.5 * (va + vb) * duration;
+    var c1, c2;
+    if (bySpeeds > 0) {
+      var scale = length / bySpeeds;
+      c1 = va * scale;
+      c2 = ((0.5 * (vb - va)) / duration) * scale;
+    } else {
+      c1 = length / duration;
+      c2 = 0;
+    }
+    var s = (c1 + c2 * tau) * tau;
+    out.x = ax + dirX * s;
+    out.y = ay + dirY * s;
+    out.heading = states[a + 3];
+    out.speed = c1 + 2 * c2 * tau;
+    return true;
+  }
+
+  // Violations by agent id, from the table's rows (in time order).
+  var violationsOf = new Map();
+  Array.prototype.forEach.call(document.querySelectorAll("#violations tbody tr[data-agents]"),
+    function (row) {
+      var t = parseFloat(row.dataset.t);
+      row.dataset.agents.split(" ").forEach(function (text) {
+        if (text === "") return;
+        var id = parseInt(text, 10);
+        if (!violationsOf.has(id)) violationsOf.set(id, []);
+        violationsOf.get(id).push({ t: t, type: row.dataset.type, row: row.id });
+      });
+    });
+  violationsOf.forEach(function (list) {
+    list.sort(function (p, q) {
+      return p.t - q.t;
+    });
+  });
+  function nextViolation(id, t) {
+    var list = violationsOf.get(id);
+    if (!list) return null;
+    for (var k = 0; k < list.length; ++k) if (list[k].t >= t - 1e-9) return list[k];
+    return null;
+  }
+
+  // The map, drawn once, one pixel per cell, into an offscreen canvas that
+  // each frame scales (without smoothing); none for maps beyond 2^24 cells.
+  var mapCanvas = null;
+  if (data.width > 0 && data.height > 0 && data.width * data.height <= 1 << 24) {
+    mapCanvas = document.createElement("canvas");
+    mapCanvas.width = data.width;
+    mapCanvas.height = data.height;
+    var mctx = mapCanvas.getContext("2d");
+    var image = mctx.createImageData(data.width, data.height);
+    var pixels = new Uint32Array(image.data.buffer);
+    var free = 0xfff7f5f2; // ABGR in little-endian memory: #f2f5f7
+    var blocked = 0xff4a4038; // #38404a
+    var runs = data.map;
+    for (var y = 0, r = 0; y < data.height; ++y) {
+      var count = runs[r++];
+      var x = y * data.width;
+      for (var j = 0; j < count; ++j) {
+        var len = runs[r++];
+        pixels.fill(j % 2 === 0 ? free : blocked, x, x + len);
+        x += len;
+      }
+    }
+    mctx.putImageData(image, 0, 0);
+  }
+
+  // The view: screen px = (world m + 0.5) * scale + offset, in canvas pixels.
+  var view = { scale: 1, ox: 0, oy: 0 };
+  var dpr = window.devicePixelRatio || 1;
+  var t = begin;
+  var playing = false;
+  var rate = 1;
+  var followed = -1;
+  var hovered = -1;
+  var selected = new Set();
+  var xs = new Float64Array(n);
+  var ys = new Float64Array(n);
+  var heads = new Float64Array(n);
+  var speeds = new Float64Array(n);
+  var present = new Uint8Array(n);
+  var framesDrawn = 0;
+  var pending = false;
+  var lastNow = null;
+  var scratch = { x: 0, y: 0, heading: 0, speed: 0 };
+
+  slider.min = String(begin);
+  slider.max = String(end);
+  slider.step = "any";
+
+  function fit() {
+    var w = canvas.width;
+    var h = canvas.height;
+    var s = Math.min(w / Math.max(1, data.width), h / Math.max(1, data.height));
+    view.scale = s > 0 ? s : 1;
+    view.ox = (w - data.width * view.scale) / 2;
+    view.oy = (h - data.height * view.scale) / 2;
+  }
+  function sx(x) {
+    return (x + 0.5) * view.scale + view.ox;
+  }
+  function sy(y) {
+    return (y + 0.5) * view.scale + view.oy;
+  }
+  function worldOf(px, py) {
+    return { x: (px - view.ox) / view.scale - 0.5, y: (py - view.oy) / view.scale - 0.5 };
+  }
+  function centreOn(x, y) {
+    view.ox = canvas.width / 2 - (x + 0.5) * view.scale;
+    view.oy = canvas.height / 2 - (y + 0.5) * view.scale;
+  }
+
+  // The stage takes the map's proportions, between 220 px and 62 % of the
+  // window's height.
+  function shapeStage() {
+    var wanted = (stage.clientWidth * Math.max(1, data.height)) / Math.max(1, data.width) + 8;
+    var height = Math.max(220, Math.min(0.62 * window.innerHeight, 560, wanted));
+    stage.style.height = Math.round(height) + "px";
+  }
+
+  function resize() {
+    shapeStage();
+    var w = Math.max(1, Math.round(stage.clientWidth * dpr));
+    var h = Math.max(1, Math.round(stage.clientHeight * dpr));
+    if (w === canvas.width && h === canvas.height) return;
+    var first = canvas.width === 300 && canvas.height === 150;
+    canvas.width = w;
+    canvas.height = h;
+    if (first || followed < 0) fit();
+    schedule();
+  }
+
+  function computePoses() {
+    for (var a = 0; a < n; ++a) {
+      present[a] = pose(a, t, scratch) ? 1 : 0;
+      xs[a] = scratch.x;
+      ys[a] = scratch.y;
+      heads[a] = scratch.heading;
+      speeds[a] = scratch.speed;
+    }
+  }
+
+  function drawPath(agent) {
+    var first = offsets[agent];
+    var last = offsets[agent + 1];
+    if (last <= first) return;
+    ctx.beginPath();
+    ctx.moveTo(sx(states[5 * first + 1]), sy(states[5 * first + 2]));
+    for (var k = first + 1; k < last; ++k) ctx.lineTo(sx(states[5 * k + 1]), sy(states[5 * k + 2]));
+    ctx.strokeStyle = "rgba(224, 120, 0, 0.85)";
+    ctx.lineWidth = Math.max(1.5 * dpr, 0.12 * view.scale);
+    ctx.stroke();
+  }
+
+  function drawGoal(agent, colour, size) {
+    var gx = sx(goals[2 * agent]);
+    var gy = sy(goals[2 * agent + 1]);
+    ctx.beginPath();
+    ctx.moveTo(gx - size, gy - size);
+    ctx.lineTo(gx + size, gy + size);
+    ctx.moveTo(gx - size, gy + size);
+    ctx.lineTo(gx + size, gy - size);
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = Math.max(1.5 * dpr, size / 3);
+    ctx.stroke();
+  }
+
+  function draw() {
+    computePoses();
+    if (followed >= 0 && present[followed]) centreOn(xs[followed], ys[followed]);
+    var w = canvas.width;
+    var h = canvas.height;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillStyle = "#d9dee3";
+    ctx.fillRect(0, 0, w, h);
+    if (mapCanvas) {
+      ctx.imageSmoothingEnabled = false;
+      ctx.drawImage(mapCanvas, view.ox, view.oy, data.width * view.scale, data.height * view.scale);
+    }
+    var s = view.scale;
+    // Goals as small crosses once cells are large enough to tell them apart.
+    if (s >= 6 * dpr) {
+      ctx.beginPath();
+      var g = 0.18 * s;
+      for (var a = 0; a < n; ++a) {
+        var gx = sx(goals[2 * a]);
+        var gy = sy(goals[2 * a + 1]);
+        if (gx < -g || gy < -g || gx > w + g || gy > h + g) continue;
+        ctx.moveTo(gx - g, gy - g);
+        ctx.lineTo(gx + g, gy + g);
+        ctx.moveTo(gx - g, gy + g);
+        ctx.lineTo(gx + g, gy - g);
+      }
+      ctx.strokeStyle = "rgba(60, 90, 140, 0.45)";
+      ctx.lineWidth = Math.max(1, 0.05 * s);
+      ctx.stroke();
+    }
+    if (followed >= 0) {
+      drawPath(followed);
+      drawGoal(followed, "#e07800", Math.max(4 * dpr, 0.3 * s));
+    }
+    // All discs in one path, then the marked ones over them.
+    var minR = 1.2 * dpr;
+    ctx.beginPath();
+    for (var b = 0; b < n; ++b) {
+      if (!present[b]) continue;
+      var r = Math.max(minR, radius[b] * s);
+      var px = sx(xs[b]);
+      var py = sy(ys[b]);
+      if (px < -r || py < -r || px > w + r || py > h + r) continue;
+      ctx.moveTo(px + r, py);
+      ctx.arc(px, py, r, 0, 2 * Math.PI);
+    }
+    ctx.fillStyle = "#3b6fc4";
+    ctx.fill();
+    // Headings as a tick from the centre, where discs are big enough.
+    if (s * 0.3 >= 3 * dpr) {
+      ctx.beginPath();
+      for (var c = 0; c < n; ++c) {
+        if (!present[c]) continue;
+        var rr = radius[c] * s;
+        var hx = sx(xs[c]);
+        var hy = sy(ys[c]);
+        if (hx < -rr || hy < -rr || hx > w + rr || hy > h + rr) continue;
+        var angle = (heads[c] * Math.PI) / 180;
+        ctx.moveTo(hx, hy);
+        ctx.lineTo(hx + Math.cos(angle) * rr, hy + Math.sin(angle) * rr);
+      }
+      ctx.strokeStyle = "#ffffff";
+      ctx.lineWidth = Math.max(1, 0.06 * s);
+      ctx.stroke();
+    }
+    function ring(agent, colour, width) {
+      if (agent < 0 || !present[agent]) return;
+      var rad = Math.max(minR, radius[agent] * s) + width;
+      ctx.beginPath();
+      ctx.arc(sx(xs[agent]), sy(ys[agent]), rad, 0, 2 * Math.PI);
+      ctx.strokeStyle = colour;
+      ctx.lineWidth = width;
+      ctx.stroke();
+    }
+    selected.forEach(function (agent) {
+      ring(agent, "#d01c1c", 3 * dpr);
+    });
+    ring(followed, "#e07800", 3 * dpr);
+    ring(hovered, "#111111", 2 * dpr);
+    // Ids inside discs that can hold them.
+    if (radius.length && s * 0.5 >= 9 * dpr) {
+      ctx.fillStyle = "#ffffff";
+      ctx.textAlign = "center";
+      ctx.textBaseline = "middle";
+      ctx.font = Math.round(Math.min(0.5 * s, 16 * dpr)) + "px system-ui, sans-serif";
+      for (var d = 0; d < n; ++d) {
+        if (!present[d]) continue;
+        var lx = sx(xs[d]);
+        var ly = sy(ys[d]);
+        if (lx < 0 || ly < 0 || lx > w || ly > h) continue;
+        ctx.fillText(String(ids[d]), lx, ly);
+      }
+    }
+    slider.value = String(t);
+    clock.textContent = t.toFixed(2) + " s of " + end.toFixed(2) + " s";
+    playButton.innerHTML = playing ? "&#10074;&#10074;" : "&#9654;";
+    playButton.setAttribute("aria-label", playing ? "pause" : "play");
+    if (hovered >= 0) showTip(hovered);
+    framesDrawn += 1;
+  }
+
+  function schedule() {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(tick);
+  }
+  function tick(now) {
+    pending = false;
+    if (playing) {
+      if (lastNow !== null) t = Math.min(end, t + ((now - lastNow) / 1000) * rate);
+      lastNow = now;
+      if (t >= end) playing = false;
+    }
+    draw();
+    if (playing) schedule();
+  }
+
+  function seek(time) {
+    t = Math.min(end, Math.max(begin, time));
+    schedule();
+  }
+  function play() {
+    if (t >= end) t = begin;
+    playing = true;
+    lastNow = null;
+    schedule();
+  }
+  function pause() {
+    playing = false;
+    schedule();
+  }
+
+  function follow(agent) {
+    followed = agent;
+    following.textContent = "";
+    if (agent >= 0) {
+      following.append("following agent " + ids[agent] + " ");
+      var stop = document.createElement("button");
+      stop.type = "button";
+      stop.textContent = "stop";
+      stop.addEventListener("click", function () {
+        follow(-1);
+      });
+      following.append(stop);
+      if (view.scale < 8 * dpr) view.scale = 8 * dpr;
+    }
+    schedule();
+  }
+
+  function tipText(agent) {
+    var id = ids[agent];
+    var lines = [
+      "agent " + id,
+      "speed " + speeds[agent].toFixed(2) + " m/s, heading " + heads[agent].toFixed(0) + "\u00b0",
+      "at (" + xs[agent].toFixed(2) + ", " + ys[agent].toFixed(2) + "), goal (" +
+        goals[2 * agent] + ", " + goals[2 * agent + 1] + ")",
+    ];
+    var next = nextViolation(id, t);
+    lines.push(next ? "next violation: " + next.type + " at " + next.t.toFixed(2) + " s"
+      : "no violation ahead");
+    return lines.join("\n");
+  }
+  function showTip(agent) {
+    if (!present[agent]) {
+      tip.hidden = true;
+      return;
+    }
+    tip.textContent = tipText(agent);
+    tip.hidden = false;
+    var x = sx(xs[agent]) / dpr;
+    var y = sy(ys[agent]) / dpr;
+    tip.style.left = Math.min(stage.clientWidth - tip.offsetWidth - 4, x + 14) + "px";
+    tip.style.top = Math.max(0, y - tip.offsetHeight - 10) + "px";
+  }
+
+  // The agent under canvas pixel (px, py): the nearest whose disc (at least
+  // a few pixels wide) holds the point, or -1.
+  function agentAt(px, py) {
+    var best = -1;
+    var bestD = Infinity;
+    var grace = 4 * dpr;
+    for (var a = 0; a < n; ++a) {
+      if (!present[a]) continue;
+      var dx = sx(xs[a]) - px;
+      var dy = sy(ys[a]) - py;
+      var d = Math.sqrt(dx * dx + dy * dy);
+      var r = Math.max(radius[a] * view.scale, grace);
+      if (d <= r && d < bestD) {
+        best = a;
+        bestD = d;
+      }
+    }
+    return best;
+  }
+
+  function canvasPoint(event) {
+    var box = canvas.getBoundingClientRect();
+    return { x: (event.clientX - box.left) * dpr, y: (event.clientY - box.top) * dpr };
+  }
+
+  var drag = null;
+  canvas.addEventListener("mousedown", function (event) {
+    var at = canvasPoint(event);
+    drag = { x: at.x, y: at.y, ox: view.ox, oy: view.oy, moved: false };
+  });
+  window.addEventListener("mousemove", function (event) {
+    if (drag && event.buttons & 1) {
+      var at = canvasPoint(event);
+      if (Math.abs(at.x - drag.x) + Math.abs(at.y - drag.y) > 3 * dpr) drag.moved = true;
+      if (drag.moved) {
+        if (followed >= 0) follow(-1);
+        view.ox = drag.ox + at.x - drag.x;
+        view.oy = drag.oy + at.y - drag.y;
+        schedule();
+      }
+    }
+  });
+  canvas.addEventListener("mousemove", function (event) {
+    if (drag && drag.moved) return;
+    var at = canvasPoint(event);
+    var agent = agentAt(at.x, at.y);
+    if (agent !== hovered) {
+      hovered = agent;
+      if (agent < 0) tip.hidden = true;
+      schedule();
+    }
+  });
+  canvas.addEventListener("mouseleave", function () {
+    hovered = -1;
+    tip.hidden = true;
+    schedule();
+  });
+  window.addEventListener("mouseup", function (event) {
+    if (!drag) return;
+    var moved = drag.moved;
+    drag = null;
+    if (moved || event.target !== canvas) return;
+    var at = canvasPoint(event);
+    var agent = agentAt(at.x, at.y);
+    if (agent >= 0) follow(agent === followed ? -1 : agent);
+  });
+  canvas.addEventListener(
+    "wheel",
+    function (event) {
+      event.preventDefault();
+      var at = canvasPoint(event);
+      var factor = Math.exp(-event.deltaY * (event.deltaMode === 1 ? 0.05 : 0.0015));
+      var world = worldOf(at.x, at.y);
+      view.scale = Math.min(400 * dpr, Math.max(0.01, view.scale * factor));
+      if (followed < 0) {
+        view.ox = at.x - (world.x + 0.5) * view.scale;
+        view.oy = at.y - (world.y + 0.5) * view.scale;
+      }
+      schedule();
+    },
+    { passive: false },
+  );
+
+  playButton.addEventListener("click", function () {
+    if (playing) pause();
+    else play();
+  });
+  slider.addEventListener("input", function () {
+    seek(parseFloat(slider.value));
+  });
+  rateSelect.addEventListener("change", function () {
+    rate = parseFloat(rateSelect.value) || 1;
+  });
+  document.getElementById("fit").addEventListener("click", function () {
+    follow(-1);
+    fit();
+    schedule();
+  });
+
+  // A violation row: the replay at t - lead, paused, its agents ringed and
+  // in the middle of the view (zoomed in to at least 16 m across).
+  function showViolation(time, agentIds) {
+    pause();
+    follow(-1);
+    selected = new Set();
+    agentIds.forEach(function (id) {
+      if (indexOfId.has(id)) selected.add(indexOfId.get(id));
+    });
+    var sumX = 0;
+    var sumY = 0;
+    var count = 0;
+    selected.forEach(function (agent) {
+      if (pose(agent, time, scratch)) {
+        sumX += scratch.x;
+        sumY += scratch.y;
+        count += 1;
+      }
+    });
+    if (count > 0) {
+      var wanted = Math.min(canvas.width, canvas.height) / 16;
+      if (view.scale < wanted) view.scale = wanted;
+      centreOn(sumX / count, sumY / count);
+    }
+    seek(time - lead);
+  }
+
+  if (typeof ResizeObserver === "function") new ResizeObserver(resize).observe(stage);
+  window.addEventListener("resize", resize);
+  resize();
+  schedule();
+
+  // For the review page's table script and for the browser test.
+  window.mapfkcReplay = {
+    begin: begin,
+    end: end,
+    lead: lead,
+    agents: n,
+    positions: function (time) {
+      var out = new Float64Array(2 * n);
+      for (var a = 0; a < n; ++a) {
+        var ok = pose(a, time, scratch);
+        out[2 * a] = ok ? scratch.x : NaN;
+        out[2 * a + 1] = ok ? scratch.y : NaN;
+      }
+      return out;
+    },
+    seek: seek,
+    play: play,
+    pause: pause,
+    playing: function () {
+      return playing;
+    },
+    time: function () {
+      return t;
+    },
+    setRate: function (value) {
+      rate = value;
+      rateSelect.value = String(value);
+    },
+    follow: function (id) {
+      follow(indexOfId.has(id) ? indexOfId.get(id) : -1);
+    },
+    followed: function () {
+      return followed >= 0 ? ids[followed] : null;
+    },
+    selected: function () {
+      return Array.from(selected, function (a) {
+        return ids[a];
+      }).sort(function (p, q) {
+        return p - q;
+      });
+    },
+    showViolation: showViolation,
+    // Where agent `id` is drawn, in client (CSS) pixels, or null.
+    clientPoint: function (id) {
+      var a = indexOfId.get(id);
+      if (a === undefined || !present[a]) return null;
+      var box = canvas.getBoundingClientRect();
+      return { x: box.left + sx(xs[a]) / dpr, y: box.top + sy(ys[a]) / dpr };
+    },
+    hovered: function () {
+      return hovered >= 0 ? ids[hovered] : null;
+    },
+    framesDrawn: function () {
+      return framesDrawn;
+    },
+  };
+})();
