@@ -3,8 +3,8 @@
 //   node review_page.test.mjs --page DIR/index.html --report R.json
 //        [--chromium /usr/bin/chromium] [--screenshot FILE.png]
 // Loads the page from file://, checks the verdict and the table against the
-// report, clicks the first collision's row and checks the video seeked
-// there, sorts and filters the table, and fails on any console error or any
+// report, clicks the first collision's row and checks the video and the
+// page's replay seeked there, sorts and filters the table, and fails on any console error or any
 // request that is not a local file. Exit 0 pass, 1 fail.
 import fs from "node:fs";
 import os from "node:os";
@@ -89,6 +89,8 @@ async function clickRowAndSeek(page, index) {
       readyState: v.readyState,
       selected: r.classList.contains("selected"),
       others: document.querySelectorAll("#violations tbody tr.selected").length,
+      replayTime: window.mapfkcReplay.time(),
+      replaySelected: window.mapfkcReplay.selected(),
       lead: parseFloat(v.dataset.leadS),
       from: parseFloat(v.dataset.fromS),
       speed: parseFloat(v.dataset.speed),
@@ -112,6 +114,12 @@ async function checkCollisionSeek(page, report) {
   );
   check(s.readyState >= 2, `the seeked frame is decoded (readyState ${s.readyState})`);
   check(s.selected && s.others === 1, "the clicked row alone is highlighted");
+  // The page's own replay goes there too, with the pair ringed.
+  check(Math.abs(s.replayTime - Math.max(0, t - s.lead)) < 1e-9,
+    `the replay seeks to ${s.replayTime} s, the collision less ${s.lead} s`);
+  const pair = [...report.violations[index].agents].sort((a, b) => a - b);
+  check(JSON.stringify(s.replaySelected) === JSON.stringify(pair),
+    `the replay rings the pair ${s.replaySelected} (${pair} expected)`);
 }
 
 // A thumbnail of the violation sheet selects its row and seeks there too.
@@ -137,7 +145,7 @@ async function checkSortAndFilter(page, report) {
     const header = document.querySelectorAll("#violations thead th")[4].querySelector("button");
     header.click();
     header.click();
-    return document.querySelector("#violations tbody tr").dataset.index;
+    return document.querySelector("#violations tbody tr[data-index]").dataset.index;
   });
   const latest = report.violations.reduce((best, v, i, all) => {
     const t = (x) => x.t ?? x.t_begin;
@@ -146,7 +154,9 @@ async function checkSortAndFilter(page, report) {
   check(Number(firstRowAfterSort) === latest, "sorting by time, descending, puts the latest first");
   const visible = await page.evaluate(() => {
     document.querySelector('input.class-filter[data-class="contact"]').click();
-    return [...document.querySelectorAll("#violations tbody tr")].filter((r) => !r.hidden).length;
+    return [...document.querySelectorAll("#violations tbody tr[data-index]")].filter(
+      (r) => r.dataset.pass === "1",
+    ).length;
   });
   const contact = new Set(["collision", "obstacle", "out_of_bounds"]);
   const others = report.violations.filter((v) => !contact.has(v.type)).length;
@@ -171,7 +181,7 @@ async function main() {
     const page = await openPage(browser, pathToFileURL(path.resolve(args.page)).href, seen);
     const verdict = await page.$eval(".verdict", (e) => e.textContent.trim());
     check(verdict === (report.valid ? "FEASIBLE" : "INFEASIBLE"), `verdict "${verdict}"`);
-    const rows = await page.$$eval("#violations tbody tr", (r) => r.length);
+    const rows = await page.$$eval("#violations tbody tr[data-index]", (r) => r.length);
     check(rows === report.violations.length, `${rows} table rows, the report has ${report.violations.length}`);
     const video = await videoState(page);
     check(video && video.readyState >= 1 && video.duration > 0,

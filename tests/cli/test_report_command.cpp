@@ -104,3 +104,27 @@ TEST_CASE("mapfkc report --import judges a classical plan against the given limi
     ++marked;
   CHECK(marked == 2);
 }
+
+TEST_CASE("mapfkc report --video off writes no video; the count said is the count found") {
+  ScratchDir dir;
+  // One violation per type listed: the report knows 3, lists 2 (issue 26, item 12).
+  REQUIRE(run_mapfkc("validate " + kPlan + " --violations-per-type 1 --report r.json", dir.path())
+              .exit_code == 1);
+  const mapfkc::Report listed = mapfkc::read_report(dir / "r.json");
+  REQUIRE(listed.violations.size() < listed.violation_total());
+  const auto r =
+      run_mapfkc("report " + kPlan + " --report r.json --video off -o page" + kSmall, dir.path());
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("INFEASIBLE, " + std::to_string(listed.violation_total()) +
+                   " violations; no video") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "page" / "replay.mp4"));
+  const std::string page = slurp(dir / "page" / "index.html");
+  CHECK(page.find("<video") == std::string::npos);
+  CHECK(page.find("<canvas id=\"canvas\">") != std::string::npos);  // the page's own replay
+  // A small plan gets its video by default, and --video on asks for it.
+  const auto on = run_mapfkc("report " + kPlan + " --video on -o on" + kSmall, dir.path());
+  CHECK(on.exit_code == 1);
+  CHECK(std::filesystem::file_size(dir / "on" / "replay.mp4") > 0);
+  CHECK(run_mapfkc("report " + kPlan + " --video maybe -o x" + kSmall, dir.path()).exit_code == 2);
+}

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The browser test of the review page's replay, as ctest runs it:
+#   run_replay_test.sh MAPFKC_BINARY REPLAY_POSITIONS WORK_DIR
+# Plans 1000 agents on Map3 (about 30 s; the plan is kept in WORK_DIR/cache
+# and reused while the binary is older than it), checks it with the
+# validator, gives it a long, hostile planner object and map name, writes its
+# page with `mapfkc report` judged with a_max = d_max = 1 (so that the
+# fixed-speed plan has rows to click), and drives chromium over it
+# (replay.test.mjs). Exits 77, which ctest shows as skipped, when chromium,
+# node or the npm packages (`make deps`) are missing.
+set -euo pipefail
+binary=$1
+positions=$2
+work=$3
+here=$(cd "$(dirname "$0")" && pwd)
+chromium=${MAPFKC_CHROMIUM:-/usr/bin/chromium}
+
+skip() {
+  echo "SKIPPED: $* (make deps installs it)"
+  exit 77
+}
+[ -x "$chromium" ] || skip "no chromium at $chromium"
+command -v node >/dev/null || skip "node is not installed"
+[ -f "$here/node_modules/puppeteer-core/package.json" ] ||
+  skip "puppeteer-core is not in tests/browser/node_modules: npm ci has not run"
+
+cache="$work/cache"
+mkdir -p "$cache"
+if [ ! -s "$cache/plan.json" ] || [ "$binary" -nt "$cache/plan.json" ]; then
+  "$binary" generate map --preset map3 -o "$cache/map3.map" >/dev/null
+  "$binary" generate instance --map "$cache/map3.map" --agents 1000 --seed 1 \
+    -o "$cache/instance.json" >/dev/null
+  "$binary" plan --instance "$cache/instance.json" --fixed-speed 2 -o "$cache/plan.tmp.json"
+  mv "$cache/plan.tmp.json" "$cache/plan.json"
+fi
+# Every plan a test makes is checked by the validator.
+"$binary" validate "$cache/plan.json" >/dev/null
+
+rm -rf "$work/run"
+mkdir -p "$work/run"
+# A long multi-byte map name and a planner object of long values (issue 24,
+# item 2; issue 26, items 21 and 22).
+map_name="map3-$(printf 'é%.0s' $(seq 1 60))-warehouse.map"
+cp "$cache/map3.map" "$work/run/$map_name"
+node -e '
+  const fs = require("fs");
+  const [from, to, map] = process.argv.slice(1);
+  const plan = JSON.parse(fs.readFileSync(from, "utf8"));
+  plan.map = map;
+  plan.planner = Object.assign({}, plan.planner, {
+    algorithm: "lacam3 (imported) " + "with a very long configuration string ".repeat(130),
+    comment: "ünïcödé ".repeat(40),
+    search: { nodes: 123456789, options: Array.from({ length: 40 }, (_, i) => "option-" + i) },
+  });
+  fs.writeFileSync(to, JSON.stringify(plan));
+' "$cache/plan.json" "$work/run/plan.json" "$map_name"
+status=0
+# --lead 1: the listed violations are all within the first 2.5 s.
+"$binary" report "$work/run/plan.json" -o "$work/run/page" --a-max 1 --d-max 1 --lead 1 \
+  >"$work/run/report.out" || status=$?
+[ "$status" = 1 ] || { echo "mapfkc report exited $status, expected 1"; exit 1; }
+cat "$work/run/report.out"
+
+node "$here/replay.test.mjs" --page "$work/run/page/index.html" --plan "$work/run/plan.json" \
+  --positions "$positions" --chromium "$chromium" --shots "$work/run"
