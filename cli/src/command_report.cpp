@@ -82,10 +82,11 @@ void add_report_command(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<ReportFlags>();
   CLI::App* cmd = app.add_subcommand(
       "report",
-      "A review page of a plan: DIR/index.html with the verdict, a summary, the violation\n"
-      "table (a click seeks the replay video there), the replay video, the velocity\n"
-      "chart, the violation sheet and the heatmap; every file local, so it opens from\n"
-      "file:// or a CI artifact. Exit 0 feasible, 1 infeasible, 2 bad input.\n"
+      "A review page of a plan: DIR/index.html with the verdict, a summary, an interactive\n"
+      "replay (scrub, zoom, hover and follow any agent), the violation table (a click shows\n"
+      "the violation in the replay and the video), the velocity chart, the violation sheet,\n"
+      "the heatmap and the replay video; every file local, so it opens from file:// or a\n"
+      "CI artifact. Exit 0 feasible, 1 infeasible, 2 bad input.\n"
       "  mapfkc report PLAN.json [--report R.json] -o DIR\n"
       "  mapfkc report --import KIND|auto FILE --map FILE.map [--dt S] [--a-max A …] -o DIR");
   cmd->add_option("plan", flags->plan,

@@ -212,11 +212,11 @@
     view.oy = canvas.height / 2 - (y + 0.5) * view.scale;
   }
 
-  // The stage takes the map's proportions, between 220 px and 62 % of the
+  // The stage takes the map's proportions, between 300 px and 62 % of the
   // window's height.
   function shapeStage() {
     var wanted = (stage.clientWidth * Math.max(1, data.height)) / Math.max(1, data.width) + 8;
-    var height = Math.max(220, Math.min(0.62 * window.innerHeight, 560, wanted));
+    var height = Math.max(300, Math.min(0.62 * window.innerHeight, 560, wanted));
     stage.style.height = Math.round(height) + "px";
   }
 
@@ -325,8 +325,11 @@
         var hy = sy(ys[c]);
         if (hx < -rr || hy < -rr || hx > w + rr || hy > h + rr) continue;
         var angle = (heads[c] * Math.PI) / 180;
-        ctx.moveTo(hx, hy);
-        ctx.lineTo(hx + Math.cos(angle) * rr, hy + Math.sin(angle) * rr);
+        var cos = Math.cos(angle);
+        var sin = Math.sin(angle);
+        // From half the radius out, so that the id in the middle stays clear.
+        ctx.moveTo(hx + cos * 0.55 * rr, hy + sin * 0.55 * rr);
+        ctx.lineTo(hx + cos * rr, hy + sin * rr);
       }
       ctx.strokeStyle = "#ffffff";
       ctx.lineWidth = Math.max(1, 0.06 * s);
@@ -541,8 +544,9 @@
     schedule();
   });
 
-  // A violation row: the replay at t - lead, paused, its agents ringed and
-  // in the middle of the view (zoomed in to at least 16 m across).
+  // A violation row: the replay at t - lead, paused, its agents ringed and,
+  // when they are not well inside the view, brought to its middle (zoomed in
+  // to at least 16 m across).
   function showViolation(time, agentIds) {
     pause();
     follow(-1);
@@ -560,8 +564,17 @@
         count += 1;
       }
     });
-    if (count > 0) {
-      var wanted = Math.min(canvas.width, canvas.height) / 16;
+    var wanted = Math.min(canvas.width, canvas.height) / 16;
+    var inside = view.scale >= wanted;
+    selected.forEach(function (agent) {
+      if (!pose(agent, time, scratch)) return;
+      var px = sx(scratch.x);
+      var py = sy(scratch.y);
+      var mx = 0.1 * canvas.width;
+      var my = 0.1 * canvas.height;
+      if (px < mx || py < my || px > canvas.width - mx || py > canvas.height - my) inside = false;
+    });
+    if (count > 0 && !inside) {
       if (view.scale < wanted) view.scale = wanted;
       centreOn(sumX / count, sumY / count);
     }
