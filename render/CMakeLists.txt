@@ -36,7 +36,7 @@ add_library(mapfkc::render ALIAS mapfkc_render)
 # The review page's CSS and script live as files in page/ and are compiled in
 # as string constants (mapfkc_render_page/page_assets.hpp).
 set(page_files ${CMAKE_CURRENT_SOURCE_DIR}/page/review.css ${CMAKE_CURRENT_SOURCE_DIR}/page/review.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/page/replay.js)
+  ${CMAKE_CURRENT_SOURCE_DIR}/page/replay_motion.js ${CMAKE_CURRENT_SOURCE_DIR}/page/replay.js)
 set(page_header ${CMAKE_CURRENT_BINARY_DIR}/generated/mapfkc_render_page/page_assets.hpp)
 add_custom_command(OUTPUT ${page_header}
   COMMAND ${CMAKE_COMMAND} "-DINPUTS=${page_files}" -DOUT=${page_header}

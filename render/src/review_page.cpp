@@ -214,8 +214,10 @@ std::string format_review_page(const Plan& plan, const Report& report,
     out += " from the validation report <a href=\"" + escape(assets.report_file) + "\">" +
            escape(assets.report_file) + "</a>";
   }
-  out += ".</footer>\n<script>\n" + std::string(page::kReplayJs) + "</script>\n<script>\n" +
-         std::string(page::kReviewJs) + "</script>\n</body>\n</html>\n";
+  out += ".</footer>\n";
+  for (const std::string_view script : {page::kReplayMotionJs, page::kReplayJs, page::kReviewJs})
+    out += "<script>\n" + std::string(script) + "</script>\n";
+  out += "</body>\n</html>\n";
   return out;
 }
 
