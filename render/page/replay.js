@@ -494,6 +494,25 @@
     seek(time - lead);
   }
 
+  // Keys, unless typing in a control: space plays and pauses, the arrows
+  // step a second (ten with shift), Escape stops following.
+  document.addEventListener("keydown", function (event) {
+    var target = event.target;
+    if (target && /^(INPUT|SELECT|TEXTAREA|BUTTON)$/.test(target.tagName)) return;
+    if (target && target.closest && target.closest("#violations")) return;
+    if (event.key === " ") {
+      if (playing) pause();
+      else play();
+    } else if (event.key === "ArrowRight" || event.key === "ArrowLeft") {
+      seek(t + (event.key === "ArrowRight" ? 1 : -1) * (event.shiftKey ? 10 : 1));
+    } else if (event.key === "Escape" && followed >= 0) {
+      follow(-1);
+    } else {
+      return;
+    }
+    event.preventDefault();
+  });
+
   if (typeof ResizeObserver === "function") new ResizeObserver(resize).observe(stage);
   window.addEventListener("resize", resize);
   resize();

@@ -80,13 +80,22 @@
     else select(row, false);
   });
 
-  // Thumbnails of the violation sheet name their row's index.
+  // Thumbnails of the violation sheet name their row's index, time and
+  // agents; one past the table's cap has no row and is shown in the replay.
   Array.prototype.forEach.call(document.querySelectorAll("a[data-violation]"), function (a) {
     a.addEventListener("click", function (event) {
-      var row = document.getElementById("v" + a.dataset.violation);
-      if (!row) return;
       event.preventDefault();
-      select(row, true);
+      var row = document.getElementById("v" + a.dataset.violation);
+      if (row) {
+        select(row, true);
+        return;
+      }
+      var t = parseFloat(a.dataset.t);
+      seekVideo(t);
+      if (window.mapfkcReplay) {
+        window.mapfkcReplay.showViolation(t, agentsOf(a));
+        document.getElementById("replay-section").scrollIntoView({ block: "start" });
+      }
     });
   });
 

@@ -20,7 +20,13 @@ std::string tile_link(const SheetTile& tile, const SheetInfo& sheet, const Repor
   const std::string index = std::to_string(tile.violation);
   // A tile whose index is not a row of this report gets no link.
   if (tile.violation >= report.violations.size()) return {};
-  return "<a class=\"tile\" href=\"#v" + index + "\" data-violation=\"" + index +
+  // Its time and agents too: a violation past the table's cap per type has
+  // no row, and the script then shows it in the replay alone.
+  std::string agent_list;
+  for (std::size_t i = 0; i < tile.agents.size(); ++i)
+    agent_list += (i ? " " : "") + std::to_string(tile.agents[i]);
+  return "<a class=\"tile\" href=\"#v" + index + "\" data-violation=\"" + index + "\" data-t=\"" +
+         html::exact(tile.t) + "\" data-agents=\"" + agent_list +
          "\" style=\"left:" + percent(tile.left, sheet.width) +
          ";top:" + percent(tile.top, sheet.height) + ";width:" + percent(tile.width, sheet.width) +
          ";height:" + percent(tile.height, sheet.height) + "\" title=\"" + label +

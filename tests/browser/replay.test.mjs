@@ -214,6 +214,37 @@ async function checkSeek(page, lead) {
   await page.mouse.move(0, 0);
 }
 
+// A sheet thumbnail whose violation has no row (past the table's cap per
+// type; here its row is taken out of the page) shows it in the replay.
+async function checkTileWithoutRow(page, lead) {
+  // The latest one, so that t - lead is past the plan's start.
+  const tile = await page.evaluateHandle(() =>
+    [...document.querySelectorAll("a.tile[data-violation]")].reduce(
+      (a, b) => (a && parseFloat(a.dataset.t) >= parseFloat(b.dataset.t) ? a : b),
+      null,
+    ),
+  );
+  check((await tile.evaluate((a) => a !== null)), "the sheet has linked thumbnails");
+  if (!(await tile.evaluate((a) => a !== null))) return;
+  const want = await tile.evaluate((a) => {
+    document.getElementById("v" + a.dataset.violation)?.remove();
+    a.scrollIntoView({ block: "center" });
+    return { t: parseFloat(a.dataset.t), agents: a.dataset.agents.split(" ").map(Number) };
+  });
+  await tile.click();
+  await settle(page);
+  const got = await page.evaluate(() => ({
+    time: window.mapfkcReplay.time(),
+    begin: window.mapfkcReplay.begin,
+    selected: window.mapfkcReplay.selected(),
+    hash: location.hash,
+  }));
+  check(Math.abs(got.time - Math.max(got.begin, want.t - lead)) < 1e-9 &&
+    JSON.stringify(got.selected) === JSON.stringify(want.agents.sort((a, b) => a - b)) &&
+    got.hash === "",
+    `a thumbnail without a row seeks the replay to ${got.time} s and rings ${got.selected}`);
+}
+
 // An agent present and moving at time t, well inside the canvas.
 async function pickAgent(page) {
   return page.evaluate(() => {
@@ -296,6 +327,25 @@ async function checkHoverFollow(page) {
   check(Math.abs(centred.dx) < 1 && Math.abs(centred.dy) < 1,
     `the followed agent stays in the middle (off by ${centred.dx.toFixed(2)}, ${centred.dy.toFixed(2)} px)`);
   check(centred.label.startsWith(`following agent ${target.id}`), `"${centred.label}" is shown`);
+  // Keys: Escape stops following, the arrows step, space plays.
+  await page.keyboard.press("Escape");
+  const t0 = await page.evaluate(() => window.mapfkcReplay.time());
+  await page.keyboard.press("ArrowRight");
+  await page.keyboard.down("Shift");
+  await page.keyboard.press("ArrowLeft");
+  await page.keyboard.up("Shift");
+  const keys = await page.evaluate(() => ({
+    followed: window.mapfkcReplay.followed(),
+    time: window.mapfkcReplay.time(),
+  }));
+  check(keys.followed === null && Math.abs(keys.time - (t0 + 1 - 10)) < 1e-9,
+    `Escape stops following, the arrows step (+1, -10 s: ${t0} -> ${keys.time})`);
+  await page.keyboard.press(" ");
+  const playingNow = await page.evaluate(() => window.mapfkcReplay.playing());
+  await page.keyboard.press(" ");
+  check(playingNow && !(await page.evaluate(() => window.mapfkcReplay.playing())),
+    "space plays and pauses");
+  await page.evaluate((id) => window.mapfkcReplay.follow(id), target.id);
   await page.click("#fit");
   check((await page.evaluate(() => window.mapfkcReplay.followed())) === null, "fit stops following");
 }
@@ -411,6 +461,7 @@ async function main() {
       `it plays at ${Math.min(fps.rafFps, fps.drawnFps).toFixed(1)} fps (>= ${kMinFps})`);
     const lead = await page.evaluate(() => window.mapfkcReplay.lead);
     await checkSeek(page, lead);
+    await checkTileWithoutRow(page, lead);
     await checkHoverFollow(page);
     await checkFilters(page, report);
     if (args.shots) await page.screenshot({ path: path.join(args.shots, "viewer-1400.png") });

@@ -130,9 +130,10 @@ TEST_CASE("the sheet's thumbnails link to their rows, placed in percent of the s
       format_review_page(mapfkc::test::small_plan(), mapfkc::test::small_report(), a);
   CHECK(page.find("<img src=\"sheet.png\" width=\"480\" height=\"240\"") != std::string::npos);
   CHECK(page.find("<a class=\"tile\" href=\"#v1\" data-violation=\"1\" "
+                  "data-t=\"2\" data-agents=\"0 2\" "
                   "style=\"left:0.0000%;top:0.0000%;width:50.0000%;height:100.0000%\" "
                   "title=\"collision, agents 0, 2 at 2.00 s\"") != std::string::npos);
-  CHECK(page.find("href=\"#v0\" data-violation=\"0\" "
+  CHECK(page.find("href=\"#v0\" data-violation=\"0\" data-t=\"1.5\" data-agents=\"1\" "
                   "style=\"left:50.0000%;top:0.0000%;width:50.0000%;height:50.0000%\" "
                   "title=\"speed, agent 1 at 1.50 s\"") != std::string::npos);
   CHECK(count(page, "<a class=\"tile\"") == 2);
