@@ -16,4 +16,12 @@ mapfkc_warnings(replay_positions)
 add_test(NAME browser.replay
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_test.sh $<TARGET_FILE:mapfkc>
           $<TARGET_FILE:replay_positions> ${CMAKE_CURRENT_BINARY_DIR}/replay)
-set_tests_properties(browser.replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS browser)
+# Planning the 1000 agents takes about 30 s in a release build (the plan is
+# kept for the next run); a sanitizer build plans several times slower.
+if(MAPFKC_SANITIZE)
+  set(replay_timeout 1800)
+else()
+  set(replay_timeout 600)
+endif()
+set_tests_properties(browser.replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${replay_timeout}
+  LABELS browser)
