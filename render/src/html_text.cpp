@@ -107,7 +107,10 @@ std::string cut(std::string_view text, std::size_t max_chars) {
 std::string shortened(std::string_view text, std::size_t max_chars) {
   const std::string short_text = cut(text, max_chars);
   if (short_text.size() == text.size() && short_text == text) return escape(text);
-  return "<span class=\"cut\" title=\"" + escape(text) + "\">" + escape(short_text) + "</span>";
+  // The hover text is bounded too: a value of megabytes stays out of the page.
+  constexpr std::size_t kTitleChars = 4000;
+  return "<span class=\"cut\" title=\"" + escape(cut(text, kTitleChars)) + "\">" +
+         escape(short_text) + "</span>";
 }
 
 std::string fixed(double value, int decimals) {

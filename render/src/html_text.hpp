@@ -21,7 +21,8 @@ std::string escape(std::string_view text);
 std::string cut(std::string_view text, std::size_t max_chars);
 
 /// `text` escaped, or, when longer than `max_chars`, its cut inside a span
-/// whose title holds the whole text (shown on hover).
+/// whose title holds the whole text (shown on hover; itself cut at 4000
+/// characters).
 std::string shortened(std::string_view text, std::size_t max_chars);
 
 /// `value` with `decimals` digits after the point ("2.500"), the same bytes

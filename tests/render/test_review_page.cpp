@@ -170,13 +170,18 @@ TEST_CASE("the summary lists the planner's metadata as keys and values, long one
   plan.map.file = std::string(400, 'm') + ".map";
   const std::string page = format_review_page(plan, mapfkc::test::small_report(), assets());
   // Cut to 48 characters with the whole text on hover.
-  CHECK(page.find("<th>planner</th><td><span class=\"cut\" title=\"" + std::string(5000, 'A') +
-                  "\">" + std::string(48, 'A') + "...</span>") != std::string::npos);
+  CHECK(page.find("<th>planner</th><td><span class=\"cut\" title=\"" + std::string(4000, 'A') +
+                  "...\">" + std::string(48, 'A') + "...</span>") != std::string::npos);
   CHECK(page.find("<tr class=\"meta\"><th>&nbsp;&nbsp;seed</th><td>7</td></tr>") !=
         std::string::npos);
   CHECK(page.find(std::string(48, 'n') + "...</span>") != std::string::npos);
   CHECK(page.find(">" + std::string(48, 'm') + "...</span>, 12&times;7") != std::string::npos);
-  CHECK(page.find(std::string(49, 'A') + "...") == std::string::npos);
+  CHECK(page.find(">" + std::string(49, 'A')) == std::string::npos);
+  // A value of a megabyte: its hover text is cut too.
+  plan.planner["huge"] = std::string(1 << 20, 'h');
+  const std::string huge = format_review_page(plan, mapfkc::test::small_report(), assets());
+  CHECK(huge.find("title=\"" + std::string(4000, 'h') + "...\">") != std::string::npos);
+  CHECK(huge.size() < 100000);
 }
 
 TEST_CASE("a cut never splits a UTF-8 character; control bytes are shown, not written") {
