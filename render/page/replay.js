@@ -327,6 +327,20 @@
         follow(-1);
       });
       following.append(stop);
+      // Its rows in the table, through the agent filter.
+      var own = violationsOf.get(ids[agent]);
+      var filter = document.getElementById("agent-filter");
+      if (own && filter) {
+        var rows = document.createElement("button");
+        rows.type = "button";
+        rows.textContent = own.length + (own.length === 1 ? " violation" : " violations");
+        rows.addEventListener("click", function () {
+          filter.value = String(ids[agent]);
+          filter.dispatchEvent(new Event("input"));
+          document.getElementById("violations-section").scrollIntoView({ block: "start" });
+        });
+        following.append(" ", rows);
+      }
       if (view.scale < 8 * dpr) view.scale = 8 * dpr;
     }
     schedule();

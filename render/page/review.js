@@ -121,10 +121,17 @@
   function keyOf(row) {
     return row.dataset.type + "|" + (row.dataset.kind || "");
   }
+  // "speed jumps at starts"; else "turn_rate violations: turn" (the kind
+  // without its trailing "of", "from", ...).
   function groupLabel(type, kind) {
     if (kind === "speed jump" && type === "acceleration") return "speed jumps at starts";
     if (kind === "speed jump" && type === "deceleration") return "speed jumps at stops";
-    return type + (kind ? ": " + kind : "") + " violations";
+    var words = kind.split(" ").filter(function (w) {
+      return w !== "";
+    });
+    while (words.length && /^(of|from|at|to|in|by|is|the|a)$/.test(words[words.length - 1])) words.pop();
+    var what = words.join(" ");
+    return type + " violations" + (what && what !== type ? ": " + what : "");
   }
   function groupRow(key, members) {
     var row = groupRows.get(key);
@@ -163,7 +170,7 @@
     var klass = document.createElement("span");
     klass.className = "class-" + first.dataset.class;
     klass.textContent = first.dataset.class;
-    row.cells[0].append(mark, " " + members.length + " " + groupLabel(type, first.dataset.kind) +
+    row.cells[0].append(mark, " " + members.length + " " + groupLabel(type, first.dataset.kind || "") +
       " (" + type + ", ", klass, "), " + agentText + ", " + tMin.toFixed(2) + "\u2013" +
       tMax.toFixed(2) + " s \u2014 " + (isOpen ? "click to fold" : "click to list them"));
     row.setAttribute("aria-expanded", isOpen ? "true" : "false");

@@ -211,6 +211,30 @@ async function checkSeek(page, lead) {
   const tip = await page.$eval("#tip", (t) => t.textContent);
   check(tip.includes(`next violation: ${s.type} at ${s.t.toFixed(2)} s`),
     `hovering it names its next violation: ${JSON.stringify(tip)}`);
+  // Followed, it offers its rows: a click filters the table to them.
+  await page.mouse.click(point.x, point.y);
+  await settle(page);
+  const button = await page.$("#following button:nth-of-type(2)");
+  check(button !== null, "a followed agent with violations offers its rows");
+  if (button) {
+    await button.click();
+    const filtered = await page.evaluate(() => {
+      const rows = [...document.querySelectorAll("#violations tbody tr[data-index]")];
+      return {
+        value: document.getElementById("agent-filter").value,
+        shown: rows.filter((r) => !r.hidden).map((r) => r.dataset.agents),
+      };
+    });
+    check(filtered.value === String(s.agents[0]) && filtered.shown.length >= 1 &&
+      filtered.shown.every((a) => a.split(" ").includes(String(s.agents[0]))),
+      `its ${filtered.shown.length} rows are shown alone`);
+    await page.evaluate(() => {
+      const input = document.getElementById("agent-filter");
+      input.value = "";
+      input.dispatchEvent(new Event("input"));
+      window.mapfkcReplay.follow(-1);
+    });
+  }
   await page.mouse.move(0, 0);
 }
 
