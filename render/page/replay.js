@@ -103,7 +103,12 @@
   slider.max = String(end);
   slider.step = "any";
 
+  // Whether the view is the whole map, as "fit" makes it: a resize then
+  // fits again; once zoomed, panned or following, a resize keeps the
+  // view's centre and scale.
+  var fitted = true;
   function fit() {
+    fitted = true;
     var w = canvas.width;
     var h = canvas.height;
     var s = Math.min(w / Math.max(1, data.width), h / Math.max(1, data.height));
@@ -138,10 +143,11 @@
     var w = Math.max(1, Math.round(stage.clientWidth * dpr));
     var h = Math.max(1, Math.round(stage.clientHeight * dpr));
     if (w === canvas.width && h === canvas.height) return;
-    var first = canvas.width === 300 && canvas.height === 150;
+    var centre = worldOf(canvas.width / 2, canvas.height / 2);
     canvas.width = w;
     canvas.height = h;
-    if (first || followed < 0) fit();
+    if (fitted) fit();
+    else centreOn(centre.x, centre.y);
     schedule();
   }
 
@@ -342,6 +348,7 @@
         following.append(" ", rows);
       }
       if (view.scale < 8 * dpr) view.scale = 8 * dpr;
+      fitted = false;
     }
     schedule();
   }
@@ -408,6 +415,7 @@
       if (Math.abs(at.x - drag.x) + Math.abs(at.y - drag.y) > 3 * dpr) drag.moved = true;
       if (drag.moved) {
         if (followed >= 0) follow(-1);
+        fitted = false;
         view.ox = drag.ox + at.x - drag.x;
         view.oy = drag.oy + at.y - drag.y;
         schedule();
@@ -446,6 +454,7 @@
       var factor = Math.exp(-event.deltaY * (event.deltaMode === 1 ? 0.05 : 0.0015));
       var world = worldOf(at.x, at.y);
       view.scale = Math.min(400 * dpr, Math.max(0.01, view.scale * factor));
+      fitted = false;
       if (followed < 0) {
         view.ox = at.x - (world.x + 0.5) * view.scale;
         view.oy = at.y - (world.y + 0.5) * view.scale;
@@ -504,6 +513,7 @@
     if (count > 0 && !inside) {
       if (view.scale < wanted) view.scale = wanted;
       centreOn(sumX / count, sumY / count);
+      fitted = false;
     }
     seek(time - lead);
   }

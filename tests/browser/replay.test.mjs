@@ -321,6 +321,26 @@ async function checkHoverFollow(page) {
   const moved = await page.evaluate((id) => window.mapfkcReplay.clientPoint(id), agent.id);
   check(Math.abs(moved.x - agent.x - 30) < 0.5 && Math.abs(moved.y - agent.y - 20) < 0.5,
     `a drag pans the view by (30, 20) px (got ${(moved.x - agent.x).toFixed(2)}, ${(moved.y - agent.y).toFixed(2)})`);
+  // A resize keeps a zoomed view's centre and scale (it fits only a fitted
+  // view again).
+  const relative = (id) =>
+    page.evaluate((i) => {
+      const p = window.mapfkcReplay.clientPoint(i);
+      const b = document.getElementById("canvas").getBoundingClientRect();
+      return { dx: p.x - (b.left + b.width / 2), dy: p.y - (b.top + b.height / 2) };
+    }, id);
+  const beforeResize = await relative(agent.id);
+  await page.setViewport({ width: 1200, height: 900 });
+  await settle(page);
+  await settle(page);
+  const afterResize = await relative(agent.id);
+  await page.setViewport({ width: 1400, height: 900 });
+  await settle(page);
+  await settle(page);
+  check(Math.abs(afterResize.dx - beforeResize.dx) < 1 && Math.abs(afterResize.dy - beforeResize.dy) < 1,
+    `a narrower window keeps the zoomed view (${beforeResize.dx.toFixed(1)}, ${beforeResize.dy.toFixed(1)}) -> ` +
+    `(${afterResize.dx.toFixed(1)}, ${afterResize.dy.toFixed(1)}) px from the centre`);
+  await page.$eval("#canvas", (c) => c.scrollIntoView({ block: "center" }));
   // Hover.
   const target = await pickAgent(page);
   await page.mouse.move(target.x, target.y);
