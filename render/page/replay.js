@@ -31,14 +31,22 @@
   var end = motion.end;
   var pose = motion.pose;
 
-  // Violations by agent id, from the table's rows (in time order).
+  // Violations by agent id, from the table's rows (in time order), and as
+  // episodes to ring while they last: a contact from its start to its end,
+  // an instant violation for kInstantS plan seconds after it.
+  var kInstantS = 0.5;
   var violationsOf = new Map();
+  var episodes = [];
   Array.prototype.forEach.call(document.querySelectorAll("#violations tbody tr[data-agents]"),
     function (row) {
       var t = parseFloat(row.dataset.t);
+      var tEnd = row.dataset.tEnd !== undefined ? parseFloat(row.dataset.tEnd) : t + kInstantS;
+      var agents = [];
+      episodes.push({ from: t, to: Math.max(tEnd, t), klass: row.dataset.class, agents: agents });
       row.dataset.agents.split(" ").forEach(function (text) {
         if (text === "") return;
         var id = parseInt(text, 10);
+        if (indexOfId.has(id)) agents.push(indexOfId.get(id));
         if (!violationsOf.has(id)) violationsOf.set(id, []);
         violationsOf.get(id).push({ t: t, type: row.dataset.type, row: row.id });
       });
@@ -98,6 +106,9 @@
   var pending = false;
   var lastNow = null;
   var scratch = { x: 0, y: 0, heading: 0, speed: 0 };
+  var activeNow = new Set();
+  // The page's class colours (review.css).
+  var kClassColour = { contact: "#b3261e", limit: "#a35a00", consistency: "#4a5bb3" };
 
   slider.min = String(begin);
   slider.max = String(end);
@@ -263,8 +274,19 @@
       ctx.lineWidth = width;
       ctx.stroke();
     }
+    // Violations in progress, in their class's colour; the clicked row's
+    // agents in the table's selection colour.
+    activeNow = new Set();
+    for (var e = 0; e < episodes.length; ++e) {
+      var episode = episodes[e];
+      if (episode.from > t || episode.to < t) continue;
+      for (var m = 0; m < episode.agents.length; ++m) {
+        ring(episode.agents[m], kClassColour[episode.klass] || "#b3261e", 2.5 * dpr);
+        activeNow.add(episode.agents[m]);
+      }
+    }
     selected.forEach(function (agent) {
-      ring(agent, "#d01c1c", 3 * dpr);
+      ring(agent, "#e0b800", 3.5 * dpr);
     });
     ring(followed, "#e07800", 3 * dpr);
     ring(hovered, "#111111", 2 * dpr);
@@ -590,6 +612,14 @@
       if (a === undefined || !present[a]) return null;
       var box = canvas.getBoundingClientRect();
       return { x: box.left + sx(xs[a]) / dpr, y: box.top + sy(ys[a]) / dpr };
+    },
+    // Agents ringed for a violation in progress at the time drawn last.
+    active: function () {
+      return Array.from(activeNow, function (a) {
+        return ids[a];
+      }).sort(function (p, q) {
+        return p - q;
+      });
     },
     hovered: function () {
       return hovered >= 0 ? ids[hovered] : null;

@@ -135,10 +135,11 @@ std::string replay_section(const Plan& plan, const ReviewPageAssets& assets) {
          "<div class=\"stage\" id=\"stage\"><canvas id=\"canvas\"></canvas>"
          "<div class=\"tip\" id=\"tip\" hidden></div></div>\n"
          "<p class=\"note\">Wheel to zoom, drag to pan; hover an agent for its speed, heading, "
-         "goal and next violation, click it to follow it and see its path. Keys: space plays "
-         "and pauses, &larr; &rarr; step 1 s (10 s with shift), Esc stops following. "
-         "Positions are computed here from the plan's states with the validator's motion "
-         "model.</p>\n"
+         "goal and next violation, click it to follow it and see its path. Rings: a violation "
+         "in progress, in its class's colour; yellow: the agents of the row clicked. Keys: "
+         "space plays and pauses, &larr; &rarr; step 1 s (10 s with shift), Esc stops "
+         "following. Positions are computed here from the plan's states with the validator's "
+         "motion model.</p>\n"
          "</div>\n<script type=\"application/json\" id=\"replay-data\">" +
          script_safe(replay_data_json(plan, assets.lead_s)) + "</script>\n</section>\n";
 }

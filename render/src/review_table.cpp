@@ -80,10 +80,11 @@ std::string violation_row(const Violation& v, std::size_t index) {
   const Measured m = measured(v);
   std::string time = fixed(v.t, 3);
   if (v.t_end) time += "&ndash;" + fixed(*v.t_end, 3);
-  std::string out = "<tr id=\"v" + i + "\" tabindex=\"0\" data-index=\"" + i + "\" data-class=\"" +
-                    std::string(klass) + "\" data-type=\"" + std::string(name_of(v.type)) +
-                    "\" data-t=\"" + exact(v.t) + "\" data-agents=\"" + agents_list(v) +
-                    "\" data-kind=\"" + escape(kind_of(v)) + "\">";
+  std::string out =
+      "<tr id=\"v" + i + "\" tabindex=\"0\" data-index=\"" + i + "\" data-class=\"" +
+      std::string(klass) + "\" data-type=\"" + std::string(name_of(v.type)) + "\" data-t=\"" +
+      exact(v.t) + "\"" + (v.t_end ? " data-t-end=\"" + exact(*v.t_end) + "\"" : std::string()) +
+      " data-agents=\"" + agents_list(v) + "\" data-kind=\"" + escape(kind_of(v)) + "\">";
   out += cell(std::to_string(index + 1), i, true);
   out += cell(std::string(name_of(v.type)));
   out += cell("<span class=\"class-" + std::string(klass) + "\">" + std::string(klass) + "</span>",

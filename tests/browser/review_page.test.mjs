@@ -120,6 +120,19 @@ async function checkCollisionSeek(page, report) {
   const pair = [...report.violations[index].agents].sort((a, b) => a - b);
   check(JSON.stringify(s.replaySelected) === JSON.stringify(pair),
     `the replay rings the pair ${s.replaySelected} (${pair} expected)`);
+  // While the contact lasts the pair is ringed as a violation in progress;
+  // before it, not.
+  const ringed = await page.evaluate(async (times) => {
+    const out = [];
+    for (const time of times) {
+      window.mapfkcReplay.seek(time);
+      await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
+      out.push(window.mapfkcReplay.active());
+    }
+    return out;
+  }, [t + 0.1, t - 1]);
+  check(JSON.stringify(ringed[0]) === JSON.stringify(pair) && !ringed[1].includes(pair[0]),
+    `the pair is ringed during the contact (${ringed[0]}), not a second before (${ringed[1]})`);
 }
 
 // A thumbnail of the violation sheet selects its row and seeks there too.

@@ -44,8 +44,8 @@ TEST_CASE("the review page shows the verdict, the summary and one row per violat
   // The report's order: speed at 1.5 s (row 0), the collision from 2.0 s (row 1).
   CHECK(page.find("<tr id=\"v0\" tabindex=\"0\" data-index=\"0\" data-class=\"limit\" "
                   "data-type=\"speed\" data-t=\"1.5\" data-agents=\"1\"") != std::string::npos);
-  CHECK(page.find("data-class=\"contact\" data-type=\"collision\" data-t=\"2\"") !=
-        std::string::npos);
+  CHECK(page.find("data-class=\"contact\" data-type=\"collision\" data-t=\"2\" "
+                  "data-t-end=\"3.5\" data-agents=\"0 2\"") != std::string::npos);
   CHECK(page.find("2.000&ndash;3.500") != std::string::npos);  // the contact episode
   CHECK(page.find("<td class=\"num\" data-sort=\"0.8\">0.800 m</td>") != std::string::npos);
   CHECK(page.find("<td class=\"num\" data-sort=\"2\">2.000 m/s</td>") != std::string::npos);
