@@ -64,7 +64,8 @@
   }
 
   // The map, drawn once, one pixel per cell, into an offscreen canvas that
-  // each frame scales (without smoothing); none for maps beyond 2^24 cells.
+  // each frame scales (without smoothing). 2^24 cells is the format's own
+  // limit (format/limits.hpp, kMaxMapCells), within any browser's canvas.
   var mapCanvas = null;
   if (data.width > 0 && data.height > 0 && data.width * data.height <= 1 << 24) {
     mapCanvas = document.createElement("canvas");
