@@ -2,8 +2,11 @@
 // headless, through puppeteer-core, over the page of a 1000-agent Map3 plan.
 //   node replay.test.mjs --page DIR/index.html --plan PLAN.json
 //        --positions REPLAY_POSITIONS [--chromium /usr/bin/chromium] [--shots DIR]
+//        [--kinematic-page DIR2/index.html --kinematic-plan PLAN2.json]
 // Checks: the page's positions against the validator's motion model
-// (REPLAY_POSITIONS prints them) at sampled times, <= 1e-6 m; the embedded
+// (REPLAY_POSITIONS prints them) at sampled times, <= 1e-6 m, on both plans
+// (the second with accelerations, turns, late starts and stretched
+// segments); the embedded
 // data against the plan's size; load time and frame rate; a violation row
 // seeks the replay and rings its agents; hover shows an agent's data; a click
 // follows it; wheel, drag and "fit"; the type and agent filters and the
@@ -66,36 +69,71 @@ function sampleTimes(plan, end) {
   return times;
 }
 
-async function checkPositions(page, args, plan) {
+async function checkPositions(page, args, planFile, plan, what) {
   const end = await page.evaluate(() => window.mapfkcReplay.end);
   const times = sampleTimes(plan, end);
   const reference = JSON.parse(
-    execFileSync(args.positions, [args.plan, ...times.map((t) => t.toPrecision(17))], {
+    execFileSync(args.positions, [planFile, ...times.map((t) => t.toPrecision(17))], {
       maxBuffer: 1 << 28,
     }).toString(),
   );
   const mine = await page.evaluate(
-    (ts) => ts.map((t) => Array.from(window.mapfkcReplay.positions(t))),
+    // NaN (absent) as null: NaN does not survive the trip out of the page.
+    (ts) =>
+      ts.map((t) => Array.from(window.mapfkcReplay.positions(t), (v) => (Number.isNaN(v) ? null : v))),
     reference.times,
   );
   let worst = 0;
   let absentMismatch = 0;
+  let absent = 0;
   let compared = 0;
   reference.positions.forEach((ref, k) => {
     for (let i = 0; i < ref.length; ++i) {
       const r = ref[i];
       const m = mine[k][i];
-      if (r === null || Number.isNaN(m)) {
-        if ((r === null) !== Number.isNaN(m)) absentMismatch += 1;
+      if (r === null || m === null) {
+        if ((r === null) !== (m === null)) absentMismatch += 1;
+        else absent += 1;
         continue;
       }
       worst = Math.max(worst, Math.abs(r - m));
       compared += 1;
     }
   });
-  check(compared > 1000 * times.length, `${compared} coordinates compared at ${times.length} times`);
-  check(absentMismatch === 0, `agents absent in the page exactly when absent for the validator`);
-  check(worst <= kMaxError, `page positions within ${kMaxError} m of the validator's (worst ${worst})`);
+  check(compared > plan.agents.length * times.length,
+    `${what}: ${compared} coordinates compared at ${times.length} times (${absent / 2} absent)`);
+  check(absentMismatch === 0, `${what}: agents absent in the page exactly when for the validator`);
+  check(worst <= kMaxError,
+    `${what}: page positions within ${kMaxError} m of the validator's (worst ${worst})`);
+  return { absent };
+}
+
+// The kinematic plan's page: its accelerations, turns, late starts and
+// stretched segments are all there, and the positions agree.
+async function checkKinematic(browser, args) {
+  const planText = fs.readFileSync(args["kinematic-plan"], "utf8");
+  const plan = JSON.parse(planText);
+  let accelerating = 0;
+  let turns = 0;
+  let stretched = 0;
+  for (const agent of plan.agents) {
+    for (let k = 0; k + 1 < agent.states.length; ++k) {
+      const [ta, xa, ya, ha, va] = agent.states[k];
+      const [tb, xb, yb, hb, vb] = agent.states[k + 1];
+      const length = Math.hypot(xb - xa, yb - ya);
+      if (length > 0 && va !== vb && tb > ta) accelerating += 1;
+      if (length === 0 && ha !== hb && tb > ta) turns += 1;
+      if (length > 0 && tb > ta && Math.abs(length - 0.5 * (va + vb) * (tb - ta)) > 1e-6) stretched += 1;
+    }
+  }
+  check(accelerating > 100 && turns > 10 && stretched >= 5,
+    `the kinematic plan has ${accelerating} accelerating segments, ${turns} turns, ${stretched} stretched`);
+  const page = await browser.newPage();
+  await page.goto(pathToFileURL(path.resolve(args["kinematic-page"])).href, { waitUntil: "load" });
+  await page.waitForFunction(() => window.mapfkcReplay && window.mapfkcReplay.framesDrawn() > 0);
+  const { absent } = await checkPositions(page, args, args["kinematic-plan"], plan, "kinematic");
+  check(absent > 0, "agents that start late are absent before their first state");
+  await page.close();
 }
 
 function checkDataSize(html, planBytes) {
@@ -505,7 +543,8 @@ async function main() {
       `the page loads and draws its first frame in ${loads.join(", ")} ms (first, then reloads)`);
     check((await page.evaluate(() => window.mapfkcReplay.agents)) === plan.agents.length,
       "the replay has every agent");
-    await checkPositions(page, args, plan);
+    await checkPositions(page, args, args.plan, plan, "1000 agents");
+    if (args["kinematic-page"]) await checkKinematic(browser, args);
     const fps = await measureFps(page);
     console.log(`     playback: ${fps.rafFps.toFixed(1)} animation frames/s, ` +
       `${fps.drawnFps.toFixed(1)} replay frames drawn/s over ${fps.seconds.toFixed(1)} s`);
