@@ -6,8 +6,8 @@
 // Checks: the page's positions against the validator's motion model
 // (REPLAY_POSITIONS prints them) at sampled times, <= 1e-6 m, on both plans
 // (the second with accelerations, turns, late starts and stretched
-// segments); the embedded
-// data against the plan's size; load time and frame rate; a violation row
+// segments); the embedded data against the plan's size; load time and frame
+// rate; a violation row
 // seeks the replay and rings its agents; hover shows an agent's data; a click
 // follows it; wheel, drag and "fit"; the type and agent filters and the
 // folded rows; the summary at 1400 and 800 px wide (screenshots in --shots).
