@@ -121,7 +121,8 @@ TEST_CASE("mapfkc report --video off writes no video; the count said is the coun
   CHECK_FALSE(std::filesystem::exists(dir / "page" / "replay.mp4"));
   const std::string page = slurp(dir / "page" / "index.html");
   CHECK(page.find("<video") == std::string::npos);
-  CHECK(page.find("<canvas id=\"canvas\">") != std::string::npos);  // the page's own replay
+  CHECK(page.find("<canvas id=\"canvas\" role=\"img\"") !=
+        std::string::npos);  // the page's own replay
   // A small plan gets its video by default, and --video on asks for it.
   const auto on = run_mapfkc("report " + kPlan + " --video on -o on" + kSmall, dir.path());
   CHECK(on.exit_code == 1);

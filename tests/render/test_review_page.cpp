@@ -262,5 +262,5 @@ TEST_CASE("the replay's data is the plan's states, compact and safe inside its s
   const std::string page = format_review_page(plan, mapfkc::test::small_report(), assets());
   CHECK(page.find("<script type=\"application/json\" id=\"replay-data\">" + data + "</script>") !=
         std::string::npos);
-  CHECK(page.find("<canvas id=\"canvas\">") != std::string::npos);
+  CHECK(page.find("<canvas id=\"canvas\" role=\"img\"") != std::string::npos);
 }
