@@ -191,6 +191,13 @@ TEST_CASE("a cut never splits a UTF-8 character; control bytes are shown, not wr
   for (int i = 0; i < 100; ++i) accents += e_acute;
   CHECK(mapfkc::render::html::cut(accents, 48).size() == 48 * 2 + 3);
   CHECK(mapfkc::render::html::cut("ab", 2) == "ab");
+  std::string faces;  // four-byte characters
+  for (int i = 0; i < 10; ++i) faces += "\xF0\x9F\x98\x80";
+  CHECK(mapfkc::render::html::cut(faces, 3) == faces.substr(0, 12) + "...");
+  CHECK(mapfkc::render::html::escape(faces) == faces);
+  // An overlong encoding and a lone surrogate are not UTF-8: shown as bytes.
+  CHECK(mapfkc::render::html::escape("\xC0\xAF") == "\\xC0\\xAF");
+  CHECK(mapfkc::render::html::escape("\xED\xA0\x80") == "\\xED\\xA0\\x80");
   CHECK(mapfkc::render::html::escape("bell\a esc\x1b[31m nul") == "bell\\x07 esc\\x1B[31m nul");
   CHECK(mapfkc::render::html::escape("bad \xFF\xFE end") == "bad \\xFF\\xFE end");
   CHECK(mapfkc::render::html::escape("cut \xC3") == "cut \\xC3");
