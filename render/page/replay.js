@@ -427,14 +427,18 @@
     return { x: (event.clientX - box.left) * dpr, y: (event.clientY - box.top) * dpr };
   }
 
+  // Pointer events: a mouse, a pen or a finger drags to pan and taps to
+  // follow; the pointer is captured so that a drag may leave the canvas.
   var drag = null;
-  canvas.addEventListener("mousedown", function (event) {
+  canvas.addEventListener("pointerdown", function (event) {
+    if (event.button !== 0) return;
     var at = canvasPoint(event);
-    drag = { x: at.x, y: at.y, ox: view.ox, oy: view.oy, moved: false };
+    drag = { id: event.pointerId, x: at.x, y: at.y, ox: view.ox, oy: view.oy, moved: false };
+    canvas.setPointerCapture(event.pointerId);
   });
-  window.addEventListener("mousemove", function (event) {
-    if (drag && event.buttons & 1) {
-      var at = canvasPoint(event);
+  canvas.addEventListener("pointermove", function (event) {
+    var at = canvasPoint(event);
+    if (drag && drag.id === event.pointerId) {
       if (Math.abs(at.x - drag.x) + Math.abs(at.y - drag.y) > 3 * dpr) drag.moved = true;
       if (drag.moved) {
         if (followed >= 0) follow(-1);
@@ -442,12 +446,9 @@
         view.ox = drag.ox + at.x - drag.x;
         view.oy = drag.oy + at.y - drag.y;
         schedule();
+        return;
       }
     }
-  });
-  canvas.addEventListener("mousemove", function (event) {
-    if (drag && drag.moved) return;
-    var at = canvasPoint(event);
     var agent = agentAt(at.x, at.y);
     if (agent !== hovered) {
       hovered = agent;
@@ -455,19 +456,26 @@
       schedule();
     }
   });
-  canvas.addEventListener("mouseleave", function () {
-    hovered = -1;
-    tip.hidden = true;
-    schedule();
-  });
-  window.addEventListener("mouseup", function (event) {
-    if (!drag) return;
+  function endDrag(event, click) {
+    if (!drag || drag.id !== event.pointerId) return;
     var moved = drag.moved;
     drag = null;
-    if (moved || event.target !== canvas) return;
+    if (!click || moved) return;
     var at = canvasPoint(event);
     var agent = agentAt(at.x, at.y);
     if (agent >= 0) follow(agent === followed ? -1 : agent);
+  }
+  canvas.addEventListener("pointerup", function (event) {
+    endDrag(event, true);
+  });
+  canvas.addEventListener("pointercancel", function (event) {
+    endDrag(event, false);
+  });
+  canvas.addEventListener("pointerleave", function () {
+    if (drag) return;
+    hovered = -1;
+    tip.hidden = true;
+    schedule();
   });
   canvas.addEventListener(
     "wheel",

@@ -431,6 +431,21 @@ async function checkHoverFollow(page) {
   await page.evaluate((id) => window.mapfkcReplay.follow(id), target.id);
   await page.click("#fit");
   check((await page.evaluate(() => window.mapfkcReplay.followed())) === null, "fit stops following");
+  // A finger: a tap on an agent follows it too.
+  await page.setViewport({ width: 1400, height: 900, hasTouch: true });
+  await settle(page);
+  await page.$eval("#canvas", (c) => c.scrollIntoView({ block: "center" }));
+  await page.mouse.move(canvasBox.x, canvasBox.y);
+  await page.mouse.wheel({ deltaY: -600 });
+  await settle(page);
+  const tapped = await pickAgent(page);
+  await page.touchscreen.tap(tapped.x, tapped.y);
+  await settle(page);
+  check((await page.evaluate(() => window.mapfkcReplay.followed())) === tapped.id,
+    `a tap follows agent ${tapped.id}`);
+  await page.click("#fit");
+  await page.setViewport({ width: 1400, height: 900 });
+  await settle(page);
 }
 
 async function checkFilters(page, report) {
