@@ -56,6 +56,7 @@
       return p.t - q.t;
     });
   });
+  var capped = document.getElementById("cap-note") !== null;
   function nextViolation(id, t) {
     var list = violationsOf.get(id);
     if (!list) return null;
@@ -385,8 +386,9 @@
         goals[2 * agent] + ", " + goals[2 * agent + 1] + ")",
     ];
     var next = nextViolation(id, t);
-    lines.push(next ? "next violation: " + next.type + " at " + next.t.toFixed(2) + " s"
-      : "no violation ahead");
+    // With the table capped, the rows are not all there is.
+    var none = capped ? "no listed violation ahead" : "no violation ahead";
+    lines.push(next ? "next violation: " + next.type + " at " + next.t.toFixed(2) + " s" : none);
     return lines.join("\n");
   }
   function showTip(agent) {

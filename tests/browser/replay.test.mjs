@@ -390,7 +390,7 @@ async function checkHoverFollow(page) {
   });
   check(tip.hovered === target.id && !tip.hidden, `hovering agent ${target.id} shows its tip`);
   check(tip.text.startsWith(`agent ${target.id}\n`) && /speed \d+\.\d\d m\/s, heading \d+/.test(tip.text) &&
-    /goal \(/.test(tip.text) && /(next violation: \w+ at [\d.]+ s|no violation ahead)/.test(tip.text),
+    /goal \(/.test(tip.text) && /(next violation: \w+ at [\d.]+ s|no listed violation ahead)/.test(tip.text),
     `the tip names id, speed, heading, goal and next violation: ${JSON.stringify(tip.text)}`);
   // Click: follow; the followed agent stays at the canvas's centre while it plays.
   await page.mouse.click(target.x, target.y);
