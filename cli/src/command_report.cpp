@@ -33,6 +33,7 @@ struct ReportFlags {
   double speed = 1;
   double lead = 3;
   double tolerance = 1e-6;
+  std::string video;  // "on", "off" or empty: on up to kVideoByDefaultMaxAgents agents
   ModelFlags model;
 };
 
@@ -97,14 +98,17 @@ int run_report(const ReportFlags& f) {
     plan.map.file.replace_filename(printable(name, name.size() * 4 + 4));
   }
   const Report report = report_for(plan, f);
+  options.write_video =
+      f.video.empty() ? plan.agents.size() <= render::kVideoByDefaultMaxAgents : f.video == "on";
   const render::ReviewFiles files = render::write_review(plan, report, options, f.out);
   for (const std::string& warning : files.video.warnings)
     std::cerr << "mapfkc report: warning: " << warning << "\n";
   std::cout << "wrote " << files.index.string() << ": "
             << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violation_total()
             << (report.violation_total() == 1 ? " violation" : " violations") << "; "
-            << files.video.frames << " frames of video, a chart of " << files.chart.agents.size()
-            << " agents\n";
+            << (options.write_video ? std::to_string(files.video.frames) + " frames of video"
+                                    : std::string("no video"))
+            << ", a chart of " << files.chart.agents.size() << " agents\n";
   return report.valid ? 0 : 1;
 }
 
@@ -114,10 +118,11 @@ void add_report_command(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<ReportFlags>();
   CLI::App* cmd = app.add_subcommand(
       "report",
-      "A review page of a plan: DIR/index.html with the verdict, a summary, the violation\n"
-      "table (a click seeks the replay video there), the replay video, the velocity\n"
-      "chart, the violation sheet and the heatmap; every file local, so it opens from\n"
-      "file:// or a CI artifact. Exit 0 feasible, 1 infeasible, 2 bad input.\n"
+      "A review page of a plan: DIR/index.html with the verdict, a summary, an interactive\n"
+      "replay (scrub, zoom, hover and follow any agent), the violation table (a click shows\n"
+      "the violation in the replay and the video), the velocity chart, the violation sheet,\n"
+      "the heatmap and the replay video; every file local, so it opens from file:// or a\n"
+      "CI artifact. Exit 0 feasible, 1 infeasible, 2 bad input.\n"
       "  mapfkc report PLAN.json [--report R.json] -o DIR\n"
       "  mapfkc report --import KIND|auto FILE --map FILE.map [--dt S] [--a-max A …] -o DIR");
   cmd->add_option("plan", flags->plan,
@@ -131,6 +136,10 @@ void add_report_command(CLI::App& app, int& exit_code) {
       ->check(positive_number());
   cmd->add_option("--speed", flags->speed, "Plan seconds per video second (default 1)")
       ->check(positive_number());
+  cmd->add_option("--video", flags->video,
+                  "Write replay.mp4 beside the page's own replay: on|off (default on up to " +
+                      std::to_string(render::kVideoByDefaultMaxAgents) + " agents, off above)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--lead", flags->lead,
                   "Plan seconds shown before a violation when its row is clicked (default 3)")
       ->check(non_negative_number());
