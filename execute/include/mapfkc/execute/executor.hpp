@@ -1,0 +1,76 @@
+// The action-dependency-graph executor (Hönig et al. 2019, "Persistent and
+// Robust Execution of MAPF Schedules in Warehouses"): drives any grid plan
+// with a robot's speed, acceleration and turning limits, keeping for every
+// cell the order in which the source plan's agents come to cover it.
+//
+// Why it is collision-free: two open disks that overlap share an open set,
+// and an open set meets the interior of some cell of any tessellation of the
+// plane. The executor lets a disk start covering a tile only after the
+// previous visitor's disk has left it, so no two disks ever overlap one
+// tile's interior at once (footprint.hpp says which tiles a move covers).
+// Delays cannot break this: the order, not the timing, carries the proof.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "mapfkc/format/grid.hpp"
+#include "mapfkc/format/model.hpp"
+#include "mapfkc/format/plan.hpp"
+
+namespace mapfkc::execute {
+
+/// Random holds: at each cell of its path but the goal, an agent stops at
+/// the centre and holds for a uniform time in [0, max_s) with this
+/// probability. The same seed gives the same holds.
+struct Delays {
+  double probability = 0.0;
+  double max_s = 0.0;
+  std::uint64_t seed = 1;
+};
+
+struct ExecuteOptions {
+  Model model;  // the robot that drives the plan; a_max and d_max must be finite
+  Delays delays;
+  bool partial = false;  // on a deadlock, keep the executed prefix in the result's plan
+};
+
+/// A cycle in the order (agents following each other around a loop, a
+/// swap), or an agent waiting for one parked at its goal: no timing can
+/// drive it.
+struct Deadlock {
+  std::vector<int> agent_ids;  // sorted
+  std::vector<Point> cells;    // the cells whose order closes the cycle, sorted
+  double source_t = 0.0;       // s, the earliest source time among those orders
+};
+
+struct ExecuteStats {
+  double source_sum_of_costs = 0, source_makespan = 0;  // s; cost = arrival at the goal for good
+  double sum_of_costs = 0, makespan = 0;                // s, of the executed plan
+  double stretch = 0;             // sum_of_costs / source_sum_of_costs (0 if the source's is 0)
+  std::size_t holds = 0;          // times an agent stood waiting for another to leave a cell
+  double hold_s = 0;              // their total duration
+  std::size_t delays = 0;         // random holds (Delays)
+  double delay_s = 0;             // their total duration
+  std::vector<std::pair<int, double>> held_longest;  // (agent id, hold seconds), at most 5
+  std::vector<int> stuck_ids;     // agents that never reach their goal (deadlock)
+  std::size_t moves = 0;          // cell-to-cell moves of all paths
+  std::size_t events = 0;         // events processed
+  std::size_t states = 0;         // states written
+};
+
+struct ExecuteResult {
+  Plan plan;  // model = options.model; empty agents on a deadlock unless options.partial
+  std::vector<Deadlock> deadlocks;
+  ExecuteStats stats;
+  bool complete = true;  // every agent reached its goal
+};
+
+/// InputError for bad input (agents sharing start/goal cells, a source plan
+/// in collision, states off grid centres/non-4-neighbour moves, radius that
+/// cannot fit). Deadlocks are an outcome, not an error.
+ExecuteResult execute_plan(const Plan& source, const ExecuteOptions& options);
+
+}  // namespace mapfkc::execute
