@@ -15,6 +15,7 @@ add_executable(mapfkc
   src/cli_common.cpp
   src/command_bench.cpp
   src/command_convert.cpp
+  src/command_execute.cpp
   src/command_generate.cpp
   src/command_plan.cpp
   src/command_validate.cpp
@@ -25,7 +26,7 @@ add_executable(mapfkc
 target_compile_definitions(mapfkc PRIVATE MAPFKC_VERSION="${PROJECT_VERSION}"
   MAPFKC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MAPFKC_DRAW_MODULE_DIR="${MAPFKC_DRAW_MODULE_DIR}")
 target_link_libraries(mapfkc PRIVATE mapfkc::format mapfkc::generate mapfkc::planner
-  mapfkc::validator CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS})
+  mapfkc::execute mapfkc::validator CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS})
 mapfkc_warnings(mapfkc)
 # The binary sits at build/mapfkc, where the Makefile and the docs look.
 set_target_properties(mapfkc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

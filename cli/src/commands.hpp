@@ -9,6 +9,7 @@ namespace mapfkc::cli {
 
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_validate_command(CLI::App& app, int& exit_code);
+void add_execute_command(CLI::App& app, int& exit_code);
 void add_convert_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
 void add_heatmap_command(CLI::App& app, int& exit_code);

@@ -49,16 +49,16 @@ struct Deadlock {
 struct ExecuteStats {
   double source_sum_of_costs = 0, source_makespan = 0;  // s; cost = arrival at the goal for good
   double sum_of_costs = 0, makespan = 0;                // s, of the executed plan
-  double stretch = 0;             // sum_of_costs / source_sum_of_costs (0 if the source's is 0)
-  std::size_t holds = 0;          // times an agent stood waiting for another to leave a cell
-  double hold_s = 0;              // their total duration
-  std::size_t delays = 0;         // random holds (Delays)
-  double delay_s = 0;             // their total duration
+  double stretch = 0;      // sum_of_costs / source_sum_of_costs (0 if the source's is 0)
+  std::size_t holds = 0;   // times an agent stood waiting for another to leave a cell
+  double hold_s = 0;       // their total duration
+  std::size_t delays = 0;  // random holds (Delays)
+  double delay_s = 0;      // their total duration
   std::vector<std::pair<int, double>> held_longest;  // (agent id, hold seconds), at most 5
-  std::vector<int> stuck_ids;     // agents that never reach their goal (deadlock)
-  std::size_t moves = 0;          // cell-to-cell moves of all paths
-  std::size_t events = 0;         // events processed
-  std::size_t states = 0;         // states written
+  std::vector<int> stuck_ids;  // agents that never reach their goal (deadlock)
+  std::size_t moves = 0;       // cell-to-cell moves of all paths
+  std::size_t events = 0;      // events processed
+  std::size_t states = 0;      // states written
 };
 
 struct ExecuteResult {

@@ -1,0 +1,12 @@
+add_library(mapfkc_execute STATIC
+  src/cell_order.cpp
+  src/executor.cpp
+  src/footprint.cpp
+  src/motion_profile.cpp
+  src/source_path.cpp
+)
+add_library(mapfkc::execute ALIAS mapfkc_execute)
+target_include_directories(mapfkc_execute PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# The swept-cell geometry and the free space come from the planner.
+target_link_libraries(mapfkc_execute PUBLIC mapfkc::format PRIVATE mapfkc::planner)
+mapfkc_warnings(mapfkc_execute)

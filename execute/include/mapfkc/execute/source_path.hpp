@@ -1,0 +1,46 @@
+// What the executor keeps of a source plan: each agent's sequence of grid
+// cells (waits and repeated cells dropped) and, along it, when the source
+// reached each arc length, so the order of the agents in every cell can be
+// read off the source's own timing (executor.hpp).
+#pragma once
+
+#include <vector>
+
+#include "mapfkc/format/grid.hpp"
+#include "mapfkc/format/plan.hpp"
+
+namespace mapfkc::execute {
+
+/// One move of the source's states, in arc length along the path (cell k of
+/// the path is at arc k): constant acceleration from (t, v_begin).
+struct SourcePiece {
+  double s_begin = 0.0, s_end = 0.0;  // arc, cells
+  double t_begin = 0.0, t_end = 0.0;  // s
+  double v_begin = 0.0, v_end = 0.0;  // m/s
+};
+
+struct SourcePath {
+  std::vector<Cell> cells;          // c_0 = start ... c_n = goal, 4-neighbours in turn
+  std::vector<double> arrive_t;     // per cell: first source time at its centre
+  std::vector<double> leave_t;      // per cell: last source time at its centre before moving on
+  std::vector<SourcePiece> pieces;  // the source's motion, in arc order
+  double start_heading_deg = 0.0;
+  double start_t = 0.0;
+  double cost = 0.0;  // s, when the source reaches the goal for good
+
+  int moves() const { return static_cast<int>(cells.size()) - 1; }
+  /// The first source time at arc s (0 <= s <= moves()).
+  double time_at_arc(double s) const;
+};
+
+/// The cell sequence of every agent. InputError (file "plan", the agent's
+/// JSON pointer) for states off the cell centres' lines, moves that are not
+/// between 4-neighbours, a last state off the goal.
+std::vector<SourcePath> read_source_paths(const Plan& plan);
+
+/// InputError naming both agents, the cell and the time if two agents'
+/// centres are ever in one cell at once in the source (a vertex conflict,
+/// shared starts or goals, or one passing another's parked goal).
+void check_source_collisions(const Plan& plan, const std::vector<SourcePath>& paths);
+
+}  // namespace mapfkc::execute

@@ -1,0 +1,455 @@
+#include "mapfkc/execute/executor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <queue>
+#include <string>
+
+#include "mapfkc/execute/cell_order.hpp"
+#include "mapfkc/execute/footprint.hpp"
+#include "mapfkc/execute/motion_profile.hpp"
+#include "mapfkc/execute/source_path.hpp"
+#include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/random.hpp"
+#include "mapfkc/planner/free_space.hpp"
+#include "text.hpp"
+
+namespace mapfkc::execute {
+namespace {
+
+constexpr int kDirX[4] = {1, 0, -1, 0};
+constexpr int kDirY[4] = {0, 1, 0, -1};
+
+// Pieces shorter than this are not written: the validator derives
+// accelerations from time differences, and a microsecond keeps them exact
+// to its tolerance at times of thousands of seconds.
+constexpr double kMinPiece = 1e-6;
+
+int direction(Cell from, Cell to) {
+  for (int d = 0; d < 4; ++d) {
+    if (from.x + kDirX[d] == to.x && from.y + kDirY[d] == to.y) return d;
+  }
+  return -1;
+}
+
+double turn_angle(double from_deg, double to_deg) {
+  const double diff = std::fmod(std::abs(to_deg - from_deg), 360.0);
+  return std::min(diff, 360.0 - diff);
+}
+
+void check_model(const Model& m) {
+  auto bad = [](const char* field, const std::string& why) {
+    throw InputError("model", std::string("/model/") + field, why);
+  };
+  if (!(m.radius_m > 0.0) || !std::isfinite(m.radius_m))
+    bad("radius", "must be a positive number (--radius)");
+  if (!(m.v_max > 0.0) || !std::isfinite(m.v_max))
+    bad("v_max", "must be a positive number (--v-max)");
+  if (!m.a_max || !(*m.a_max > 0.0) || !std::isfinite(*m.a_max))
+    bad("a_max", "the executing robot needs a finite positive acceleration (--a-max)");
+  if (!m.d_max || !(*m.d_max > 0.0) || !std::isfinite(*m.d_max))
+    bad("d_max", "the executing robot needs a finite positive deceleration (--d-max)");
+  if (!(m.turn_time_s >= 0.0) || !std::isfinite(m.turn_time_s))
+    bad("turn_time", "must be zero or a positive number (--turn-time)");
+}
+
+// Every rest and move of every path must keep the disk clear of blocked
+// cells and inside the map, as the planner's free space sees it.
+void check_fit(const Plan& plan, const std::vector<SourcePath>& paths, double radius) {
+  const Grid& grid = plan.map.grid;
+  const planner::FreeSpace space(grid, radius);
+  for (std::size_t a = 0; a < paths.size(); ++a) {
+    const std::vector<Cell>& cells = paths[a].cells;
+    const std::string agent = "agent " + std::to_string(plan.agents[a].id) + ": ";
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+      if (!space.rest_free(grid.index(cells[k])))
+        throw InputError("plan", "/agents/" + std::to_string(a),
+                         agent + "a disk of radius " + number_text(radius) +
+                             " m does not fit at cell " + cell_text(cells[k]));
+      if (k == 0) continue;
+      if (!space.move_free(grid.index(cells[k - 1]), direction(cells[k - 1], cells[k])))
+        throw InputError("plan", "/agents/" + std::to_string(a),
+                         agent + "a disk of radius " + number_text(radius) +
+                             " m cannot pass from " + cell_text(cells[k - 1]) + " to " +
+                             cell_text(cells[k]));
+    }
+  }
+}
+
+double uniform01(SplitMix64& rng) { return static_cast<double>(rng.next() >> 11) * 0x1p-53; }
+
+struct Event {
+  double t;
+  int agent;
+  std::uint64_t version;
+  friend bool operator>(const Event& a, const Event& b) {
+    if (a.t != b.t) return a.t > b.t;
+    if (a.agent != b.agent) return a.agent > b.agent;
+    return a.version > b.version;
+  }
+};
+
+enum class Mode { rest, turning, holding, moving, done };
+
+struct Runner {
+  std::vector<int> dir;        // per move k = 1..n at [k - 1]
+  std::vector<double> hold_s;  // per cell: random hold
+  std::vector<int> next_stop;  // per cell k: the first m > k where the agent must stop
+  int n = 0;
+  int released = 0;  // moves 1..released may start
+  Mode mode = Mode::rest;
+  int cell = 0;  // at rest: the cell; moving: where the run began
+  double heading_deg = 0;
+  double until = 0;  // end of a turn or a hold
+  double turn_to_deg = 0;
+  bool waiting = false;
+  double waiting_since = 0;
+  int served_hold = -1;  // the cell whose hold is done
+  Profile profile;
+  int target = 0;
+  int written = 0;  // phases of the profile already written
+  std::size_t next_exit = 0;
+  std::uint64_t version = 0;
+  std::vector<State> states;
+  double cost = 0;
+  double held_s = 0;
+};
+
+class Execution {
+ public:
+  Execution(const Plan& source, const ExecuteOptions& options)
+      : source_(source), options_(options) {}
+
+  ExecuteResult run();
+
+ private:
+  void prepare_runners();
+  void decide(int a, double t);
+  void start_moving(int a, double t);
+  void on_event(int a, double t);
+  void release(std::size_t visit, double t);
+  void on_release(int a, double t);
+  void schedule(int a);
+  void write_phases_until(Runner& r, double t);
+  void push_state(Runner& r, double t, double s, double v);
+  Point position(const Runner& r, double s) const;
+
+  const Plan& source_;
+  const ExecuteOptions& options_;
+  std::vector<SourcePath> paths_;
+  std::unique_ptr<Tiling> tiling_;
+  std::unique_ptr<CellOrder> order_;
+  std::vector<int> waits_;
+  std::vector<Runner> runners_;
+  std::priority_queue<Event, std::vector<Event>, std::greater<>> queue_;
+  double now_ = 0;
+  ExecuteStats stats_;
+};
+
+Point Execution::position(const Runner& r, double s) const {
+  const std::vector<Cell>& cells = paths_[static_cast<std::size_t>(&r - runners_.data())].cells;
+  const Cell base = cells[static_cast<std::size_t>(r.cell)];
+  if (r.mode != Mode::moving) return {static_cast<double>(base.x), static_cast<double>(base.y)};
+  const int d = r.dir[static_cast<std::size_t>(r.cell)];
+  const double along = s - r.cell;
+  const double rounded = std::round(along);
+  const double exact = std::abs(along - rounded) < 1e-12 ? rounded : along;
+  return {base.x + exact * kDirX[d], base.y + exact * kDirY[d]};
+}
+
+void Execution::push_state(Runner& r, double t, double s, double v) {
+  const Point p = position(r, s);
+  const State state{t, p.x, p.y, r.heading_deg, v};
+  if (!r.states.empty()) {
+    const State& last = r.states.back();
+    if (last == state) return;
+  }
+  r.states.push_back(state);
+}
+
+void Execution::prepare_runners() {
+  const bool delays = options_.delays.probability > 0.0 && options_.delays.max_s > 0.0;
+  SplitMix64 rng(options_.delays.seed);
+  runners_.resize(paths_.size());
+  for (std::size_t a = 0; a < paths_.size(); ++a) {
+    const SourcePath& p = paths_[a];
+    Runner& r = runners_[a];
+    r.n = p.moves();
+    r.heading_deg = p.start_heading_deg;
+    for (int k = 1; k <= r.n; ++k)
+      r.dir.push_back(direction(p.cells[static_cast<std::size_t>(k - 1)],
+                                p.cells[static_cast<std::size_t>(k)]));
+    r.hold_s.assign(static_cast<std::size_t>(r.n + 1), 0.0);
+    if (delays) {
+      for (int k = 0; k < r.n; ++k) {
+        if (uniform01(rng) < options_.delays.probability)
+          r.hold_s[static_cast<std::size_t>(k)] = uniform01(rng) * options_.delays.max_s;
+      }
+    }
+    r.next_stop.assign(static_cast<std::size_t>(r.n + 1), r.n);
+    for (int k = r.n - 1; k >= 0; --k) {
+      const int m = k + 1;
+      const bool stops =
+          m == r.n || r.hold_s[static_cast<std::size_t>(m)] > 0.0 ||
+          r.dir[static_cast<std::size_t>(m - 1)] != r.dir[static_cast<std::size_t>(m)];
+      r.next_stop[static_cast<std::size_t>(k)] =
+          stops ? m : r.next_stop[static_cast<std::size_t>(m)];
+    }
+    while (r.released < r.n &&
+           waits_[static_cast<std::size_t>(order_->move_id(static_cast<int>(a), r.released + 1))] ==
+               0)
+      ++r.released;
+    r.states.push_back({p.start_t, static_cast<double>(p.cells[0].x),
+                        static_cast<double>(p.cells[0].y), r.heading_deg, 0.0});
+  }
+}
+
+// At rest at r.cell: finish, hold, turn, move on or wait.
+void Execution::decide(int a, double t) {
+  Runner& r = runners_[static_cast<std::size_t>(a)];
+  r.mode = Mode::rest;
+  if (r.cell == r.n) {
+    r.mode = Mode::done;
+    r.cost = t;
+    return;
+  }
+  const double hold = r.hold_s[static_cast<std::size_t>(r.cell)];
+  if (hold > 0.0 && r.served_hold != r.cell) {
+    r.served_hold = r.cell;
+    r.mode = Mode::holding;
+    r.until = t + hold;
+    ++stats_.delays;
+    stats_.delay_s += hold;
+    push_state(r, t, r.cell, 0.0);
+    schedule(a);
+    return;
+  }
+  const double want = 90.0 * r.dir[static_cast<std::size_t>(r.cell)];
+  const double angle = turn_angle(r.heading_deg, want);
+  if (angle > 0.0) {
+    push_state(r, t, r.cell, 0.0);
+    r.mode = Mode::turning;
+    r.turn_to_deg = want;
+    r.until = t + options_.model.turn_time_s * angle / 90.0;
+    schedule(a);
+    return;
+  }
+  if (r.released > r.cell) {
+    start_moving(a, t);
+  } else {
+    push_state(r, t, r.cell, 0.0);
+    r.waiting = true;
+    r.waiting_since = t;
+  }
+}
+
+void Execution::start_moving(int a, double t) {
+  Runner& r = runners_[static_cast<std::size_t>(a)];
+  push_state(r, t, r.cell, 0.0);
+  r.mode = Mode::moving;
+  r.target = std::min(r.next_stop[static_cast<std::size_t>(r.cell)], r.released);
+  const Model& m = options_.model;
+  r.profile = stop_profile(t, r.cell, 0.0, r.target, m.v_max, *m.a_max, *m.d_max);
+  r.written = 0;
+  schedule(a);
+}
+
+void Execution::schedule(int a) {
+  Runner& r = runners_[static_cast<std::size_t>(a)];
+  ++r.version;
+  double t = 0;
+  if (r.mode == Mode::turning || r.mode == Mode::holding) {
+    t = r.until;
+  } else if (r.mode == Mode::moving) {
+    t = r.profile.t_end();
+    const std::vector<std::size_t>& exits = order_->exits_of(a);
+    if (r.next_exit < exits.size()) {
+      const double arc = order_->visits()[exits[r.next_exit]].exit_arc;
+      if (arc <= r.target) t = std::min(t, r.profile.time_at_arc(arc));
+    }
+  } else {
+    return;
+  }
+  queue_.push({std::max(t, now_), a, r.version});
+}
+
+void Execution::write_phases_until(Runner& r, double t) {
+  while (r.written < r.profile.count) {
+    const MotionPhase& p = r.profile.phases[static_cast<std::size_t>(r.written)];
+    if (p.t_end > t) break;
+    push_state(r, p.t_end, p.s_end, p.v_end);
+    ++r.written;
+  }
+}
+
+void Execution::on_event(int a, double t) {
+  Runner& r = runners_[static_cast<std::size_t>(a)];
+  if (r.mode == Mode::turning) {
+    r.heading_deg = r.turn_to_deg;
+    push_state(r, t, r.cell, 0.0);
+    decide(a, t);
+    return;
+  }
+  if (r.mode == Mode::holding) {
+    push_state(r, t, r.cell, 0.0);
+    decide(a, t);
+    return;
+  }
+  if (r.mode != Mode::moving) return;
+  const std::vector<std::size_t>& exits = order_->exits_of(a);
+  while (r.next_exit < exits.size()) {
+    const double arc = order_->visits()[exits[r.next_exit]].exit_arc;
+    if (arc > r.target || r.profile.time_at_arc(arc) > t) break;
+    ++r.next_exit;
+    release(exits[r.next_exit - 1], t);
+  }
+  if (t >= r.profile.t_end()) {
+    write_phases_until(r, r.profile.t_end());
+    r.cell = r.target;
+    r.mode = Mode::rest;
+    decide(a, t);
+  } else {
+    schedule(a);
+  }
+}
+
+void Execution::release(std::size_t visit, double t) {
+  for (int move : order_->released_by(visit)) {
+    if (--waits_[static_cast<std::size_t>(move)] != 0) continue;
+    const int b = order_->agent_of_move(move);
+    Runner& r = runners_[static_cast<std::size_t>(b)];
+    const int before = r.released;
+    while (r.released < r.n &&
+           waits_[static_cast<std::size_t>(order_->move_id(b, r.released + 1))] == 0)
+      ++r.released;
+    if (r.released > before) on_release(b, t);
+  }
+}
+
+void Execution::on_release(int a, double t) {
+  Runner& r = runners_[static_cast<std::size_t>(a)];
+  if (r.mode == Mode::rest && r.waiting) {
+    r.waiting = false;
+    const double held = t - r.waiting_since;
+    if (held > 0.0) {
+      ++stats_.holds;
+      stats_.hold_s += held;
+      r.held_s += held;
+    }
+    start_moving(a, t);
+    return;
+  }
+  if (r.mode != Mode::moving) return;
+  const int target = std::min(r.next_stop[static_cast<std::size_t>(r.cell)], r.released);
+  if (target <= r.target) return;
+  // Re-plan from the state at t; a cut within kMinPiece of a phase's end
+  // moves to that end (later: still on the old, safe motion), one just
+  // after a phase's start to that start (the motions differ by far less
+  // than a nanometre there).
+  const MotionPhase& p = r.profile.at(t);
+  double cut = t;
+  if (p.t_end - t < kMinPiece)
+    cut = p.t_end;
+  else if (t - p.t_begin < kMinPiece)
+    cut = p.t_begin;
+  write_phases_until(r, cut);
+  const MotionPhase& q = r.profile.at(cut);
+  const double s = cut >= r.profile.t_end() ? r.profile.s_end() : q.arc_at(cut);
+  const double v = cut >= r.profile.t_end() ? 0.0 : q.speed_at(cut);
+  push_state(r, cut, s, v);
+  r.target = target;
+  const Model& m = options_.model;
+  r.profile = stop_profile(cut, s, v, r.target, m.v_max, *m.a_max, *m.d_max);
+  r.written = 0;
+  schedule(a);
+}
+
+ExecuteResult Execution::run() {
+  check_model(options_.model);
+  if (options_.delays.probability < 0.0 || options_.delays.probability > 1.0 ||
+      !(options_.delays.max_s >= 0.0) || !std::isfinite(options_.delays.max_s))
+    throw InputError("--delay", "", "expected a probability in [0, 1] and seconds >= 0");
+  paths_ = read_source_paths(source_);
+  check_source_collisions(source_, paths_);
+  check_fit(source_, paths_, options_.model.radius_m);
+  tiling_ = std::make_unique<Tiling>(source_.map.grid, options_.model.radius_m);
+  order_ = std::make_unique<CellOrder>(paths_, *tiling_);
+  std::vector<int> ids;
+  for (const PlanAgent& agent : source_.agents) ids.push_back(agent.id);
+  ExecuteResult result;
+  result.deadlocks = order_->deadlocks(ids, *tiling_);
+  waits_.resize(order_->move_count());
+  for (std::size_t m = 0; m < waits_.size(); ++m) waits_[m] = order_->waits_of(static_cast<int>(m));
+  prepare_runners();
+  if (!paths_.empty()) now_ = paths_.front().start_t;
+  for (std::size_t a = 0; a < runners_.size(); ++a) decide(static_cast<int>(a), now_);
+  while (!queue_.empty()) {
+    const Event e = queue_.top();
+    queue_.pop();
+    if (e.version != runners_[static_cast<std::size_t>(e.agent)].version) continue;
+    now_ = e.t;
+    ++stats_.events;
+    on_event(e.agent, e.t);
+  }
+
+  for (std::size_t a = 0; a < paths_.size(); ++a) {
+    const SourcePath& p = paths_[a];
+    const Runner& r = runners_[a];
+    stats_.source_sum_of_costs += p.cost;
+    stats_.source_makespan = std::max(stats_.source_makespan, p.cost);
+    stats_.moves += static_cast<std::size_t>(p.moves());
+    if (r.mode != Mode::done) {
+      stats_.stuck_ids.push_back(ids[a]);
+      continue;
+    }
+    stats_.sum_of_costs += r.cost;
+    stats_.makespan = std::max(stats_.makespan, r.cost);
+  }
+  if (stats_.source_sum_of_costs > 0.0)
+    stats_.stretch = stats_.sum_of_costs / stats_.source_sum_of_costs;
+  std::vector<std::pair<int, double>> held;
+  for (std::size_t a = 0; a < runners_.size(); ++a) {
+    if (runners_[a].held_s > 0.0) held.emplace_back(ids[a], runners_[a].held_s);
+  }
+  std::sort(held.begin(), held.end(), [](const auto& x, const auto& y) {
+    return x.second != y.second ? x.second > y.second : x.first < y.first;
+  });
+  if (held.size() > 5) held.resize(5);
+  stats_.held_longest = std::move(held);
+  std::sort(stats_.stuck_ids.begin(), stats_.stuck_ids.end());
+
+  result.complete = stats_.stuck_ids.empty() && result.deadlocks.empty();
+  result.plan.map = source_.map;
+  result.plan.model = options_.model;
+  result.plan.planner = Json::object();
+  result.plan.planner["algorithm"] = "execute";
+  result.plan.planner["source"] = source_.planner;
+  if (options_.delays.probability > 0.0 && options_.delays.max_s > 0.0) {
+    result.plan.planner["delays"] = {{"probability", options_.delays.probability},
+                                     {"max_s", options_.delays.max_s},
+                                     {"seed", options_.delays.seed}};
+  }
+  if (result.complete || options_.partial) {
+    for (std::size_t a = 0; a < paths_.size(); ++a) {
+      PlanAgent agent;
+      agent.id = source_.agents[a].id;
+      agent.goal = source_.agents[a].goal;
+      const Cell start = paths_[a].cells.front();
+      agent.start = Point{static_cast<double>(start.x), static_cast<double>(start.y)};
+      agent.states = std::move(runners_[a].states);
+      stats_.states += agent.states.size();
+      result.plan.agents.push_back(std::move(agent));
+    }
+  }
+  result.stats = std::move(stats_);
+  return result;
+}
+
+}  // namespace
+
+ExecuteResult execute_plan(const Plan& source, const ExecuteOptions& options) {
+  return Execution(source, options).run();
+}
+
+}  // namespace mapfkc::execute

@@ -1,0 +1,93 @@
+#include "mapfkc/execute/motion_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mapfkc::execute {
+
+double MotionPhase::arc_at(double t) const {
+  const double dt = t_end - t_begin;
+  if (dt <= 0.0) return s_end;
+  const double tau = std::clamp(t - t_begin, 0.0, dt);
+  const double a = (v_end - v_begin) / dt;
+  return std::min(s_end, s_begin + v_begin * tau + 0.5 * a * tau * tau);
+}
+
+double MotionPhase::speed_at(double t) const {
+  const double dt = t_end - t_begin;
+  if (dt <= 0.0) return v_end;
+  const double tau = std::clamp(t - t_begin, 0.0, dt);
+  return std::max(0.0, v_begin + (v_end - v_begin) / dt * tau);
+}
+
+double MotionPhase::time_at(double s) const {
+  const double dt = t_end - t_begin;
+  const double ds = std::clamp(s - s_begin, 0.0, s_end - s_begin);
+  if (dt <= 0.0 || ds <= 0.0) return t_begin;
+  if (ds >= s_end - s_begin) return t_end;
+  const double a = (v_end - v_begin) / dt;
+  // v0 tau + a tau^2 / 2 = ds, in the form stable for a -> 0 and a < 0.
+  const double root = std::sqrt(std::max(0.0, v_begin * v_begin + 2.0 * a * ds));
+  return t_begin + std::min(dt, 2.0 * ds / (v_begin + root));
+}
+
+const MotionPhase& Profile::at(double t) const {
+  for (int i = 0; i + 1 < count; ++i) {
+    if (t < phases[static_cast<std::size_t>(i)].t_end) return phases[static_cast<std::size_t>(i)];
+  }
+  return phases[static_cast<std::size_t>(count - 1)];
+}
+
+double Profile::time_at_arc(double s) const {
+  for (int i = 0; i < count; ++i) {
+    const MotionPhase& p = phases[static_cast<std::size_t>(i)];
+    if (s <= p.s_end) return p.time_at(s);
+  }
+  return t_end();
+}
+
+Profile stop_profile(double t, double s, double v, double s_stop, double v_max, double a_max,
+                     double d_max) {
+  Profile profile;
+  const double rem = std::max(0.0, s_stop - s);
+  if (rem <= 0.0) return profile;
+  v = std::min(v, v_max);
+  // The peak speed of accelerate-then-decelerate over rem, capped at v_max.
+  double peak = std::sqrt((2.0 * a_max * d_max * rem + d_max * v * v) / (a_max + d_max));
+  peak = std::clamp(peak, v, v_max);
+  double accel_len = (peak * peak - v * v) / (2.0 * a_max);
+  double decel_len = peak * peak / (2.0 * d_max);
+  if (accel_len + decel_len > rem) {
+    // Only rounding: split rem as the limits would.
+    if (v > 0.0) {
+      accel_len = 0.0;
+      peak = v;
+      decel_len = rem;
+    } else {
+      accel_len = rem * d_max / (a_max + d_max);
+      decel_len = rem - accel_len;
+    }
+  }
+  const double cruise_len = rem - accel_len - decel_len;
+  double now = t;
+  double at = s;
+  auto add = [&](double length, double v0, double v1, bool last) {
+    if (length <= 0.0) return;
+    MotionPhase& p = profile.phases[static_cast<std::size_t>(profile.count++)];
+    p.t_begin = now;
+    p.s_begin = at;
+    p.v_begin = v0;
+    p.v_end = v1;
+    // The duration from the length, so each phase's length is exactly (v0 + v1) / 2 * dt.
+    p.t_end = now + 2.0 * length / (v0 + v1);
+    p.s_end = last ? s_stop : at + length;
+    now = p.t_end;
+    at = p.s_end;
+  };
+  add(accel_len, v, peak, false);
+  add(cruise_len, peak, peak, false);
+  add(decel_len, peak, 0.0, true);
+  return profile;
+}
+
+}  // namespace mapfkc::execute

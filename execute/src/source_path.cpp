@@ -1,0 +1,218 @@
+#include "mapfkc/execute/source_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "mapfkc/format/input_error.hpp"
+#include "text.hpp"
+
+namespace mapfkc::execute {
+namespace {
+
+// Positions closer than this to a cell centre's line are on it (the
+// validator's default tolerance).
+constexpr double kTolerance = 1e-6;
+
+constexpr int kDirX[4] = {1, 0, -1, 0};
+constexpr int kDirY[4] = {0, 1, 0, -1};
+
+std::string pointer(std::size_t agent) { return "/agents/" + std::to_string(agent); }
+std::string pointer(std::size_t agent, std::size_t state) {
+  return pointer(agent) + "/states/" + std::to_string(state);
+}
+
+bool near_integer(double v) { return std::abs(v - std::round(v)) <= kTolerance; }
+
+// Time since the piece began at which it has covered ds metres: constant
+// acceleration when the piece's speeds match its length, else uniform.
+double piece_time(const SourcePiece& p, double ds) {
+  const double length = p.s_end - p.s_begin;
+  const double dt = p.t_end - p.t_begin;
+  if (dt <= 0.0 || length <= 0.0) return 0.0;
+  ds = std::clamp(ds, 0.0, length);
+  const bool consistent =
+      std::abs((p.v_begin + p.v_end) / 2.0 * dt - length) <= kTolerance * std::max(1.0, length);
+  if (consistent) {
+    const double a = (p.v_end - p.v_begin) / dt;
+    const double root = std::sqrt(std::max(0.0, p.v_begin * p.v_begin + 2.0 * a * ds));
+    const double denominator = p.v_begin + root;
+    if (denominator > 1e-12) return std::min(dt, 2.0 * ds / denominator);
+  }
+  return dt * ds / length;
+}
+
+class PathReader {
+ public:
+  PathReader(const Plan& plan, std::size_t agent) : plan_(plan), agent_(agent) {}
+
+  SourcePath read() {
+    const std::vector<State>& states = plan_.agents[agent_].states;
+    const State& first = states.front();
+    if (!near_integer(first.x) || !near_integer(first.y))
+      fail(0, "the start " + point_text({first.x, first.y}) + " is not a cell centre");
+    path_.start_t = first.t;
+    path_.start_heading_deg = first.heading_deg;
+    push_cell({static_cast<int>(std::round(first.x)), static_cast<int>(std::round(first.y))},
+              first.t, 0);
+    for (std::size_t i = 1; i < states.size(); ++i) step(states[i - 1], states[i], i);
+    if (fraction_ > 0.0) fail(states.size() - 1, "the last state is between cell centres");
+    const Point goal = plan_.agents[agent_].goal;
+    const Cell last = path_.cells.back();
+    if (std::abs(goal.x - last.x) > kTolerance || std::abs(goal.y - last.y) > kTolerance)
+      fail(states.size() - 1,
+           "the last state " + cell_text(last) + " is not at the goal " + point_text(goal));
+    path_.cost = path_.arrive_t.back();
+    return std::move(path_);
+  }
+
+ private:
+  [[noreturn]] void fail(std::size_t state, const std::string& message) const {
+    throw InputError("plan", pointer(agent_, state),
+                     "agent " + std::to_string(plan_.agents[agent_].id) + ": " + message);
+  }
+
+  void push_cell(Cell c, double t, std::size_t state) {
+    if (!plan_.map.grid.passable(c))
+      fail(state, "cell " + cell_text(c) + " is blocked or off the map");
+    path_.cells.push_back(c);
+    path_.arrive_t.push_back(t);
+    path_.leave_t.push_back(t);
+  }
+
+  void step(const State& from, const State& to, std::size_t state) {
+    const Cell base = path_.cells.back();
+    const double px = base.x + (direction_ < 0 ? 0.0 : fraction_ * kDirX[direction_]);
+    const double py = base.y + (direction_ < 0 ? 0.0 : fraction_ * kDirY[direction_]);
+    const double dx = to.x - px;
+    const double dy = to.y - py;
+    const bool moves_x = std::abs(dx) > kTolerance;
+    const bool moves_y = std::abs(dy) > kTolerance;
+    if (!moves_x && !moves_y) {
+      if (fraction_ == 0.0) path_.leave_t.back() = to.t;
+      return;
+    }
+    if (moves_x && moves_y)
+      fail(state, "moves diagonally from " + point_text({px, py}) + " to " +
+                      point_text({to.x, to.y}) + " (moves must follow the grid)");
+    const int dir = moves_x ? (dx > 0 ? 0 : 2) : (dy > 0 ? 1 : 3);
+    if (fraction_ > 0.0 && dir != direction_)
+      fail(state, "changes direction at " + point_text({px, py}) + ", between cell centres");
+    direction_ = dir;
+    const double length = std::abs(moves_x ? dx : dy);
+    const double s_begin = static_cast<double>(path_.cells.size() - 1) + fraction_;
+    const SourcePiece piece{s_begin, s_begin + length, from.t, to.t, from.v, to.v};
+    path_.pieces.push_back(piece);
+    double reached = fraction_ + length;
+    int whole = static_cast<int>(std::floor(reached + kTolerance));
+    for (int m = 1; m <= whole; ++m) {
+      const Cell next{base.x + m * kDirX[dir], base.y + m * kDirY[dir]};
+      const double t =
+          m == whole && near_integer(reached) ? to.t : from.t + piece_time(piece, m - fraction_);
+      push_cell(next, t, state);
+    }
+    fraction_ = near_integer(reached) ? 0.0 : reached - std::floor(reached);
+    if (fraction_ == 0.0) direction_ = -1;
+  }
+
+  const Plan& plan_;
+  std::size_t agent_;
+  SourcePath path_;
+  int direction_ = -1;     // of the move under way; -1 at a centre
+  double fraction_ = 0.0;  // metres past the last cell's centre
+};
+
+}  // namespace
+
+double SourcePath::time_at_arc(double s) const {
+  auto it = std::lower_bound(pieces.begin(), pieces.end(), s - 1e-12,
+                             [](const SourcePiece& p, double v) { return p.s_end < v; });
+  if (it == pieces.end()) return pieces.empty() ? start_t : pieces.back().t_end;
+  if (s <= it->s_begin) return it->t_begin;
+  return it->t_begin + piece_time(*it, s - it->s_begin);
+}
+
+std::vector<SourcePath> read_source_paths(const Plan& plan) {
+  std::vector<SourcePath> paths;
+  paths.reserve(plan.agents.size());
+  for (std::size_t i = 0; i < plan.agents.size(); ++i) {
+    paths.push_back(PathReader(plan, i).read());
+    if (paths.back().start_t != paths.front().start_t)
+      throw InputError("plan", pointer(i, 0),
+                       "agent " + std::to_string(plan.agents[i].id) + " starts at " +
+                           number_text(paths.back().start_t) + " s, agent " +
+                           std::to_string(plan.agents[0].id) + " at " +
+                           number_text(paths.front().start_t) +
+                           " s: the executor needs every agent to start at once");
+  }
+  return paths;
+}
+
+void check_source_collisions(const Plan& plan, const std::vector<SourcePath>& paths) {
+  struct Stay {
+    int cell;
+    double t_begin, t_end;
+    std::size_t agent;
+    bool start, goal;
+  };
+  const Grid& grid = plan.map.grid;
+  std::vector<Stay> stays;
+  for (std::size_t a = 0; a < paths.size(); ++a) {
+    const SourcePath& p = paths[a];
+    for (std::size_t k = 0; k < p.cells.size(); ++k) {
+      const bool goal = k + 1 == p.cells.size();
+      stays.push_back({grid.index(p.cells[k]), p.arrive_t[k],
+                       goal ? std::numeric_limits<double>::infinity() : p.leave_t[k], a, k == 0,
+                       goal});
+    }
+  }
+  std::sort(stays.begin(), stays.end(), [](const Stay& a, const Stay& b) {
+    if (a.cell != b.cell) return a.cell < b.cell;
+    if (a.t_begin != b.t_begin) return a.t_begin < b.t_begin;
+    return a.agent < b.agent;
+  });
+  // Per cell, the earlier stay that lasts longest, and the longest of
+  // another agent than its: a stay overlapping any earlier one of another
+  // agent overlaps one of these two.
+  std::size_t best = 0;
+  std::size_t other = SIZE_MAX;
+  for (std::size_t i = 0; i < stays.size(); ++i) {
+    const Stay& b = stays[i];
+    if (i == 0 || b.cell != stays[i - 1].cell) {
+      best = i;
+      other = SIZE_MAX;
+      continue;
+    }
+    const std::size_t j = stays[best].agent != b.agent ? best : other;
+    const bool overlaps = j != SIZE_MAX && b.t_begin <= stays[j].t_end;
+    if (b.t_end > stays[best].t_end) {
+      if (stays[best].agent != b.agent) other = best;
+      best = i;
+    } else if (b.agent != stays[best].agent &&
+               (other == SIZE_MAX || b.t_end > stays[other].t_end)) {
+      other = i;
+    }
+    if (!overlaps) continue;
+    const Stay& a = stays[j];
+    const int id_a = plan.agents[a.agent].id;
+    const int id_b = plan.agents[b.agent].id;
+    const std::string cell = cell_text(grid.cell(b.cell));
+    std::string what;
+    if (a.start && b.start) {
+      what = "agents " + std::to_string(id_a) + " and " + std::to_string(id_b) +
+             " start in the same cell " + cell;
+    } else if (a.goal && b.goal) {
+      what = "agents " + std::to_string(id_a) + " and " + std::to_string(id_b) +
+             " end in the same cell " + cell;
+    } else {
+      what = "agents " + std::to_string(id_a) + " and " + std::to_string(id_b) +
+             " are both at cell " + cell + " at source time " + number_text(b.t_begin) +
+             " s: the source plan is in collision";
+    }
+    throw InputError("plan", pointer(b.agent), what);
+  }
+}
+
+}  // namespace mapfkc::execute
