@@ -17,7 +17,7 @@ function(mapfkc_test name)
   doctest_discover_tests(${name} ADD_LABELS 1)
 endfunction()
 
-foreach(component format generate planner validator render cli browser)
+foreach(component format generate planner execute validator render cli browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -1,7 +1,6 @@
 #include "mapfkc/execute/cell_order.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -27,10 +26,6 @@ CellOrder::CellOrder(const std::vector<SourcePath>& paths, const Tiling& tiling)
   link_visits(paths);
 }
 
-// Footprint k of a path: 0 the start at rest, 1..n the moves, n+1 the goal
-// at rest. A visit opens where a tile enters the footprint and closes at
-// the last move that still covers it (a rest's tiles are covered by the
-// moves on either side, so a tile leaves only during a move).
 int CellOrder::agent_of_move(int move) const {
   // The last agent whose first move is at or before `move` (agents without
   // moves share a base with the next one).
@@ -39,6 +34,11 @@ int CellOrder::agent_of_move(int move) const {
          1;
 }
 
+// The footprints of a path in turn: the start at rest, move 1, the rest at
+// cell 1, ..., move n, the goal at rest. A rest's tiles are covered by the
+// moves on either side, so a tile enters only during a move and leaves
+// only during the move before a rest that does not cover it (after a
+// reversal or at a corner the same tile may leave and enter again).
 void CellOrder::collect_visits(const std::vector<SourcePath>& paths, const Tiling& tiling) {
   exits_.resize(paths.size());
   std::vector<int> tiles;
@@ -47,35 +47,39 @@ void CellOrder::collect_visits(const std::vector<SourcePath>& paths, const Tilin
     const SourcePath& p = paths[a];
     const int n = p.moves();
     open.clear();
-    for (int k = 0; k <= n + 1; ++k) {
+    for (int j = 0; j <= 2 * n; ++j) {
+      const bool rest = j % 2 == 0;
+      const int k = rest ? j / 2 : (j + 1) / 2;  // the cell at rest, or the move
+      const Point from = centre(p.cells[static_cast<std::size_t>(rest ? k : k - 1)]);
+      const Point to = centre(p.cells[static_cast<std::size_t>(k)]);
       tiles.clear();
-      const Point from = centre(p.cells[static_cast<std::size_t>(std::clamp(k - 1, 0, n))]);
-      const Point to = centre(p.cells[static_cast<std::size_t>(std::min(k, n))]);
       tiling.covered(from, to, tiles);
-      still_open.clear();
-      for (const auto& [tile, visit] : open) {
-        if (std::binary_search(tiles.begin(), tiles.end(), tile)) {
-          still_open.emplace_back(tile, visit);
-          continue;
+      if (rest && j > 0) {
+        still_open.clear();
+        for (const auto& [tile, visit] : open) {
+          if (std::binary_search(tiles.begin(), tiles.end(), tile)) {
+            still_open.emplace_back(tile, visit);
+            continue;
+          }
+          Visit& v = visits_[visit];
+          v.last_move = k;
+          const Point leave_from = centre(p.cells[static_cast<std::size_t>(k - 1)]);
+          v.exit_arc = (k - 1) + tiling.cover_span(leave_from, to, tile).second;
         }
-        Visit& v = visits_[visit];
-        v.last_move = k - 1;
-        const Point leave_from = centre(p.cells[static_cast<std::size_t>(k - 2)]);
-        v.exit_arc = (k - 2) + tiling.cover_span(leave_from, centre(p.cells[k - 1]), tile).second;
+        open.swap(still_open);
+        continue;
       }
-      open.swap(still_open);
       for (int tile : tiles) {
         const bool known = std::any_of(open.begin(), open.end(),
                                        [tile](const auto& o) { return o.first == tile; });
         if (known) continue;
-        assert(k <= n);  // the goal's rest is inside the last move's footprint
         Visit v;
         v.agent = static_cast<int>(a);
         v.tile = tile;
-        v.first_move = k;
+        v.first_move = rest ? 0 : k;
         v.last_move = kParked;
         v.source_t =
-            k == 0 ? p.start_t : p.time_at_arc((k - 1) + tiling.cover_span(from, to, tile).first);
+            rest ? p.start_t : p.time_at_arc((k - 1) + tiling.cover_span(from, to, tile).first);
         open.emplace_back(tile, visits_.size());
         visits_.push_back(v);
       }

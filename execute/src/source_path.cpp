@@ -127,8 +127,10 @@ class PathReader {
 }  // namespace
 
 double SourcePath::time_at_arc(double s) const {
-  auto it = std::lower_bound(pieces.begin(), pieces.end(), s - 1e-12,
-                             [](const SourcePiece& p, double v) { return p.s_end < v; });
+  // The piece that leaves arc s: at a centre where the source waits, the
+  // time it moves on (a disk starts covering a tile just after that).
+  auto it = std::upper_bound(pieces.begin(), pieces.end(), s + 1e-12,
+                             [](double v, const SourcePiece& p) { return v < p.s_end; });
   if (it == pieces.end()) return pieces.empty() ? start_t : pieces.back().t_end;
   if (s <= it->s_begin) return it->t_begin;
   return it->t_begin + piece_time(*it, s - it->s_begin);

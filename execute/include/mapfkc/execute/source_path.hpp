@@ -29,7 +29,8 @@ struct SourcePath {
   double cost = 0.0;  // s, when the source reaches the goal for good
 
   int moves() const { return static_cast<int>(cells.size()) - 1; }
-  /// The first source time at arc s (0 <= s <= moves()).
+  /// When the source moves on from arc s (0 <= s < moves()): at a centre
+  /// where it waits, the end of the wait.
   double time_at_arc(double s) const;
 };
 

@@ -1,0 +1,3 @@
+mapfkc_test(test_execute
+  SOURCES test_executor.cpp test_footprint.cpp test_motion_profile.cpp test_imports.cpp
+  LIBS mapfkc::execute mapfkc::planner mapfkc::generate mapfkc::validator)

@@ -1,0 +1,238 @@
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "execute_checks.hpp"
+#include "mapfkc/execute/executor.hpp"
+#include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/map_file.hpp"
+#include "mapfkc/generate/instance_generator.hpp"
+#include "mapfkc/generate/warehouse_map.hpp"
+#include "mapfkc/planner/planner.hpp"
+
+using namespace mapfkc;
+using namespace mapfkc::test;
+
+namespace {
+
+MapRef preset_map(const std::string& name) {
+  MapRef map;
+  map.grid = generate::warehouse_map(*generate::warehouse_preset(name));
+  return map;
+}
+
+Plan planned(const Instance& instance, bool fixed_speed) {
+  planner::PlannerOptions o;
+  if (fixed_speed) o.fixed_speed = 2.0;
+  planner::PlanResult r = planner::plan_instance(instance, o);
+  REQUIRE(r.unsolved_ids.empty());
+  return std::move(r.plan);
+}
+
+// Starts down the left, goals down the right in reverse order, three
+// cells apart, so every path crosses the others (the paper's instances put
+// starts and goals beside shelves, where disks above half a cell do not fit).
+Instance crossing_instance(double radius) {
+  std::vector<std::string> rows(17, std::string(19, '.'));
+  rows[7].replace(8, 3, "@@@");
+  rows[8].replace(8, 3, "@@@");
+  Instance instance;
+  instance.map.grid = Grid(rows);
+  instance.model = Model{radius, 2.0, 1.0, 1.0, 1.0};
+  for (int i = 0; i < 5; ++i) {
+    InstanceAgent a;
+    a.id = i;
+    a.start = {2, 2 + 3 * i};
+    a.goal = {16, 14 - 3 * i};
+    a.heading_deg = 90 * (i % 4);
+    instance.agents.push_back(a);
+  }
+  return instance;
+}
+
+State at(double t, double x, double y, double heading = 0.0, double v = 0.0) {
+  return State{t, x, y, heading, v};
+}
+
+// A classical plan on the open 4 x 4 map: one cell per second, written as
+// the importers write it (speed jumps, instant turns).
+Plan classical(const std::vector<std::vector<Cell>>& paths) {
+  Plan plan;
+  plan.map.grid = Grid(std::vector<std::string>(4, "...."));
+  plan.model = Model{0.5, 1.0, std::nullopt, std::nullopt, 0.0};
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    PlanAgent a;
+    a.id = static_cast<int>(i);
+    a.goal = {static_cast<double>(paths[i].back().x), static_cast<double>(paths[i].back().y)};
+    for (std::size_t t = 0; t < paths[i].size(); ++t)
+      a.states.push_back(at(static_cast<double>(t), paths[i][t].x, paths[i][t].y));
+    plan.agents.push_back(a);
+  }
+  return plan;
+}
+
+}  // namespace
+
+TEST_CASE("execute: random instances on the paper's maps, both settings, with and without delays") {
+  const struct {
+    const char* map;
+    int agents;
+  } cases[] = {{"map1", 40}, {"map2", 25}, {"map3", 20}};
+  for (const auto& c : cases) {
+    const MapRef map = preset_map(c.map);
+    for (double radius : {0.3, 0.5}) {
+      generate::InstanceSpec spec;
+      spec.agents = c.agents;
+      spec.seed = 7;
+      spec.model = Model{radius, 2.0, 1.0, 1.0, 1.0};
+      const Instance instance = generate::generate_instance(map, spec);
+      for (bool fixed_speed : {true, false}) {
+        const Plan source = planned(instance, fixed_speed);
+        for (double p : {0.0, 0.3}) {
+          CAPTURE(c.map);
+          CAPTURE(radius);
+          CAPTURE(fixed_speed);
+          CAPTURE(p);
+          execute::ExecuteOptions o = robot(radius);
+          o.delays = {p, 2.0, 11};
+          const execute::ExecuteResult r = execute::execute_plan(source, o);
+          check_executed(source, r);
+          if (p > 0.0) CHECK(r.stats.delays > 0);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("execute: disks larger than half a cell, planned at their own radius") {
+  for (double radius : {0.6, 0.75, 0.9}) {
+    const Instance instance = crossing_instance(radius);
+    for (bool fixed_speed : {true, false}) {
+      const Plan source = planned(instance, fixed_speed);
+      for (double p : {0.0, 0.4}) {
+        CAPTURE(radius);
+        CAPTURE(fixed_speed);
+        CAPTURE(p);
+        execute::ExecuteOptions o = robot(radius);
+        o.delays = {p, 3.0, 5};
+        check_executed(source, execute::execute_plan(source, o));
+      }
+    }
+  }
+}
+
+TEST_CASE("execute: the executed plan's model is the robot's and the costs are its arrivals") {
+  const Plan source = classical({{{0, 0}, {1, 0}, {2, 0}, {2, 1}}, {{3, 3}, {3, 3}, {2, 3}}});
+  const execute::ExecuteResult r = execute::execute_plan(source, robot(0.5, 2.0, 1.0, 1.0, 1.0));
+  check_executed(source, r);
+  CHECK(r.plan.model == Model{0.5, 2.0, 1.0, 1.0, 1.0});
+  CHECK(r.stats.source_sum_of_costs == 3.0 + 2.0);
+  CHECK(r.stats.source_makespan == 3.0);
+  // Agent 0: two cells east from rest to rest at a = d = 1 (2 * sqrt(2) s),
+  // a quarter turn (1 s), one cell south (2 s). Agent 1 turns around (2 s), one cell (2 s).
+  CHECK(r.plan.agents[0].states.back().t == doctest::Approx(2.0 * std::sqrt(2.0) + 1.0 + 2.0));
+  CHECK(r.plan.agents[1].states.back().t == doctest::Approx(4.0));
+  CHECK(r.stats.holds == 0);
+}
+
+TEST_CASE("execute: a follower waits until the previous visitor has left the cell") {
+  // Agent 1 enters (1, 0) right behind agent 0; at radius 0.5 it may start
+  // only once agent 0's disk has left the cell, i.e. reached (2, 0).
+  const Plan source = classical({{{1, 0}, {2, 0}}, {{0, 0}, {1, 0}}});
+  const execute::ExecuteResult r = execute::execute_plan(source, robot(0.5));
+  check_executed(source, r);
+  const std::vector<State>& follower = r.plan.agents[1].states;
+  CHECK(follower[1].t == doctest::Approx(2.0));  // held at (0, 0) until agent 0 arrives
+  CHECK(r.stats.holds == 1);
+  CHECK(r.stats.hold_s == doctest::Approx(2.0));
+  REQUIRE(r.stats.held_longest.size() == 1);
+  CHECK(r.stats.held_longest[0].first == 1);
+}
+
+TEST_CASE("execute: a swap and a rotation are deadlocks, with their agents and cells") {
+  const Plan swap = classical({{{0, 0}, {1, 0}}, {{1, 0}, {0, 0}}});
+  execute::ExecuteResult r = execute::execute_plan(swap, robot(0.5));
+  CHECK_FALSE(r.complete);
+  REQUIRE(r.deadlocks.size() == 1);
+  CHECK(r.deadlocks[0].agent_ids == std::vector<int>{0, 1});
+  CHECK(r.deadlocks[0].cells == std::vector<Point>{{0, 0}, {1, 0}});
+  CHECK(r.plan.agents.empty());
+  CHECK(r.stats.stuck_ids == std::vector<int>{0, 1});
+
+  const Plan rotation = classical({{{1, 1}, {2, 1}},
+                                   {{2, 1}, {2, 2}},
+                                   {{2, 2}, {1, 2}},
+                                   {{1, 2}, {1, 1}},
+                                   {{0, 3}, {1, 3}, {2, 3}}});
+  execute::ExecuteOptions o = robot(0.5);
+  o.partial = true;
+  r = execute::execute_plan(rotation, o);
+  CHECK_FALSE(r.complete);
+  REQUIRE(r.deadlocks.size() == 1);
+  CHECK(r.deadlocks[0].agent_ids == std::vector<int>{0, 1, 2, 3});
+  CHECK(r.deadlocks[0].cells.size() == 4);
+  CHECK(r.deadlocks[0].source_t == 0.0);
+  CHECK(r.stats.stuck_ids == std::vector<int>{0, 1, 2, 3});
+  // The partial plan: agent 4 arrives, the others stay put; only their goals are wrong.
+  REQUIRE(r.plan.agents.size() == 5);
+  const Report report = validator::validate(r.plan);
+  CHECK(report.violations.size() == 4);
+  for (const Violation& v : report.violations) CHECK(v.type == ViolationType::goal);
+}
+
+TEST_CASE("execute: bad input is one InputError naming agents and place") {
+  auto message = [](const Plan& plan, const execute::ExecuteOptions& o) -> std::string {
+    try {
+      execute::execute_plan(plan, o);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  auto has = [](const std::string& text, const std::string& part) {
+    INFO(text);
+    return text.find(part) != std::string::npos;
+  };
+  const execute::ExecuteOptions o = robot(0.5);
+  CHECK(has(message(classical({{{0, 0}, {1, 0}}, {{0, 0}, {0, 1}}}), o),
+            "agents 0 and 1 start in the same cell (0, 0)"));
+  CHECK(has(message(classical({{{0, 0}, {1, 0}}, {{2, 0}, {1, 0}}}), o),
+            "agents 0 and 1 end in the same cell (1, 0)"));
+  CHECK(has(message(classical({{{0, 0}, {1, 0}, {1, 1}}, {{2, 0}, {1, 0}, {2, 0}}}), o),
+            "are both at cell (1, 0) at source time 1 s"));
+  // An agent parked at its goal that another later passes.
+  CHECK(has(message(classical({{{1, 0}, {1, 0}, {1, 0}}, {{0, 0}, {0, 0}, {1, 0}, {2, 0}}}), o),
+            "are both at cell (1, 0)"));
+  Plan off = classical({{{0, 0}, {1, 0}}});
+  off.agents[0].states[1].y = 0.25;
+  CHECK(has(message(off, o), "moves diagonally"));
+  Plan jump = classical({{{0, 0}, {1, 0}}});
+  jump.agents[0].states.insert(jump.agents[0].states.begin() + 1, at(0.5, 0.5, 0.0));
+  jump.agents[0].states.insert(jump.agents[0].states.begin() + 2, at(0.6, 0.5, 0.3));
+  CHECK(has(message(jump, o), "changes direction at (0.5, 0)"));
+  Plan goal = classical({{{0, 0}, {1, 0}}});
+  goal.agents[0].goal = {3, 3};
+  CHECK(has(message(goal, o), "is not at the goal (3, 3)"));
+  Plan narrow = classical({{{0, 0}, {1, 0}}});
+  narrow.map.grid = Grid({"....", "@@@@"});
+  CHECK(has(message(narrow, robot(0.6)),
+            "agent 0: a disk of radius 0.6 m does not fit at cell (0, 0)"));
+  execute::ExecuteOptions unlimited = o;
+  unlimited.model.a_max = std::nullopt;
+  CHECK(has(message(classical({{{0, 0}, {1, 0}}}), unlimited), "--a-max"));
+}
+
+TEST_CASE("execute: the same input gives the same bytes, delays included") {
+  const MapRef map = preset_map("map1");
+  generate::InstanceSpec spec;
+  spec.agents = 30;
+  spec.seed = 3;
+  const Plan source = planned(generate::generate_instance(map, spec), true);
+  execute::ExecuteOptions o = robot(0.5);
+  o.delays = {0.5, 1.5, 99};
+  const std::string a = format_plan(execute::execute_plan(source, o).plan, "out.json");
+  const std::string b = format_plan(execute::execute_plan(source, o).plan, "out.json");
+  CHECK(a == b);
+  o.delays.seed = 100;
+  CHECK(format_plan(execute::execute_plan(source, o).plan, "out.json") != a);
+}
