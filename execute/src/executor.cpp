@@ -25,6 +25,9 @@ constexpr int kDirY[4] = {0, 1, 0, -1};
 // accelerations from time differences, and a microsecond keeps them exact
 // to its tolerance at times of thousands of seconds.
 constexpr double kMinPiece = 1e-6;
+// Likewise no moving piece shorter than this (m): the validator takes a
+// displacement below its tolerance for a wait.
+constexpr double kMinArc = 1e-5;
 
 int direction(Cell from, Cell to) {
   for (int d = 0; d < 4; ++d) {
@@ -343,16 +346,14 @@ void Execution::on_release(int a, double t) {
   if (r.mode != Mode::moving) return;
   const int target = std::min(r.next_stop[static_cast<std::size_t>(r.cell)], r.released);
   if (target <= r.target) return;
-  // Re-plan from the state at t; a cut within kMinPiece of a phase's end
-  // moves to that end (later: still on the old, safe motion), one just
-  // after a phase's start to that start (the motions differ by far less
-  // than a nanometre there).
+  // Re-plan from the state at t, or a little later on the old (safe)
+  // motion so that no written piece is shorter than kMinPiece or kMinArc.
   const MotionPhase& p = r.profile.at(t);
   double cut = t;
-  if (p.t_end - t < kMinPiece)
-    cut = p.t_end;
-  else if (t - p.t_begin < kMinPiece)
-    cut = p.t_begin;
+  if (p.arc_at(cut) - p.s_begin < kMinArc || cut - p.t_begin < kMinPiece)
+    cut = std::max(p.time_at(std::min(p.s_end, p.s_begin + kMinArc)), p.t_begin + kMinPiece);
+  if (p.s_end - p.arc_at(cut) < kMinArc || p.t_end - cut < kMinPiece) cut = p.t_end;
+  cut = std::min(cut, p.t_end);
   write_phases_until(r, cut);
   const MotionPhase& q = r.profile.at(cut);
   const double s = cut >= r.profile.t_end() ? r.profile.s_end() : q.arc_at(cut);

@@ -55,17 +55,17 @@ Profile stop_profile(double t, double s, double v, double s_stop, double v_max, 
   // The peak speed of accelerate-then-decelerate over rem, capped at v_max.
   double peak = std::sqrt((2.0 * a_max * d_max * rem + d_max * v * v) / (a_max + d_max));
   peak = std::clamp(peak, v, v_max);
-  double accel_len = (peak * peak - v * v) / (2.0 * a_max);
+  // Accelerating to the peak and braking from it cover rem exactly when the
+  // peak is below v_max; only rounding may make them exceed it, by ulps.
+  double accel_len = std::max(0.0, (peak * peak - v * v) / (2.0 * a_max));
   double decel_len = peak * peak / (2.0 * d_max);
   if (accel_len + decel_len > rem) {
-    // Only rounding: split rem as the limits would.
-    if (v > 0.0) {
-      accel_len = 0.0;
+    if (decel_len >= rem && v > 0.0) {
+      accel_len = 0.0;  // at (or rounding above) the speed that stops exactly at s_stop
       peak = v;
       decel_len = rem;
     } else {
-      accel_len = rem * d_max / (a_max + d_max);
-      decel_len = rem - accel_len;
+      accel_len = rem - decel_len;
     }
   }
   const double cruise_len = rem - accel_len - decel_len;
