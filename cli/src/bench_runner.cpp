@@ -4,6 +4,7 @@
 #include <chrono>
 #include <string_view>
 
+#include "mapfkc/execute/executor.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/map_ref.hpp"
 #include "mapfkc/generate/instance_generator.hpp"
@@ -14,7 +15,7 @@ namespace mapfkc::cli {
 
 std::size_t bench_run_count(const BenchConfig& c) {
   const std::size_t per_instance =
-      c.speed_steps.size() * c.heuristics.size() + c.fixed_speeds.size();
+      c.speed_steps.size() * c.heuristics.size() + c.fixed_speeds.size() + c.execute_speeds.size();
   return c.maps.size() * static_cast<std::size_t>(c.instances) * per_instance;
 }
 
@@ -22,7 +23,29 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The fixed-speed plan driven by the instance's (kinematic) model; the row
+// is the executed plan's, judged by that model.
+BenchRow run_executed(const Instance& instance, const planner::PlannerOptions& options,
+                      BenchRow row) {
+  const planner::PlanResult planned = planner::plan_instance(instance, options);
+  execute::ExecuteOptions drive;
+  drive.model = instance.model;
+  const Clock::time_point start = Clock::now();
+  const execute::ExecuteResult result = execute::execute_plan(planned.plan, drive);
+  row.runtime_s =
+      planned.stats.runtime_s + std::chrono::duration<double>(Clock::now() - start).count();
+  row.solved = planned.unsolved_ids.empty() && result.complete;
+  row.sum_of_costs = result.stats.sum_of_costs;
+  row.makespan = result.stats.makespan;
+  row.expansions = planned.stats.expansions;
+  const Report report = validator::validate(result.plan);
+  row.valid = report.valid && result.complete;
+  row.violations = report.violation_total();
+  return row;
+}
+
 BenchRow run_one(const Instance& instance, const planner::PlannerOptions& options, BenchRow row) {
+  if (row.mode == "execute") return run_executed(instance, options, std::move(row));
   const planner::PlanResult result = planner::plan_instance(instance, options);
   row.solved = result.unsolved_ids.empty();
   row.runtime_s = result.stats.runtime_s;
@@ -81,6 +104,13 @@ std::vector<GridRun> grid_runs(const BenchConfig& c) {
       for (double v : c.fixed_speeds) {
         GridRun run = base;
         run.row.mode = "fixed";
+        run.row.fixed_speed = v;
+        run.options.fixed_speed = v;
+        runs.push_back(std::move(run));
+      }
+      for (double v : c.execute_speeds) {
+        GridRun run = base;
+        run.row.mode = "execute";
         run.row.fixed_speed = v;
         run.options.fixed_speed = v;
         runs.push_back(std::move(run));

@@ -1,6 +1,8 @@
 // The benchmark grid of the paper's experiment (Section 5): for each map and
 // seeded instance, every heuristic x speed step with SIPP-MAPFKC and every
-// fixed speed with the baseline; every plan validated. The grid's runs have
+// fixed speed with the baseline, and each fixed-speed plan of
+// execute_speeds driven by the kinematic model (execute/executor.hpp);
+// every plan validated. The grid's runs have
 // a fixed order; a shard is a contiguous slice of it and the runs of a shard
 // may run on several threads, the rows staying in grid order.
 #pragma once
@@ -34,6 +36,7 @@ struct BenchConfig {
   std::vector<double> speed_steps;
   std::vector<planner::Heuristic> heuristics;
   std::vector<double> fixed_speeds;
+  std::vector<double> execute_speeds;  // fixed-speed plans driven with `model` (mode "execute")
   Model model;
   double time_limit_s = 0;          // per run; 0 = none
   double arrival_resolution_s = 0;  // PlannerOptions::arrival_resolution_s
@@ -46,12 +49,12 @@ struct BenchRow {
   int agents = 0;
   int instance = 0;
   std::uint64_t seed = 0;
-  std::string mode;        // "kinematic" or "fixed"
+  std::string mode;        // "kinematic", "fixed" or "execute"
   std::string heuristic;   // empty for fixed
   double speed_step = 0;   // 0 for fixed
-  double fixed_speed = 0;  // 0 for kinematic
+  double fixed_speed = 0;  // 0 for kinematic; the planned speed for execute
   bool solved = false;
-  double runtime_s = 0;
+  double runtime_s = 0;  // execute: planning and execution together
   double sum_of_costs = 0;
   double makespan = 0;
   std::uint64_t expansions = 0;

@@ -26,6 +26,7 @@ struct BenchFlags {
   std::vector<double> speed_steps{0.1, 0.25, 0.4, 0.5, 0.66, 1.0};
   std::vector<std::string> heuristics{"h1", "h2", "h3"};
   std::vector<double> fixed_speeds{1.0, 2.0};
+  std::vector<double> execute_speeds;
   ModelFlags model;
   double time_limit_s = 0;
   double arrival_resolution_s = planner::PlannerOptions{}.arrival_resolution_s;
@@ -51,8 +52,8 @@ void show_progress(const BenchProgress& p) {
             << clock_text(left) << " left";
   if (p.last) {
     std::cerr << "  " << p.last->map << " #" << p.last->instance << " "
-              << (p.last->mode == "fixed"
-                      ? "fixed " + std::to_string(p.last->fixed_speed).substr(0, 4)
+              << (p.last->mode != "kinematic"
+                      ? p.last->mode + " " + std::to_string(p.last->fixed_speed).substr(0, 4)
                       : p.last->heuristic + " step " +
                             std::to_string(p.last->speed_step).substr(0, 4))
               << "   ";
@@ -73,6 +74,7 @@ BenchConfig grid_config(const BenchFlags& f) {
   for (const std::string& h : f.heuristics)
     config.heuristics.push_back(parse_heuristic(h, "--heuristics"));
   config.fixed_speeds = f.fixed_speeds;
+  config.execute_speeds = f.execute_speeds;
   config.model = f.model.apply(Model{});
   config.time_limit_s = f.time_limit_s;
   config.arrival_resolution_s = f.arrival_resolution_s;
@@ -87,6 +89,12 @@ BenchConfig grid_config(const BenchFlags& f) {
   for (double v : config.fixed_speeds) {
     if (!(v > 0.0) || v > config.model.v_max) {
       throw InputError("--fixed-speeds", "",
+                       "a fixed speed must be in (0, v_max], found " + std::to_string(v));
+    }
+  }
+  for (double v : config.execute_speeds) {
+    if (!(v > 0.0) || v > config.model.v_max) {
+      throw InputError("--execute-speeds", "",
                        "a fixed speed must be in (0, v_max], found " + std::to_string(v));
     }
   }
@@ -167,8 +175,9 @@ int run_merge(const BenchFlags& f) {
 void add_bench_command(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<BenchFlags>();
   CLI::App* cmd = app.add_subcommand("bench",
-                                     "Run the paper's experiment: heuristics x speed steps and "
-                                     "fixed-speed baselines, as CSV and plots");
+                                     "Run the paper's experiment: heuristics x speed steps, "
+                                     "fixed-speed baselines and executed fixed-speed plans, as "
+                                     "CSV and plots");
   CLI::Option* map = cmd->add_option("--map", f->maps, "A .map file (repeat for several)");
   cmd->add_option("--agents", f->agents,
                   "Agents per instance: one number, or one per --map (comma-separated)")
@@ -191,6 +200,11 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                   "Speeds for the fixed-speed baseline, m/s (comma-separated)")
       ->delimiter(',')
       ->capture_default_str();
+  cmd->add_option("--execute-speeds", f->execute_speeds,
+                  "Method execute: plan at each of these fixed speeds (m/s, comma-separated),\n"
+                  "then drive the plan with the model's limits (mapfkc execute); runtime is\n"
+                  "planning plus execution, costs are the executed plan's (default: none)")
+      ->delimiter(',');
   f->model.add_to(*cmd);
   cmd->add_option("--time-limit", f->time_limit_s, "Seconds per run (0: none)")
       ->check(non_negative_number());
