@@ -3,7 +3,9 @@
 // (execute/executor.hpp); writes the executed plan, which `mapfkc validate`
 // judges with no flags. Exit 0 executed, 1 deadlock, 2 bad input.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -107,7 +109,12 @@ std::string deadlock_line(const execute::Deadlock& d) {
   return line;
 }
 
-std::string summary_text(const execute::ExecuteResult& r, std::size_t agents, double runtime_s) {
+struct Times {
+  double wall_s = 0;
+  double cpu_s = 0;
+};
+
+std::string summary_text(const execute::ExecuteResult& r, std::size_t agents, const Times& times) {
   const execute::ExecuteStats& s = r.stats;
   std::ostringstream out;
   out << "executed " << (agents - s.stuck_ids.size()) << "/" << agents << " agents: sum of costs "
@@ -115,7 +122,7 @@ std::string summary_text(const execute::ExecuteResult& r, std::size_t agents, do
       << fixed(s.stretch, 4) << "), makespan " << fixed(s.makespan) << " s (source "
       << fixed(s.source_makespan) << " s), holds " << s.holds << " (" << fixed(s.hold_s) << " s)";
   if (s.delays) out << ", random holds " << s.delays << " (" << fixed(s.delay_s) << " s)";
-  out << ", runtime " << fixed(runtime_s) << " s\n";
+  out << ", runtime " << fixed(times.wall_s) << " s (processor " << fixed(times.cpu_s) << " s)\n";
   if (!s.held_longest.empty()) {
     out << "held longest:";
     for (const auto& [id, held] : s.held_longest) out << " " << id << " (" << fixed(held) << " s)";
@@ -124,7 +131,7 @@ std::string summary_text(const execute::ExecuteResult& r, std::size_t agents, do
   return out.str();
 }
 
-std::string stats_json(const execute::ExecuteResult& r, std::size_t agents, double runtime_s) {
+std::string stats_json(const execute::ExecuteResult& r, std::size_t agents, const Times& times) {
   const execute::ExecuteStats& s = r.stats;
   Json held = Json::array();
   for (const auto& [id, seconds] : s.held_longest)
@@ -152,7 +159,8 @@ std::string stats_json(const execute::ExecuteResult& r, std::size_t agents, doub
                   {"moves", s.moves},
                   {"events", s.events},
                   {"states", s.states},
-                  {"runtime_s", runtime_s}};
+                  {"runtime_s", times.wall_s},
+                  {"cpu_s", times.cpu_s}};
   return j.dump(2) + "\n";
 }
 
@@ -166,6 +174,7 @@ int run_execute(const ExecuteFlags& f) {
   options.delays = parse_delay(f.delay, f.seed);
   options.partial = f.partial;
   const auto began = std::chrono::steady_clock::now();
+  const std::clock_t began_cpu = std::clock();
   execute::ExecuteResult result;
   try {
     result = execute::execute_plan(source, options);
@@ -174,8 +183,10 @@ int run_execute(const ExecuteFlags& f) {
     if (e.file() == "plan") throw InputError(f.input, e.where(), e.message());
     throw;
   }
-  const double runtime_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  // Wall and processor time of the execution alone (not reading or writing):
+  // on a shared machine the second is the one to compare.
+  const Times times{std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(),
+                    static_cast<double>(std::clock() - began_cpu) / CLOCKS_PER_SEC};
   const std::size_t agents = source.agents.size();
   std::ostream& report = f.out.empty() ? std::cerr : std::cout;
   for (const execute::Deadlock& d : result.deadlocks) report << deadlock_line(d) << "\n";
@@ -188,9 +199,9 @@ int run_execute(const ExecuteFlags& f) {
     }
   }
   if (f.stats == "json") {
-    std::cout << stats_json(result, agents, runtime_s);
+    std::cout << stats_json(result, agents, times);
   } else {
-    report << summary_text(result, agents, runtime_s);
+    report << summary_text(result, agents, times);
   }
   if (!result.complete) {
     std::cerr << "mapfkc: " << result.stats.stuck_ids.size() << " of " << agents
