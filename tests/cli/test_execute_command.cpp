@@ -128,3 +128,25 @@ TEST_CASE("cli execute: bad input is exit 2 with one line, nothing written") {
     CHECK_FALSE(fs::exists(dir / "o.json"));
   }
 }
+
+TEST_CASE("cli execute: bench's method execute runs, validates and writes its rows") {
+  ScratchDir dir;
+  REQUIRE(run_mapfkc("generate map --preset map1 -o m.map", dir.path()).exit_code == 0);
+  const auto r = run_mapfkc(
+      "bench --map m.map --agents 20 --speed-steps 0.5 --heuristics h2 --fixed-speeds 2"
+      " --execute-speeds 2 -j 1 --csv b.csv",
+      dir.path());
+  CHECK(r.exit_code == 0);
+  CHECK(has(r.out, "3 runs: 3 solved, 0 infeasible"));
+  const std::string csv = mapfkc::test::slurp(dir / "b.csv");
+  CHECK(has(csv, ",kinematic,h2,"));
+  CHECK(has(csv, ",fixed,,"));
+  CHECK(has(csv, ",execute,,"));
+  const auto bad = run_mapfkc("bench --map m.map --agents 20 --execute-speeds 3", dir.path());
+  CHECK(bad.exit_code == 2);
+  CHECK(has(bad.err, "--execute-speeds"));
+  const auto help = run_mapfkc("execute --help", dir.path());
+  CHECK(help.exit_code == 0);
+  CHECK(has(help.out, "--turn-time"));
+  CHECK(has(help.out, "--delay"));
+}
