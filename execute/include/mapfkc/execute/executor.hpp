@@ -9,6 +9,8 @@
 // previous visitor's disk has left it, so no two disks ever overlap one
 // tile's interior at once (footprint.hpp says which tiles a move covers).
 // Delays cannot break this: the order, not the timing, carries the proof.
+// (Disks above half a cell may start on a common tile; there the later one
+// stays put until the earlier has left it: docs/execute.md.)
 #pragma once
 
 #include <cstddef>
