@@ -5,7 +5,6 @@
 #include "execute_checks.hpp"
 #include "mapfkc/execute/executor.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "mapfkc/format/map_file.hpp"
 #include "mapfkc/generate/instance_generator.hpp"
 #include "mapfkc/generate/warehouse_map.hpp"
 #include "mapfkc/planner/planner.hpp"

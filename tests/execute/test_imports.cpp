@@ -1,4 +1,4 @@
-// Every importer's samples (tests/data/format) driven by a real robot: a
+// Every importer's samples (tests/data/import) driven by a real robot: a
 // grid plan executes and validates, a swap is a deadlock, a plan that is
 // not on the grid's centres (any-angle planners) or never reaches its
 // goal is refused with its place named.
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "execute_checks.hpp"
-#include "mapfkc/format/importer.hpp"
+#include "mapfkc/import/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
 
 namespace mapfkc::test {
@@ -21,16 +21,16 @@ using namespace mapfkc::test;
 
 namespace {
 
-std::string format_file(const std::string& name) {
-  return std::string(MAPFKC_TEST_DATA) + "/format/" + name;
+std::string import_file(const std::string& name) {
+  return std::string(MAPFKC_TEST_DATA) + "/import/" + name;
 }
 
 Plan imported(const std::string& kind, const std::string& file, const std::string& map,
               const std::string& scen = "") {
   ImportOptions options;
-  if (!map.empty()) options.map = format_file(map);
-  if (!scen.empty()) options.scen = format_file(scen);
-  return find_importer(kind).read(format_file(file), options);
+  if (!map.empty()) options.map = import_file(map);
+  if (!scen.empty()) options.scen = import_file(scen);
+  return find_importer(kind).read(import_file(file), options);
 }
 
 std::string refusal(const Plan& plan) {
