@@ -1,14 +1,15 @@
-// Every importer's samples (tests/data/import) driven by a real robot: a
-// grid plan executes and validates, a swap is a deadlock, a plan that is
-// not on the grid's centres (any-angle planners) or never reaches its
-// goal is refused with its place named.
+// Every importer's samples (tests/data/import, and tests/data/execute for a
+// complete libMultiRobotPlanning schedule) driven by a real robot: a grid
+// plan executes and validates, a swap is a deadlock, a plan that is not on
+// the grid's centres (any-angle planners) or never reaches its goal is
+// refused with its place named.
 #include <doctest/doctest.h>
 
 #include <string>
 
 #include "execute_checks.hpp"
-#include "mapfkc/import/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/import/importer.hpp"
 
 namespace mapfkc::test {
 inline bool contains(const std::string& text, const std::string& part) {
@@ -25,12 +26,18 @@ std::string import_file(const std::string& name) {
   return std::string(MAPFKC_TEST_DATA) + "/import/" + name;
 }
 
+// `file` under tests/data/import, or "execute/..." for this part's own fixtures.
+std::string data_file(const std::string& name) {
+  return name.rfind("execute/", 0) == 0 ? std::string(MAPFKC_TEST_DATA) + "/" + name
+                                        : import_file(name);
+}
+
 Plan imported(const std::string& kind, const std::string& file, const std::string& map,
               const std::string& scen = "") {
   ImportOptions options;
-  if (!map.empty()) options.map = import_file(map);
-  if (!scen.empty()) options.scen = import_file(scen);
-  return find_importer(kind).read(import_file(file), options);
+  if (!map.empty()) options.map = data_file(map);
+  if (!scen.empty()) options.scen = data_file(scen);
+  return find_importer(kind).read(data_file(file), options);
 }
 
 std::string refusal(const Plan& plan) {
@@ -59,6 +66,9 @@ TEST_CASE("execute imports: grid plans of every grid format execute and validate
       {"tracker", "tracker.csv", "lorr.map", "lorr-even-1.scen"},
       {"tracker", "tracker.txt", "lorr.map", "lorr-even-1.scen"},
       {"eecbs", "eecbs/paths.txt", "libmrp/input.yaml", ""},
+      {"libmrp", "execute/libmrp_schedule.yaml", "libmrp/input.yaml", ""},
+      {"ccbs", "ccbs/kinematic.xml", "ccbs/map.xml", ""},
+      {"lacam", "execute/follow.txt", "execute/open4.map", ""},
   };
   for (const auto& s : samples) {
     CAPTURE(s.file);
