@@ -394,6 +394,7 @@ ExecuteResult Execution::run() {
     on_event(e.agent, e.t);
   }
 
+  double source_of_arrived = 0.0;
   for (std::size_t a = 0; a < paths_.size(); ++a) {
     const SourcePath& p = paths_[a];
     const Runner& r = runners_[a];
@@ -406,9 +407,10 @@ ExecuteResult Execution::run() {
     }
     stats_.sum_of_costs += r.cost;
     stats_.makespan = std::max(stats_.makespan, r.cost);
+    source_of_arrived += p.cost;
   }
-  if (stats_.source_sum_of_costs > 0.0)
-    stats_.stretch = stats_.sum_of_costs / stats_.source_sum_of_costs;
+  // Over the agents that arrive, so that a deadlock does not flatter it.
+  if (source_of_arrived > 0.0) stats_.stretch = stats_.sum_of_costs / source_of_arrived;
   std::vector<std::pair<int, double>> held;
   for (std::size_t a = 0; a < runners_.size(); ++a) {
     if (runners_[a].held_s > 0.0) held.emplace_back(ids[a], runners_[a].held_s);
