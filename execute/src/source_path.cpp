@@ -51,6 +51,7 @@ class PathReader {
   SourcePath read() {
     const std::vector<State>& states = plan_.agents[agent_].states;
     const State& first = states.front();
+    for (std::size_t i = 0; i < states.size(); ++i) check_on_map(states[i], i);
     if (!near_integer(first.x) || !near_integer(first.y))
       fail(0, "the start " + point_text({first.x, first.y}) + " is not a cell centre");
     path_.start_t = first.t;
@@ -72,6 +73,15 @@ class PathReader {
   [[noreturn]] void fail(std::size_t state, const std::string& message) const {
     throw InputError("plan", pointer(agent_, state),
                      "agent " + std::to_string(plan_.agents[agent_].id) + ": " + message);
+  }
+
+  // Before any cell arithmetic: a position far off the map would overflow
+  // the cell coordinates or walk through billions of cells.
+  void check_on_map(const State& s, std::size_t state) const {
+    const Grid& grid = plan_.map.grid;
+    const bool inside =
+        s.x >= -0.5 && s.y >= -0.5 && s.x <= grid.width() - 0.5 && s.y <= grid.height() - 0.5;
+    if (!inside) fail(state, "the state " + point_text({s.x, s.y}) + " is off the map");
   }
 
   void push_cell(Cell c, double t, std::size_t state) {

@@ -209,6 +209,9 @@ TEST_CASE("execute: bad input is one InputError naming agents and place") {
   jump.agents[0].states.insert(jump.agents[0].states.begin() + 1, at(0.5, 0.5, 0.0));
   jump.agents[0].states.insert(jump.agents[0].states.begin() + 2, at(0.6, 0.5, 0.3));
   CHECK(has(message(jump, o), "changes direction at (0.5, 0)"));
+  Plan far = classical({{{0, 0}, {1, 0}}});
+  far.agents[0].states[1].x = 1e300;
+  CHECK(has(message(far, o), "agent 0: the state (1e+300, 0) is off the map"));
   Plan goal = classical({{{0, 0}, {1, 0}}});
   goal.agents[0].goal = {3, 3};
   CHECK(has(message(goal, o), "is not at the goal (3, 3)"));
