@@ -1,6 +1,7 @@
 // `mapfkc heatmap`: where a plan is congested, as a PNG: per cell, the
 // seconds it is swept by some agent (or that agents stand waiting in it),
-// over the map with a labelled colour bar.
+// over the map with a labelled colour bar. Reads mapfkc plans or, with
+// --import, a foreign plan directly, as render and chart do.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -9,6 +10,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "import_flags.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/render/heatmap.hpp"
 
@@ -21,6 +23,8 @@ struct HeatmapFlags {
   std::string what = "occupancy";
   std::string size = "1920x1080";
   std::optional<int> cell_px;
+  ImportFlags import;  // a foreign plan, drawn directly
+  ModelFlags model;
 };
 
 int run_heatmap(const HeatmapFlags& f) {
@@ -29,7 +33,8 @@ int run_heatmap(const HeatmapFlags& f) {
       f.what == "waiting" ? render::HeatmapQuantity::waiting : render::HeatmapQuantity::occupancy;
   std::tie(options.max_width, options.max_height) = parse_size(f.size, "--size");
   options.cell_px = f.cell_px;
-  const Plan plan = read_plan(f.plan);
+  Plan plan = f.import.load(f.plan);
+  apply_model_flags(f.model, plan);
   const render::HeatmapInfo info = render::render_heatmap(plan, options, f.out);
   char busiest[32];
   std::snprintf(busiest, sizeof busiest, "%.2f", info.max_seconds);
@@ -44,9 +49,16 @@ void add_heatmap_command(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<HeatmapFlags>();
   CLI::App* cmd = app.add_subcommand(
       "heatmap",
-      "Congestion of a plan as a PNG: per cell, the seconds it is swept by some agent\n"
-      "(--what occupancy) or that agents stand waiting in it (--what waiting)");
-  cmd->add_option("plan", flags->plan, "The plan (mapfkc.plan)")->required();
+      "Congestion of a plan as a PNG: per cell, the seconds it is swept by some agent's\n"
+      "disk (--what occupancy) or that agents stand waiting in it (--what waiting: a\n"
+      "wait or a turn in place). Exact: each motion piece adds the times its disk\n"
+      "enters and leaves each cell. An agent counts from its first state until it\n"
+      "reaches its goal for good (its last arrival there; its last state if it ends\n"
+      "elsewhere): parking at the goal, as imported plans do to the makespan, is not\n"
+      "congestion. Two agents in a cell at once count once.");
+  cmd->add_option("plan", flags->plan,
+                  "The plan (mapfkc.plan); with --import, the foreign plan file")
+      ->required();
   cmd->add_option("-o,--output", flags->out, "Output .png")->required();
   cmd->add_option("--what", flags->what, "occupancy (default) or waiting")
       ->check(CLI::IsMember({"occupancy", "waiting"}));
@@ -54,6 +66,9 @@ void add_heatmap_command(CLI::App& app, int& exit_code) {
                   "Largest picture WxH in pixels (default 1920x1080); it takes the map's aspect");
   cmd->add_option("--cell-px", flags->cell_px, "Pixels per cell instead of fitting the size")
       ->check(CLI::Range(1, 512));
+  flags->import.add_to(*cmd);
+  flags->model.add_to(*cmd);
+  cmd->footer(import_formats_help());
   cmd->callback([flags, &exit_code] { exit_code = run_heatmap(*flags); });
 }
 

@@ -11,7 +11,6 @@
 #include "frame_layout.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "motion_sampler.hpp"
 #include "output_file.hpp"
 #include "subpixel.hpp"
 #include "text_drawing.hpp"
@@ -19,25 +18,60 @@
 namespace mapfkc::render {
 namespace {
 
-constexpr double kStep_s = 0.05;  // sampling step of the plan's time
+// The colour bar's top when no cell counts a moment (an empty plan).
+constexpr double kMinTop_s = 0.05;
 
-/// Seconds per cell (row-major), sampled every kStep_s while each agent's
-/// plan runs (from its first state to its last; parked agents do not count).
+/// Seconds per cell (row-major) as the union of the time intervals in which
+/// some agent counts there: two agents in one cell at once count once, as
+/// "some agent" says. Intervals are kept per cell and merged at the end, so
+/// the work is O(intervals · log) whatever the plan's seconds.
 class CellSeconds {
  public:
-  CellSeconds(const Grid& grid) : width_(grid.width()), height_(grid.height()) {
+  explicit CellSeconds(const Grid& grid) : width_(grid.width()), height_(grid.height()) {
     const auto cells = static_cast<std::size_t>(std::max(0, width_) * std::max(0, height_));
     seconds_.assign(cells, 0.0);
-    stamp_.assign(cells, -1);
+    last_.assign(cells, kNone);
   }
-  /// Adds one step to cell (x, y) once per sample `k`.
-  void add(int x, int y, long k) {
-    if (x < 0 || y < 0 || x >= width_ || y >= height_) return;
-    const auto i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-                   static_cast<std::size_t>(x);
-    if (stamp_[i] == k) return;
-    stamp_[i] = k;
-    seconds_[i] += kStep_s;
+  /// Counts cell (x, y) over [t0, t1].
+  void add(int x, int y, double t0, double t1) {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_ || !(t1 > t0)) return;
+    const auto cell = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                      static_cast<std::size_t>(x);
+    // The usual case: the same agent still there, or another one overlapping
+    // the cell's latest interval; the union then just grows.
+    if (last_[cell] != kNone) {
+      Interval& last = intervals_[last_[cell]];
+      if (t0 <= last.t1 && t1 >= last.t0) {
+        last.t0 = std::min(last.t0, t0);
+        last.t1 = std::max(last.t1, t1);
+        return;
+      }
+    }
+    last_[cell] = intervals_.size();
+    intervals_.push_back({cell, t0, t1});
+  }
+  /// Merges the intervals of each cell into its seconds; call once, after the adds.
+  void finish() {
+    std::sort(intervals_.begin(), intervals_.end(), [](const Interval& a, const Interval& b) {
+      return a.cell != b.cell ? a.cell < b.cell : a.t0 < b.t0;
+    });
+    std::size_t i = 0;
+    while (i < intervals_.size()) {
+      const std::size_t cell = intervals_[i].cell;
+      double begin = intervals_[i].t0;
+      double end = intervals_[i].t1;
+      double total = 0.0;
+      for (++i; i < intervals_.size() && intervals_[i].cell == cell; ++i) {
+        if (intervals_[i].t0 > end) {
+          total += end - begin;
+          begin = intervals_[i].t0;
+        }
+        end = std::max(end, intervals_[i].t1);
+      }
+      seconds_[cell] = total + (end - begin);
+    }
+    intervals_.clear();
+    intervals_.shrink_to_fit();
   }
   double at(int x, int y) const {
     return seconds_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
@@ -48,13 +82,27 @@ class CellSeconds {
   }
 
  private:
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  struct Interval {
+    std::size_t cell;
+    double t0, t1;  // s
+  };
   int width_ = 0;
   int height_ = 0;
   std::vector<double> seconds_;
-  std::vector<long> stamp_;  // the last sample that counted a cell
+  std::vector<std::size_t> last_;  // per cell, its latest interval, or kNone
+  std::vector<Interval> intervals_;
 };
 
-/// The cells a disk of `radius` at (x, y) overlaps (cell squares of side 1).
+/// The overlap of a disk of `radius` at (x, y) with cell (cx, cy), a square
+/// of side 1 centred there; the same strict test as the replay's.
+bool disk_overlaps_cell(double x, double y, double radius, int cx, int cy) {
+  const double dx = std::max(0.0, std::abs(x - cx) - 0.5);
+  const double dy = std::max(0.0, std::abs(y - cy) - 0.5);
+  return dx * dx + dy * dy < radius * radius;
+}
+
+/// The cells a disk of `radius` at (x, y) overlaps.
 template <class Visit>
 void cells_under_disk(double x, double y, double radius, Visit visit) {
   const int x0 = static_cast<int>(std::floor(x - radius + 0.5));
@@ -63,37 +111,190 @@ void cells_under_disk(double x, double y, double radius, Visit visit) {
   const int y1 = static_cast<int>(std::ceil(y + radius - 0.5));
   for (int cy = y0; cy <= y1; ++cy) {
     for (int cx = x0; cx <= x1; ++cx) {
-      const double dx = std::max(0.0, std::abs(x - cx) - 0.5);
-      const double dy = std::max(0.0, std::abs(y - cy) - 0.5);
-      if (dx * dx + dy * dy < radius * radius) visit(cx, cy);
+      if (disk_overlaps_cell(x, y, radius, cx, cy)) visit(cx, cy);
     }
   }
 }
 
-CellSeconds accumulate(const Plan& plan, HeatmapQuantity what) {
-  CellSeconds seconds(plan.map.grid);
-  if (plan.agents.empty()) return seconds;
-  MotionSampler sampler(plan);
-  std::vector<AgentPose> previous;
-  const double start = plan_start_s(plan);
-  const auto samples = static_cast<long>(std::floor((plan_end_s(plan) - start) / kStep_s)) + 1;
-  for (long k = 0; k < samples; ++k) {
-    const double t = start + static_cast<double>(k) * kStep_s;
-    const std::vector<AgentPose>& poses = sampler.sample(t);
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      const PlanAgent& agent = plan.agents[i];
-      if (!poses[i].present || t > agent.states.back().t) continue;
-      const AgentPose& p = poses[i];
-      if (what == HeatmapQuantity::occupancy) {
-        cells_under_disk(p.x, p.y, plan.model_of(agent).radius_m,
-                         [&](int cx, int cy) { seconds.add(cx, cy, k); });
-      } else if (p.v == 0.0 && !previous.empty() && previous[i].present && previous[i].x == p.x &&
-                 previous[i].y == p.y) {
-        seconds.add(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)), k);
+/// An interval of the segment's parameter u (position p0 + u·(p1 − p0)).
+struct Span {
+  double lo = 1.0, hi = 0.0;  // empty when lo > hi
+  bool empty() const { return lo > hi; }
+  void join(double a, double b) {
+    lo = std::min(lo, a);
+    hi = std::max(hi, b);
+  }
+};
+
+/// The u of the line p0 + u·d inside the slab lo < coordinate < hi (open,
+/// so that a disk gliding along a cell's edge, touching it, does not count).
+Span slab(double p, double d, double lo, double hi, Span within) {
+  if (d == 0.0) return p > lo && p < hi ? within : Span{};
+  double a = (lo - p) / d;
+  double b = (hi - p) / d;
+  if (a > b) std::swap(a, b);
+  return {std::max(within.lo, a), std::min(within.hi, b)};
+}
+
+/// The u in [0, 1] at which a disk of `radius` centred on p0 + u·d overlaps
+/// cell (cx, cy): the line through the cell's square grown by the radius
+/// (two crossed rectangles and four corner circles, a convex set, so one
+/// interval). Its ends are where the overlap starts or stops. The overlap is
+/// strict, as in cells_under_disk, so pieces of zero length (a disk that
+/// only touches the cell) count for nothing.
+Span overlap_span(double x0, double y0, double dx, double dy, double radius, int cx, int cy) {
+  const Span unit{0.0, 1.0};
+  Span out;
+  const double h = 0.5;
+  for (const auto& [gx, gy] : {std::pair{h + radius, h}, std::pair{h, h + radius}}) {
+    const Span s = slab(y0, dy, cy - gy, cy + gy, slab(x0, dx, cx - gx, cx + gx, unit));
+    if (s.lo < s.hi) out.join(s.lo, s.hi);
+  }
+  const double aa = dx * dx + dy * dy;
+  for (const double ox : {cx - h, cx + h}) {
+    for (const double oy : {cy - h, cy + h}) {
+      // |p0 + u·d − o|² = r²: aa·u² + 2·bb·u + cc = 0
+      const double bb = dx * (x0 - ox) + dy * (y0 - oy);
+      const double cc = (x0 - ox) * (x0 - ox) + (y0 - oy) * (y0 - oy) - radius * radius;
+      const double disc = bb * bb - aa * cc;
+      if (aa == 0.0 || disc <= 0.0) continue;  // a tangent touches, it does not overlap
+      const double root = std::sqrt(disc);
+      const double a = std::max(0.0, (-bb - root) / aa);
+      const double b = std::min(1.0, (-bb + root) / aa);
+      if (a < b) out.join(a, b);
+    }
+  }
+  return out;
+}
+
+/// A piece of a segment on which the travelled distance is monotone:
+/// s(τ) = v0·τ + acc·τ²/2 over τ in [0, duration] (τ from the piece's start).
+struct Piece {
+  double t0 = 0.0;        // s, the piece's start
+  double duration = 0.0;  // s
+  double s0 = 0.0;        // distance at the start, in units of `scale`
+  double v0 = 0.0;
+  double acc = 0.0;
+  double scale = 1.0;  // the segment's distance: u = s / scale
+
+  double u_at(double tau) const { return (s0 + v0 * tau + 0.5 * acc * tau * tau) / scale; }
+  /// The τ at which u reaches `u` (between its values at the ends).
+  double tau_at(double u) const {
+    double gain = u * scale - s0;
+    double v = v0;
+    double a = acc;
+    if (u_at(duration) < u_at(0.0)) {  // travelling backwards: mirror it
+      gain = -gain;
+      v = -v;
+      a = -a;
+    }
+    if (gain <= 0.0) return 0.0;
+    const double root = std::sqrt(std::max(0.0, v * v + 2.0 * a * gain));
+    const double tau = v + root > 0.0 ? 2.0 * gain / (v + root) : duration;
+    return std::clamp(tau, 0.0, duration);
+  }
+};
+
+/// The segment from `a` to `b` as monotone pieces of u (pose_between's
+/// motion: constant acceleration, u the travelled fraction of the distance,
+/// or the time fraction when that distance is not positive).
+std::vector<Piece> monotone_pieces(const State& a, const State& b) {
+  const double duration = b.t - a.t;
+  const double acc = (b.v - a.v) / duration;
+  const double total = a.v * duration + 0.5 * acc * duration * duration;
+  if (!(total > 0.0)) return {{a.t, duration, 0.0, 1.0, 0.0, duration}};
+  // The speed changes sign at most once, where v0 + acc·τ = 0.
+  const double turn = acc != 0.0 ? -a.v / acc : -1.0;
+  if (turn > 0.0 && turn < duration) {
+    const Piece first{a.t, turn, 0.0, a.v, acc, total};
+    const double s_turn = a.v * turn + 0.5 * acc * turn * turn;
+    return {first, {a.t + turn, duration - turn, s_turn, 0.0, acc, total}};
+  }
+  return {{a.t, duration, 0.0, a.v, acc, total}};
+}
+
+/// Adds the seconds in [from, to] of the disk of agent state pair (a, b),
+/// moving in a straight line, to every cell it sweeps: per cell the span of
+/// u in which the disk overlaps it, turned into times on each monotone piece.
+/// The u outside [0, 1] of an inconsistent segment is held at its end, as
+/// pose_between holds it.
+void add_move(CellSeconds& seconds, const State& a, const State& b, double radius, double to) {
+  const double dx = b.x - a.x;
+  const double dy = b.y - a.y;
+  const std::vector<Piece> pieces = monotone_pieces(a, b);
+  const double reach = radius + 0.5;
+  const int y_first = static_cast<int>(std::floor(std::min(a.y, b.y) - reach + 0.5));
+  const int y_last = static_cast<int>(std::ceil(std::max(a.y, b.y) + reach - 0.5));
+  for (int cy = y_first; cy <= y_last; ++cy) {
+    // The columns this row can touch: the segment's x over the u at which
+    // its y is within reach of the row, widened by the reach.
+    const Span rows = slab(a.y, dy, cy - reach, cy + reach, {0.0, 1.0});
+    if (rows.empty()) continue;
+    const double xa = a.x + dx * rows.lo;
+    const double xb = a.x + dx * rows.hi;
+    const int x_first = static_cast<int>(std::floor(std::min(xa, xb) - reach + 0.5));
+    const int x_last = static_cast<int>(std::ceil(std::max(xa, xb) + reach - 0.5));
+    for (int cx = x_first; cx <= x_last; ++cx) {
+      const Span span = overlap_span(a.x, a.y, dx, dy, radius, cx, cy);
+      if (span.empty()) continue;
+      const double lo = span.lo <= 0.0 ? -HUGE_VAL : span.lo;
+      const double hi = span.hi >= 1.0 ? HUGE_VAL : span.hi;
+      for (const Piece& p : pieces) {
+        const double u0 = p.u_at(0.0);
+        const double u1 = p.u_at(p.duration);
+        const double from_u = std::max(lo, std::min(u0, u1));
+        const double to_u = std::min(hi, std::max(u0, u1));
+        if (from_u > to_u) continue;
+        double t_a = p.t0 + p.tau_at(from_u);
+        double t_b = p.t0 + p.tau_at(to_u);
+        if (t_a > t_b) std::swap(t_a, t_b);
+        seconds.add(cx, cy, t_a, std::min(t_b, to));
       }
     }
-    previous = poses;
   }
+}
+
+/// The time agent `agent` reaches its goal for good: the first of its last
+/// states that all stand at the goal (its last state's time when it ends
+/// elsewhere). An imported plan holds agents at their goals to the makespan;
+/// that parking is not congestion.
+double arrival_for_good_s(const PlanAgent& agent) {
+  const std::vector<State>& s = agent.states;
+  const auto at_goal = [&](const State& state) {
+    return state.x == agent.goal.x && state.y == agent.goal.y;
+  };
+  std::size_t k = s.size() - 1;
+  if (!at_goal(s[k])) return s[k].t;
+  while (k > 0 && at_goal(s[k - 1])) --k;
+  return s[k].t;
+}
+
+CellSeconds accumulate(const Plan& plan, HeatmapQuantity what) {
+  CellSeconds seconds(plan.map.grid);
+  for (const PlanAgent& agent : plan.agents) {
+    if (agent.states.empty()) continue;
+    const double radius = plan.model_of(agent).radius_m;
+    const double end = arrival_for_good_s(agent);
+    for (std::size_t k = 0; k + 1 < agent.states.size(); ++k) {
+      const State& a = agent.states[k];
+      const State& b = agent.states[k + 1];
+      if (a.t >= end) break;
+      if (!(b.t > a.t)) continue;
+      const double to = std::min(b.t, end);
+      const bool still = a.x == b.x && a.y == b.y;
+      if (what == HeatmapQuantity::waiting) {
+        if (still && a.v == 0.0 && b.v == 0.0) {
+          seconds.add(static_cast<int>(std::lround(a.x)), static_cast<int>(std::lround(a.y)), a.t,
+                      to);
+        }
+      } else if (still) {
+        cells_under_disk(a.x, a.y, radius, [&](int cx, int cy) { seconds.add(cx, cy, a.t, to); });
+      } else {
+        add_move(seconds, a, b, radius, to);
+      }
+    }
+  }
+  seconds.finish();
   return seconds;
 }
 
@@ -142,6 +343,16 @@ void draw_colour_bar(cv::Mat& image, const FrameLayout& l, HeatmapQuantity what,
 
 }  // namespace
 
+std::vector<double> heatmap_seconds(const Plan& plan, HeatmapQuantity what) {
+  const CellSeconds seconds = accumulate(plan, what);
+  std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(plan.map.grid.cell_count()));
+  for (int y = 0; y < plan.map.grid.height(); ++y) {
+    for (int x = 0; x < plan.map.grid.width(); ++x) out.push_back(seconds.at(x, y));
+  }
+  return out;
+}
+
 HeatmapInfo render_heatmap(const Plan& plan, const HeatmapOptions& options,
                            const std::filesystem::path& out_png) {
   if (!has_extension(out_png, ".png"))
@@ -161,7 +372,7 @@ HeatmapInfo render_heatmap(const Plan& plan, const HeatmapOptions& options,
   TemporaryOutput temporary(out_png);  // checks the folder before the work
 
   const CellSeconds seconds = accumulate(plan, options.what);
-  const double top = std::max(seconds.max(), kStep_s);
+  const double top = std::max(seconds.max(), kMinTop_s);
   cv::Mat image(layout.height, layout.width, CV_8UC3, bgr(palette::kOutside));
   if (grid.width() > 0 && grid.height() > 0) {
     const cv::Mat cells = heat_image(grid, seconds, top);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -74,8 +75,12 @@ VideoStats render_video(const Plan& plan, const Report* report, const VideoOptio
   const double step = options.speed / options.fps;  // plan seconds per frame
   const double count = std::floor((to - from) / step + 1e-9) + 1;
   if (count > kMaxFrames) {
+    // Three significant digits: a tiny speed asks for 1e+300 frames, which
+    // std::to_string writes out in 300 digits.
+    char frames_text[32] = "too many";
+    if (std::isfinite(count)) std::snprintf(frames_text, sizeof frames_text, "%.3g", count);
     throw InputError(kOptions, "speed",
-                     "the video would have " + std::to_string(count) +
+                     std::string("the video would have ") + frames_text +
                          " frames, more than the limit of 1000000: raise the "
                          "speed or shorten the time range");
   }

@@ -189,6 +189,13 @@ TEST_CASE("bad video input is an InputError and leaves no file") {
   VideoOptions endless = options;
   endless.speed = 1e-9;
   test::expect_input_error([&] { render_video(plan, nullptr, endless, dir / "v.mp4"); }, "frames");
+  // Issue 26, item 24: the frame count in three digits, not in 300.
+  endless.speed = 1e-297;
+  test::expect_input_error([&] { render_video(plan, nullptr, endless, dir / "v.mp4"); },
+                           "would have 1.2e+299 frames, more than");
+  endless.speed = 1e-320;
+  test::expect_input_error([&] { render_video(plan, nullptr, endless, dir / "v.mp4"); },
+                           "would have too many frames");
   test::expect_input_error(
       [&] { render_frame_png(plan, nullptr, options, std::nan(""), dir / "f.png"); },
       "from 0 s on");

@@ -1,11 +1,17 @@
 // The congestion heatmap of a plan: per cell, the seconds it is swept by
 // some agent's disk (occupancy) or that agents stand waiting in it (a
-// state or a segment at speed zero without a move), as a colour map over the
-// map with a labelled colour bar.
+// segment at speed zero without a move: a wait or a turn in place), as a
+// colour map over the map with a labelled colour bar. Exact and event-based:
+// each motion piece adds the closed-form times at which its disk enters and
+// leaves each cell it sweeps, so the work is O(states x cells swept), not
+// O(plan seconds). Each agent counts from its first state until it reaches
+// its goal for good (the first of its final states at the goal; its last
+// state when it ends elsewhere): parking at the goal is not congestion.
 #pragma once
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "mapfkc/format/plan.hpp"
 
@@ -23,6 +29,11 @@ struct HeatmapInfo {
   int width = 0, height = 0;  // of the picture, px
   double max_seconds = 0;     // the top of the colour bar: the busiest cell's seconds
 };
+
+/// Seconds per cell of `plan.map.grid`, row-major (index y·width + x): the
+/// measure of the times at which some agent counts there (two agents at
+/// once count once).
+std::vector<double> heatmap_seconds(const Plan& plan, HeatmapQuantity what);
 
 /// Writes the heatmap of `plan` as a PNG (`out_png` must end in .png;
 /// atomically, byte-stable). InputError for bad options or an unwritable
