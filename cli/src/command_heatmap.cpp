@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "import_flags.hpp"
+#include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/render/heatmap.hpp"
 
@@ -21,7 +22,7 @@ struct HeatmapFlags {
   std::string plan;
   std::string out;
   std::string what = "occupancy";
-  std::string size = "1920x1080";
+  std::string size;  // empty: the map's aspect within 1920x1080
   std::optional<int> cell_px;
   ImportFlags import;  // a foreign plan, drawn directly
   ModelFlags model;
@@ -31,7 +32,11 @@ int run_heatmap(const HeatmapFlags& f) {
   render::HeatmapOptions options;
   options.what =
       f.what == "waiting" ? render::HeatmapQuantity::waiting : render::HeatmapQuantity::occupancy;
-  std::tie(options.max_width, options.max_height) = parse_size(f.size, "--size");
+  if (!f.size.empty()) {
+    if (f.cell_px) throw InputError("--size", "", "give --size or --cell-px, not both");
+    std::tie(options.max_width, options.max_height) = parse_size(f.size, "--size");
+    options.exact_size = true;
+  }
   options.cell_px = f.cell_px;
   Plan plan = f.import.load(f.plan);
   apply_model_flags(f.model, plan);
@@ -63,8 +68,10 @@ void add_heatmap_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--what", flags->what, "occupancy (default) or waiting")
       ->check(CLI::IsMember({"occupancy", "waiting"}));
   cmd->add_option("--size", flags->size,
-                  "Largest picture WxH in pixels (default 1920x1080); it takes the map's aspect");
-  cmd->add_option("--cell-px", flags->cell_px, "Pixels per cell instead of fitting the size")
+                  "Picture size WxH in pixels, 16 to 8192 a side, exactly: the map fitted and\n"
+                  "centred in it (default: the map's aspect within 1920x1080)");
+  cmd->add_option("--cell-px", flags->cell_px,
+                  "Pixels per cell instead of fitting (the picture takes the map's size)")
       ->check(CLI::Range(1, 512));
   flags->import.add_to(*cmd);
   flags->model.add_to(*cmd);

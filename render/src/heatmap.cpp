@@ -361,11 +361,16 @@ HeatmapInfo render_heatmap(const Plan& plan, const HeatmapOptions& options,
   framing.width = options.max_width;
   framing.height = options.max_height;
   framing.cell_px = options.cell_px;
+  framing.fit = !options.exact_size;
   if (framing.width < 16 || framing.height < 16 || framing.width > 8192 || framing.height > 8192) {
     throw InputError("heatmap options", "size", "must be between 16 and 8192 px a side");
   }
   if (options.cell_px && (*options.cell_px < 1 || *options.cell_px > 512)) {
     throw InputError("heatmap options", "cell_px", "must be between 1 and 512 px a cell");
+  }
+  if (options.cell_px && options.exact_size) {
+    throw InputError("heatmap options", "cell_px",
+                     "an exact size and px per cell exclude each other: give one");
   }
   const Grid& grid = plan.map.grid;
   const FrameLayout layout = layout_frame(grid, framing, false);

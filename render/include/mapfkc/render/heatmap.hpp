@@ -22,7 +22,10 @@ enum class HeatmapQuantity { occupancy, waiting };
 struct HeatmapOptions {
   HeatmapQuantity what = HeatmapQuantity::occupancy;
   int max_width = 1920, max_height = 1080;  // the picture fits within, px
-  std::optional<int> cell_px;               // px per cell instead of fitting
+  // True: the picture is exactly max_width x max_height, the map fitted and
+  // centred in it; false: it takes the map's aspect within those bounds.
+  bool exact_size = false;
+  std::optional<int> cell_px;  // px per cell instead of fitting (not with exact_size)
 };
 
 struct HeatmapInfo {
