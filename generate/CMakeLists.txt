@@ -1,5 +1,6 @@
 add_library(mapfkc_generate
   src/instance_generator.cpp
+  src/octile_search.cpp
   src/warehouse_map.cpp
 )
 add_library(mapfkc::generate ALIAS mapfkc_generate)

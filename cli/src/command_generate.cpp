@@ -8,6 +8,7 @@
 #include "mapfkc/format/instance.hpp"
 #include "mapfkc/format/movingai.hpp"
 #include "mapfkc/generate/instance_generator.hpp"
+#include "mapfkc/generate/octile_search.hpp"
 #include "mapfkc/generate/warehouse_map.hpp"
 
 namespace mapfkc::cli {
@@ -77,10 +78,12 @@ struct InstanceFlags {
   std::string format = "instance";
 };
 
-/// The instance as MovingAI scenario lines, in priority order.
+/// The instance as MovingAI scenario lines, in priority order; the optimal
+/// lengths by one A* search per agent over the cells between its ends.
 std::vector<ScenEntry> scen_entries(const Instance& instance, const std::string& map_file) {
   std::vector<ScenEntry> entries;
   const Grid& grid = instance.map.grid;
+  generate::OctileSearch search(grid);
   for (const InstanceAgent& a : instance.agents) {
     ScenEntry e;
     e.map_name = std::filesystem::path(map_file).filename().string();
@@ -88,7 +91,7 @@ std::vector<ScenEntry> scen_entries(const Instance& instance, const std::string&
     e.map_height = grid.height();
     e.start = a.start;
     e.goal = a.goal;
-    e.optimal_length = octile_shortest_length(grid, a.start, a.goal);
+    e.optimal_length = search.length(a.start, a.goal);
     e.bucket = e.optimal_length < 0 ? 0 : static_cast<int>(e.optimal_length / 4.0);
     entries.push_back(e);
   }

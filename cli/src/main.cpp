@@ -72,7 +72,7 @@ int run(int argc, char** argv) {
   app.fallthrough(false);
 
   if (const auto empty = empty_argument(argc, argv)) {
-    std::cerr << "mapfkc: error: " << *empty << " (give a file name or leave the option out)\n";
+    std::cerr << "mapfkc: error: " << *empty << " (give a value or leave the option out)\n";
     return 2;
   }
   // No command may overwrite a file it read (`validate p.json --report p.json`).

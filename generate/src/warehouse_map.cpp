@@ -20,13 +20,22 @@ WarehouseLayout layout_with_aisle(int blocks_x, int blocks_y, int block_width, i
                                   int aisle) {
   const long long width = 1LL + (blocks_x + 1LL) * aisle + 1LL * blocks_x * block_width;
   const long long height = (blocks_y + 1LL) * aisle + 1LL * blocks_y * block_height;
-  const long long cap = limits::kMaxMapSide;
+  // Refused here with the size the flags ask for, not a capped stand-in.
+  if (width > limits::kMaxMapSide || height > limits::kMaxMapSide) {
+    throw InputError("layout", "",
+                     std::to_string(blocks_x) + "x" + std::to_string(blocks_y) + " blocks of " +
+                         std::to_string(block_width) + "x" + std::to_string(block_height) +
+                         " with aisles of " + std::to_string(aisle) + " make a " +
+                         std::to_string(width) + "x" + std::to_string(height) +
+                         " map, above the limit of " + std::to_string(limits::kMaxMapSide) +
+                         " cells a side");
+  }
   return WarehouseLayout{blocks_x,
                          blocks_y,
                          block_width,
                          block_height,
-                         static_cast<int>(std::min(width, cap + 1)),
-                         static_cast<int>(std::min(height, cap + 1))};
+                         static_cast<int>(width),
+                         static_cast<int>(height)};
 }
 
 namespace {

@@ -56,3 +56,36 @@ TEST_CASE("generate refuses bad input with exit 2 and leaves no file") {
   CHECK(r.err.find("no/such/folder/m.map") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(dir / "x.json"));
 }
+
+TEST_CASE("generate instance --format scen writes the lengths it wrote before, byte for byte") {
+  // The golden file was written by the Dijkstra version of the optimal-length
+  // column; the A* search gives the same bytes.
+  ScratchDir dir;
+  const std::string map = mapfkc::test::samples("maps/map2.map").string();
+  const auto r = run_mapfkc(
+      "generate instance --map " + map + " --agents 50 --seed 3 --format scen -o map2.scen",
+      dir.path());
+  REQUIRE(r.exit_code == 0);
+  CHECK(mapfkc::test::slurp(dir / "map2.scen") ==
+        mapfkc::test::slurp(mapfkc::test::data("generate/map2_50_seed3.scen")));
+}
+
+TEST_CASE("generate's messages: the map size asked for, an empty value that is not a file") {
+  ScratchDir dir;
+  // Issue 26, item 24: this said "map size 8193x8193", a capped stand-in.
+  auto r = run_mapfkc("generate map --blocks 1000000x1000000 --block-size 5x2 --aisle 2 -o b.map",
+                      dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("make a 7000003x4000002 map, above the limit of 8192 cells a side") !=
+        std::string::npos);
+  CHECK(r.err.find("8193") == std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "b.map"));
+  // --agents takes a number: the empty-value message does not ask for a file.
+  r = run_mapfkc("generate instance --map " + mapfkc::test::samples("maps/map1.map").string() +
+                     " --agents '' -o x.json",
+                 dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--agents: the value is empty (give a value or leave the option out)") !=
+        std::string::npos);
+  CHECK(r.err.find("file name") == std::string::npos);
+}

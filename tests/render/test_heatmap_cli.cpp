@@ -34,11 +34,11 @@ Run heatmap(const ScratchDir& dir, const std::string& args) {
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
-// Two agents of a lacam solution on tiny.map: agent 0 reaches its goal
+// Two agents of a lacam solution on parked_lacam.map: agent 0 reaches its goal
 // (1, 0) at step 1 and is held there to the makespan, step 9, as lacam
 // writes every agent at every step; agent 1 walks all nine steps.
 const std::string kLacam = quoted(mapfkc::test::data("render/parked_lacam.txt")) +
-                           " --import lacam --map " + quoted(mapfkc::test::data("format/tiny.map"));
+                           " --import lacam --map " + quoted(mapfkc::test::data("render/parked_lacam.map"));
 
 }  // namespace
 
@@ -56,7 +56,7 @@ TEST_CASE("mapfkc heatmap --import reads a foreign plan; parking at the goal is 
   CHECK(r.out.find("busiest cell 0.00 s") != std::string::npos);  // no one waits but to park
   // The import flags are the render's: refused where they do not apply.
   r = heatmap(dir, quoted(mapfkc::test::data("render/small_plan.json")) + " --map " +
-                       quoted(mapfkc::test::data("format/tiny.map")) + " -o " +
+                       quoted(mapfkc::test::data("render/parked_lacam.map")) + " -o " +
                        quoted(dir / "x.png"));
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--map") != std::string::npos);

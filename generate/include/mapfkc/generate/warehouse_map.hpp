@@ -23,7 +23,8 @@ struct WarehouseLayout {
 std::optional<WarehouseLayout> warehouse_preset(const std::string& name);
 
 /// The size a layout has with aisles of `aisle` cells around every block
-/// (plus the station column).
+/// (plus the station column). InputError (file "layout") naming that size
+/// when it is above limits::kMaxMapSide a side.
 WarehouseLayout layout_with_aisle(int blocks_x, int blocks_y, int block_width, int block_height,
                                   int aisle);
 
