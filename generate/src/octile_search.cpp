@@ -1,6 +1,5 @@
 #include "mapfkc/generate/octile_search.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <queue>
@@ -8,32 +7,50 @@
 namespace mapfkc::generate {
 namespace {
 
-const double kDiagonal = std::sqrt(2.0);
+/// The sign of (a1 + b1·√2) − (a2 + b2·√2), exactly: lengths are counted
+/// as straight and diagonal steps, so that equal lengths are equal (a sum
+/// of doubles breaks the ties between the many equally short paths at
+/// random, and A* then opens all of them).
+int compare(OctileSearch::Length x, OctileSearch::Length y) {
+  const long long da = static_cast<long long>(x.straight) - y.straight;
+  const long long db = static_cast<long long>(x.diagonal) - y.diagonal;
+  if (da >= 0 && db >= 0) return da > 0 || db > 0 ? 1 : 0;
+  if (da <= 0 && db <= 0) return -1;
+  // Opposite signs: compare da² with 2·db² (never equal, √2 is irrational).
+  const bool straight_wins = da * da > 2 * db * db;
+  return (da > 0) == straight_wins ? 1 : -1;
+}
 
-double octile(Cell a, Cell b) {
+OctileSearch::Length octile(Cell a, Cell b) {
   const int dx = std::abs(a.x - b.x);
   const int dy = std::abs(a.y - b.y);
-  return std::abs(dx - dy) + kDiagonal * std::min(dx, dy);
+  return {std::abs(dx - dy), std::min(dx, dy)};
+}
+
+OctileSearch::Length plus(OctileSearch::Length a, OctileSearch::Length b) {
+  return {a.straight + b.straight, a.diagonal + b.diagonal};
 }
 
 struct Entry {
-  double f;  // g + octile distance to the goal
-  double g;
+  OctileSearch::Length f;  // g + the octile distance to the goal
+  OctileSearch::Length g;
   int cell;
   // The queue's top is the smallest f; among equal f the largest g (the
   // one nearest the goal), then the smallest cell, so runs are repeatable.
   bool operator>(const Entry& o) const {
-    if (f != o.f) return f > o.f;
-    if (g != o.g) return g < o.g;
+    if (const int c = compare(f, o.f); c != 0) return c > 0;
+    if (const int c = compare(g, o.g); c != 0) return c < 0;
     return cell > o.cell;
   }
 };
 
 }  // namespace
 
+double OctileSearch::Length::metres() const { return straight + diagonal * std::sqrt(2.0); }
+
 OctileSearch::OctileSearch(const Grid& grid)
     : grid_(grid),
-      g_(static_cast<std::size_t>(grid.cell_count()), 0.0),
+      g_(static_cast<std::size_t>(grid.cell_count())),
       seen_(static_cast<std::size_t>(grid.cell_count()), 0),
       closed_(static_cast<std::size_t>(grid.cell_count()), 0) {}
 
@@ -44,26 +61,27 @@ double OctileSearch::length(Cell start, Cell goal) {
     std::fill(seen_.begin(), seen_.end(), 0);
     search_ = 1;
   }
-  const auto visit = [&](int cell, double g) {
+  // Records `g` for `cell` when it is the first or a shorter way there.
+  const auto improve = [&](int cell, Length g) {
     const auto i = static_cast<std::size_t>(cell);
-    if (seen_[i] == search_ && (closed_[i] || g_[i] <= g)) return false;
+    if (seen_[i] == search_ && (closed_[i] || compare(g_[i], g) <= 0)) return false;
     if (seen_[i] != search_) closed_[i] = 0;
     seen_[i] = search_;
     g_[i] = g;
     return true;
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  visit(grid_.index(start), 0.0);
-  open.push({octile(start, goal), 0.0, grid_.index(start)});
+  improve(grid_.index(start), {});
+  open.push({octile(start, goal), {}, grid_.index(start)});
   const int target = grid_.index(goal);
   while (!open.empty()) {
     const Entry e = open.top();
     open.pop();
     const auto i = static_cast<std::size_t>(e.cell);
-    if (closed_[i] || e.g > g_[i]) continue;  // a stale entry
+    if (closed_[i] || compare(e.g, g_[i]) > 0) continue;  // a stale entry
     closed_[i] = 1;
     ++expanded_;
-    if (e.cell == target) return e.g;
+    if (e.cell == target) return e.g.metres();
     const Cell c = grid_.cell(e.cell);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
@@ -73,9 +91,9 @@ double OctileSearch::length(Cell start, Cell goal) {
         const bool diagonal = dx != 0 && dy != 0;
         if (diagonal && (!grid_.passable(c.x + dx, c.y) || !grid_.passable(c.x, c.y + dy)))
           continue;
-        const double g = e.g + (diagonal ? kDiagonal : 1.0);
+        const Length g = plus(e.g, diagonal ? Length{0, 1} : Length{1, 0});
         const int next = grid_.index(n);
-        if (visit(next, g)) open.push({g + octile(n, goal), g, next});
+        if (improve(next, g)) open.push({plus(g, octile(n, goal)), g, next});
       }
     }
   }

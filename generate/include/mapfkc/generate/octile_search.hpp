@@ -14,10 +14,18 @@ namespace mapfkc::generate {
 /// thousand agents cost a thousand searches of the cells between their ends
 /// rather than a thousand passes over the whole map. The octile distance
 /// never overestimates and is consistent, so the first time the goal leaves
-/// the queue its length is the shortest: the same value as a Dijkstra
-/// search (octile_shortest_length in format/movingai.hpp).
+/// the queue its length is the shortest: the value of a Dijkstra search
+/// (octile_shortest_length in format/movingai.hpp), computed once as
+/// straight + diagonal·√2 rather than summed step by step.
 class OctileSearch {
  public:
+  /// A length as its steps, straight·1 + diagonal·√2, compared exactly.
+  struct Length {
+    int straight = 0;
+    int diagonal = 0;
+    double metres() const;
+  };
+
   explicit OctileSearch(const Grid& grid);
 
   /// The shortest length from `start` to `goal`; −1 when the goal is
@@ -29,7 +37,7 @@ class OctileSearch {
 
  private:
   const Grid& grid_;
-  std::vector<double> g_;            // per cell, the best length found in this search
+  std::vector<Length> g_;            // per cell, the best length found in this search
   std::vector<std::uint32_t> seen_;  // per cell, the search that set g_ (0: none yet)
   std::vector<char> closed_;
   std::uint32_t search_ = 0;
