@@ -50,11 +50,7 @@ void show_progress(const BenchProgress& p) {
   std::cerr << "\r[" << p.done << "/" << p.total << "] " << clock_text(p.elapsed_s) << " elapsed, ~"
             << clock_text(left) << " left";
   if (p.last) {
-    std::cerr << "  " << p.last->map << " #" << p.last->instance << " "
-              << (p.last->mode == "fixed"
-                      ? "fixed " + std::to_string(p.last->fixed_speed).substr(0, 4)
-                      : p.last->heuristic + " step " +
-                            std::to_string(p.last->speed_step).substr(0, 4))
+    std::cerr << "  " << p.last->map << " #" << p.last->instance << " " << bench_run_label(*p.last)
               << "   ";
   }
   if (p.done == p.total) std::cerr << "\n";
@@ -117,8 +113,8 @@ bool write_outputs(const std::vector<BenchRow>& rows, const BenchConfig& config,
     if (!r.valid) {
       ++invalid;
       std::cerr << "mapfkc bench: error: infeasible plan: " << r.map << " instance " << r.instance
-                << " seed " << r.seed << " " << r.mode << " " << r.heuristic << " " << r.speed_step
-                << r.fixed_speed << ": " << r.violations << " violations\n";
+                << " seed " << r.seed << " " << bench_run_label(r) << ": " << r.violations
+                << " violations\n";
     }
   }
   if (!f.csv.empty()) write_text_file_atomic(f.csv, format_bench_csv(rows));
@@ -151,11 +147,7 @@ int run_grid(const BenchFlags& f) {
 // and written (the rows' own verdicts are in the summary line).
 int run_merge(const BenchFlags& f) {
   check_outputs(f);
-  std::vector<BenchRow> rows;
-  for (const std::string& file : f.merge) {
-    std::vector<BenchRow> part = read_bench_csv(file);
-    rows.insert(rows.end(), part.begin(), part.end());
-  }
+  const std::vector<BenchRow> rows = merge_bench_csvs(f.merge);
   BenchConfig titles;  // the plot's titles name the model only
   titles.model = f.model.apply(Model{});
   write_outputs(rows, titles, f);

@@ -127,3 +127,142 @@ TEST_CASE("--merge and --map exclude each other, and bench without --map says so
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--map") != std::string::npos);
 }
+
+namespace {
+
+const std::string kHeader =
+    "map,agents,instance,seed,mode,heuristic,speed_step,fixed_speed,solved,runtime_s,sum_of_costs,"
+    "makespan,expansions,valid,violations\n";
+
+/// The rows of instances [first, last) of a grid, as bench writes them:
+/// per instance, each step x heuristic, then each fixed speed.
+std::string grid_rows(const std::string& map, int agents, std::uint64_t seed, int first, int last,
+                      const std::vector<std::string>& steps, const std::vector<std::string>& fixed,
+                      const std::string& valid = "1") {
+  std::string out;
+  for (int k = first; k < last; ++k) {
+    const std::string head = map + "," + std::to_string(agents) + "," + std::to_string(k) + "," +
+                             std::to_string(seed + k);
+    for (const std::string& step : steps) {
+      for (const char* h : {"h1", "h2"})
+        out += head + ",kinematic," + h + "," + step + ",,1,0.5,10,5,100," + valid + ",0\n";
+    }
+    for (const std::string& v : fixed)
+      out += head + ",fixed,,," + v + ",1,0.5,12,6,90," + valid + ",0\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "bench writes map names with commas, quotes and line breaks RFC 4180-quoted; --merge reads "
+    "them") {
+  ScratchDir dir;
+  // A copy of Map1 whose name holds a comma, quotes and a line break.
+  const std::string name = "we,ird \"map\"\nname.map";
+  std::filesystem::copy_file(mapfkc::test::samples("maps/map1.map"), dir / name);
+  const auto r = run_mapfkc(
+      "bench --map \"$(printf 'we,ird \"map\"\\nname.map')\" --agents 2 --speed-steps 1 "
+      "--heuristics h1 --fixed-speeds 1 --csv out.csv",
+      dir.path());
+  REQUIRE(r.exit_code == 0);
+  const std::string csv = slurp(dir / "out.csv");
+  CHECK(csv.find("\n\"we,ird \"\"map\"\"\nname.map\",2,0,1,kinematic,h1,1,,") != std::string::npos);
+  const auto merged = run_mapfkc("bench --merge out.csv --csv again.csv", dir.path());
+  CHECK(merged.exit_code == 0);
+  CHECK(merged.out.find("2 runs: 2 solved") != std::string::npos);
+  CHECK(slurp(dir / "again.csv") == csv);
+  // Quoting that bench never writes is refused with its line and column.
+  mapfkc::test::write_file(dir / "open.csv",
+                           kHeader + "\"map1.map,2,0,1,fixed,,,1,1,0.5,12,6,90,1,0\n");
+  auto bad = run_mapfkc("bench --merge open.csv --csv x.csv", dir.path());
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("open.csv: line 2, column 1: a quoted field is not closed") !=
+        std::string::npos);
+  mapfkc::test::write_file(dir / "stray.csv",
+                           kHeader + "map\"1.map,2,0,1,fixed,,,1,1,0.5,12,6,90,1,0\n");
+  bad = run_mapfkc("bench --merge stray.csv --csv x.csv", dir.path());
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("stray.csv: line 2, column 4: a quote inside an unquoted field") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "x.csv"));
+}
+
+TEST_CASE("--merge refuses a shard given twice, naming both files") {
+  ScratchDir dir;
+  const std::string part1 = kHeader + grid_rows("m.map", 4, 1, 0, 2, {"0.5", "1"}, {"1"});
+  const std::string part2 = kHeader + grid_rows("m.map", 4, 1, 2, 4, {"0.5", "1"}, {"1"});
+  mapfkc::test::write_file(dir / "a.csv", part1);
+  mapfkc::test::write_file(dir / "b.csv", part2);
+  mapfkc::test::write_file(dir / "copy.csv", part1);
+  CHECK(run_mapfkc("bench --merge a.csv b.csv --csv all.csv", dir.path()).exit_code == 0);
+  CHECK(slurp(dir / "all.csv") == kHeader + grid_rows("m.map", 4, 1, 0, 4, {"0.5", "1"}, {"1"}));
+  std::filesystem::remove(dir / "all.csv");
+  auto r = run_mapfkc("bench --merge a.csv b.csv a.csv --csv all.csv", dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("a.csv: is given twice to --merge (also as a.csv)") != std::string::npos);
+  r = run_mapfkc("bench --merge a.csv b.csv copy.csv --csv all.csv", dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("copy.csv: line 2: repeats the run m.map instance 0 kinematic h1 step 0.5 of "
+                   "a.csv line 2: the same shard given twice?") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "all.csv"));
+}
+
+TEST_CASE("--merge refuses shards of two configurations, naming what differs") {
+  ScratchDir dir;
+  mapfkc::test::write_file(dir / "a.csv",
+                           kHeader + grid_rows("m.map", 4, 1, 0, 3, {"0.5", "1"}, {"1"}));
+  struct Case {
+    std::string rows, message;
+  };
+  const Case cases[] = {
+      {grid_rows("m.map", 4, 7, 3, 6, {"0.5", "1"}, {"1"}), "--seed 7 in b.csv, --seed 1 in a.csv"},
+      {grid_rows("m.map", 6, 1, 3, 6, {"0.5", "1"}, {"1"}),
+       "m.map with 6 agents in b.csv, 4 in a.csv"},
+      {grid_rows("m.map", 4, 1, 3, 6, {"0.5"}, {"1"}), "speed steps 0.5,1 in a.csv, 0.5 in b.csv"},
+      {grid_rows("m.map", 4, 1, 3, 6, {"0.5", "1"}, {"1", "2"}),
+       "fixed speeds 1 in a.csv, 1,2 in b.csv"},
+      // A shard of a single cut instance: its runs are checked one by one.
+      {grid_rows("m.map", 4, 1, 3, 4, {"0.25"}, {}),
+       "h1 step 0.25 in b.csv; the instances of a.csv run speed steps 0.5,1 x heuristics h1,h2 "
+       "and fixed speeds 1"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.message);
+    mapfkc::test::write_file(dir / "b.csv", kHeader + c.rows);
+    const auto r = run_mapfkc("bench --merge a.csv b.csv --csv all.csv", dir.path());
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("b.csv: comes from another bench configuration than the CSVs before it (" +
+                     c.message + "); merge the shards of one grid") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "all.csv"));
+  }
+}
+
+TEST_CASE("--merge accepts trailing blank lines, not blank lines between rows") {
+  ScratchDir dir;
+  const std::string rows = grid_rows("m.map", 4, 1, 0, 1, {"1"}, {"1"});
+  mapfkc::test::write_file(dir / "a.csv", kHeader + rows + "\n\r\n\n");
+  auto r = run_mapfkc("bench --merge a.csv --csv all.csv", dir.path());
+  CHECK(r.exit_code == 0);
+  CHECK(slurp(dir / "all.csv") == kHeader + rows);
+  mapfkc::test::write_file(dir / "gap.csv", kHeader + "\n" + rows);
+  r = run_mapfkc("bench --merge gap.csv --csv gap_all.csv", dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("gap.csv: line 2, column 1: expected 15 comma-separated fields, found 1") !=
+        std::string::npos);
+}
+
+TEST_CASE("bench names a run's settings with their labels") {
+  // Issue 26, item 24: these read "fixed  02" and "kinematic h2 0.50".
+  ScratchDir dir;
+  mapfkc::test::write_file(dir / "a.csv",
+                           kHeader + grid_rows("m.map", 4, 1, 0, 1, {"0.5"}, {"2"}, "0"));
+  const auto r = run_mapfkc("bench --merge a.csv", dir.path());
+  CHECK(r.exit_code == 0);
+  CHECK(
+      r.err.find("infeasible plan: m.map instance 0 seed 1 kinematic h2 step 0.5: 0 violations") !=
+      std::string::npos);
+  CHECK(r.err.find("infeasible plan: m.map instance 0 seed 1 fixed speed 2: 0 violations") !=
+        std::string::npos);
+}
