@@ -260,8 +260,9 @@ void add_move(CellSeconds& seconds, const State& a, const State& b, double radiu
 /// that parking is not congestion.
 double arrival_for_good_s(const PlanAgent& agent) {
   const std::vector<State>& s = agent.states;
+  // Within a micrometre: a plan written with rounded coordinates is still at its goal.
   const auto at_goal = [&](const State& state) {
-    return state.x == agent.goal.x && state.y == agent.goal.y;
+    return std::abs(state.x - agent.goal.x) <= 1e-6 && std::abs(state.y - agent.goal.y) <= 1e-6;
   };
   std::size_t k = s.size() - 1;
   if (!at_goal(s[k])) return s[k].t;
