@@ -62,13 +62,12 @@ TEST_CASE("A* gives Dijkstra's lengths on warehouses and on random obstacles") {
 }
 
 TEST_CASE("A* searches the cells between the ends, not the whole map") {
-  // An open 2000x2000 map: Dijkstra to a goal 10 cells away takes ~300
-  // cells; a far goal straight across the map takes about the cells on
-  // the way.
+  // An open 2000x2000 map: Dijkstra to the far corner opens nearly all of
+  // its 4 million cells; A* opens about the 1990 cells on the way.
   const Grid grid = random_grid(2000, 2000, 0.0, 7);
   OctileSearch search(grid);
   CHECK(search.length({5, 5}, {1995, 1990}) == doctest::Approx(5 + 1985 * std::sqrt(2.0)));
-  CHECK(search.expanded() < 20000);
+  CHECK(search.expanded() < 4000);  // about one a step: ties are exact
   CHECK(search.length({5, 5}, {5, 5}) == 0.0);
   CHECK(search.length({0, 0}, {3, 4}) == doctest::Approx(1 + 3 * std::sqrt(2.0)));
 }
