@@ -31,6 +31,10 @@ std::string csv_field(const std::string& text) {
   return out + '"';
 }
 
+/// The modes that run one speed throughout: the fixed-speed baseline, and a
+/// fixed-speed plan run by the executor; both carry fixed_speed.
+bool is_baseline(const std::string& mode) { return mode == "fixed" || mode == "execute"; }
+
 std::string number_text(double value) {
   std::ostringstream out;
   out.precision(10);
@@ -49,7 +53,7 @@ std::string format_bench_csv(const std::vector<BenchRow>& rows) {
         << r.mode << ',' << r.heuristic << ',';
     if (r.mode == "kinematic") out << r.speed_step;
     out << ',';
-    if (r.mode == "fixed") out << r.fixed_speed;
+    if (is_baseline(r.mode)) out << r.fixed_speed;
     out << ',' << (r.solved ? 1 : 0) << ',' << r.runtime_s << ',' << r.sum_of_costs << ','
         << r.makespan << ',' << r.expansions << ',' << (r.valid ? 1 : 0) << ',' << r.violations
         << '\n';
@@ -58,7 +62,7 @@ std::string format_bench_csv(const std::vector<BenchRow>& rows) {
 }
 
 std::string bench_run_label(const BenchRow& row) {
-  if (row.mode == "fixed") return "fixed speed " + number_text(row.fixed_speed);
+  if (is_baseline(row.mode)) return row.mode + " speed " + number_text(row.fixed_speed);
   return row.mode + " " + row.heuristic + " step " + number_text(row.speed_step);
 }
 
@@ -229,12 +233,12 @@ BenchRow parse_row(const CsvRow& f) {
     }
     r.speed_step = f.number(6);
     if (!f.text(7).empty()) f.fail(7, "expected nothing for a kinematic run");
-  } else if (r.mode == "fixed") {
+  } else if (is_baseline(r.mode)) {
     if (!r.heuristic.empty()) f.fail(5, "expected nothing for a fixed-speed run");
     if (!f.text(6).empty()) f.fail(6, "expected nothing for a fixed-speed run");
     r.fixed_speed = f.number(7);
   } else {
-    f.fail(4, "expected kinematic or fixed");
+    f.fail(4, "expected kinematic, fixed or execute");
   }
   r.solved = f.flag(8);
   r.runtime_s = f.number(9);
@@ -297,14 +301,15 @@ std::string run_text(const BenchRow& r) {
 }
 
 /// The runs one instance makes in a grid, in order: its speed steps x
-/// heuristics, then its fixed speeds.
+/// heuristics, its fixed speeds, its executed fixed speeds.
 struct InstanceRuns {
   std::vector<std::pair<std::string, double>> kinematic;  // heuristic, step
   std::vector<double> fixed;
+  std::vector<double> execute;
   std::string file;  // where this was seen
 
   friend bool operator==(const InstanceRuns& a, const InstanceRuns& b) {
-    return a.kinematic == b.kinematic && a.fixed == b.fixed;
+    return a.kinematic == b.kinematic && a.fixed == b.fixed && a.execute == b.execute;
   }
 };
 
@@ -337,8 +342,11 @@ std::string difference(const InstanceRuns& a, const InstanceRuns& b) {
   if (heuristics_a != heuristics_b)
     return both("heuristics", list_text(heuristics_a), list_text(heuristics_b));
   if (a.fixed != b.fixed) return both("fixed speeds", list_text(a.fixed), list_text(b.fixed));
-  return both("runs per instance", std::to_string(a.kinematic.size() + a.fixed.size()),
-              std::to_string(b.kinematic.size() + b.fixed.size()));
+  if (a.execute != b.execute)
+    return both("executed speeds", list_text(a.execute), list_text(b.execute));
+  return both("runs per instance",
+              std::to_string(a.kinematic.size() + a.fixed.size() + a.execute.size()),
+              std::to_string(b.kinematic.size() + b.fixed.size() + b.execute.size()));
 }
 
 [[noreturn]] void refuse_mix(const std::string& file, const std::string& what) {
@@ -358,9 +366,11 @@ class GridCheck {
       check_agents(file, r);
       check_repeat(file, csv.lines[i], r);
       if (i == 0 || r.map != csv.rows[i - 1].map || r.instance != csv.rows[i - 1].instance)
-        blocks.push_back({{}, {}, file});
+        blocks.push_back({{}, {}, {}, file});
       if (r.mode == "fixed") {
         blocks.back().fixed.push_back(r.fixed_speed);
+      } else if (r.mode == "execute") {
+        blocks.back().execute.push_back(r.fixed_speed);
       } else {
         blocks.back().kinematic.emplace_back(r.heuristic, r.speed_step);
       }
@@ -387,7 +397,8 @@ class GridCheck {
         add_once(steps, step), add_once(heuristics, h);
       return "the instances of " + whole_->file + " run speed steps " + list_text(steps) +
              " x heuristics " + list_text(heuristics) + " and fixed speeds " +
-             list_text(whole_->fixed);
+             list_text(whole_->fixed) +
+             (whole_->execute.empty() ? "" : ", executed " + list_text(whole_->execute));
     };
     for (const InstanceRuns& part : pending_) {
       for (const auto& [h, step] : part.kinematic) {
@@ -401,6 +412,12 @@ class GridCheck {
         if (std::find(whole_->fixed.begin(), whole_->fixed.end(), v) == whole_->fixed.end()) {
           refuse_mix(part.file,
                      "fixed speed " + number_text(v) + " in " + part.file + "; " + settings());
+        }
+      }
+      for (const double v : part.execute) {
+        if (std::find(whole_->execute.begin(), whole_->execute.end(), v) == whole_->execute.end()) {
+          refuse_mix(part.file,
+                     "executed speed " + number_text(v) + " in " + part.file + "; " + settings());
         }
       }
     }

@@ -48,13 +48,17 @@ void write_bench_plot(const std::vector<BenchRow>& rows, const BenchConfig& conf
   std::vector<render::PlotPanel> panels;
   for (const std::string& map : maps_in_order(rows)) {
     std::map<std::string, SeriesMeans> kinematic;  // by heuristic
-    std::map<double, SeriesMeans> fixed;           // by fixed speed, key 0
+    // The one-speed methods by (executed, speed), key 0: the fixed-speed
+    // baselines first, then the same plans run by the executor.
+    std::map<std::pair<bool, double>, SeriesMeans> fixed;
     int agents = 0;
     for (const BenchRow& r : rows) {
       if (r.map != map) continue;
       agents = r.agents;
-      SeriesMeans& s = r.mode == "fixed" ? fixed[r.fixed_speed] : kinematic[r.heuristic];
-      const double key = r.mode == "fixed" ? 0.0 : r.speed_step;
+      const bool one_speed = r.mode != "kinematic";
+      SeriesMeans& s =
+          one_speed ? fixed[{r.mode == "execute", r.fixed_speed}] : kinematic[r.heuristic];
+      const double key = one_speed ? 0.0 : r.speed_step;
       s.runtime[key].add(r.runtime_s);
       if (r.solved) s.cost[key].add(r.sum_of_costs);
     }
@@ -72,8 +76,9 @@ void write_bench_plot(const std::vector<BenchRow>& rows, const BenchConfig& conf
       runtime.series.push_back(std::move(rt));
       cost.series.push_back(std::move(c));
     }
-    for (const auto& [speed, means] : fixed) {
-      const std::string label = "fixed speed " + number(speed) + " m/s";
+    for (const auto& [method, means] : fixed) {
+      const auto& [executed, speed] = method;
+      const std::string label = (executed ? "execute " : "fixed speed ") + number(speed) + " m/s";
       runtime.series.push_back({label, {}, means.runtime.at(0.0).value()});
       if (means.cost.count(0.0)) cost.series.push_back({label, {}, means.cost.at(0.0).value()});
     }

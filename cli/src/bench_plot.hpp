@@ -1,6 +1,7 @@
 // The benchmark's plot, after the paper's Fig. 3: per map, average runtime
 // and average sum of costs against the speed step, one line per heuristic,
-// horizontal lines for the fixed-speed baselines.
+// horizontal lines for the fixed-speed baselines ("fixed speed V m/s") and
+// for executed fixed-speed plans ("execute V m/s"), each its own method.
 #pragma once
 
 #include <filesystem>

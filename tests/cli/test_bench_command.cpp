@@ -266,3 +266,35 @@ TEST_CASE("bench names a run's settings with their labels") {
   CHECK(r.err.find("infeasible plan: m.map instance 0 seed 1 fixed speed 2: 0 violations") !=
         std::string::npos);
 }
+
+TEST_CASE(
+    "--merge reads the executor's rows (mode execute) as it reads fixed ones, and plots them") {
+  ScratchDir dir;
+  std::string rows = grid_rows("m.map", 4, 1, 0, 3, {"1"}, {"1"});
+  // After each instance's fixed-speed run, the same plan run by the executor.
+  std::string with_execute;
+  std::size_t begin = 0;
+  while (begin < rows.size()) {
+    const std::size_t end = rows.find('\n', begin) + 1;
+    const std::string line = rows.substr(begin, end - begin);
+    with_execute += line;
+    if (line.find(",fixed,") != std::string::npos) {
+      std::string executed = line;
+      executed.replace(executed.find(",fixed,"), 7, ",execute,");
+      with_execute += executed;
+    }
+    begin = end;
+  }
+  mapfkc::test::write_file(dir / "a.csv", kHeader + with_execute);
+  const auto r = run_mapfkc("bench --merge a.csv --csv all.csv --plot all.png", dir.path());
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("12 runs: 12 solved") != std::string::npos);
+  CHECK(slurp(dir / "all.csv") == kHeader + with_execute);
+  CHECK(std::filesystem::file_size(dir / "all.png") > 1000);
+  // An executed speed the other shard's instances do not run is a mix.
+  mapfkc::test::write_file(dir / "b.csv", kHeader + "m.map,4,3,4,execute,,,2,1,0.5,12,6,90,1,0\n");
+  const auto mixed = run_mapfkc("bench --merge a.csv b.csv --csv mixed.csv", dir.path());
+  CHECK(mixed.exit_code == 2);
+  CHECK(mixed.err.find("executed speed 2 in b.csv; the instances of a.csv run speed steps 1 x "
+                       "heuristics h1,h2 and fixed speeds 1, executed 1") != std::string::npos);
+}
