@@ -59,6 +59,11 @@ TEST_CASE("A* gives Dijkstra's lengths on warehouses and on random obstacles") {
   // Unreachable goals (-1) and blocked ends included.
   check_against_dijkstra(random_grid(40, 30, 0.3, 3), 400, 4);
   check_against_dijkstra(random_grid(25, 25, 0.45, 5), 400, 6);
+  // Many densities of obstacles, so that ties and detours of every kind occur.
+  for (int k = 0; k < 8; ++k) {
+    CAPTURE(k);
+    check_against_dijkstra(random_grid(30 + k, 20 + 2 * k, 0.05 + 0.05 * k, 10 + k), 300, 20 + k);
+  }
 }
 
 TEST_CASE("A* searches the cells between the ends, not the whole map") {
