@@ -38,7 +38,8 @@ std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "
 // (1, 0) at step 1 and is held there to the makespan, step 9, as lacam
 // writes every agent at every step; agent 1 walks all nine steps.
 const std::string kLacam = quoted(mapfkc::test::data("render/parked_lacam.txt")) +
-                           " --import lacam --map " + quoted(mapfkc::test::data("render/parked_lacam.map"));
+                           " --import lacam --map " +
+                           quoted(mapfkc::test::data("render/parked_lacam.map"));
 
 }  // namespace
 
