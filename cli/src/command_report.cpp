@@ -13,7 +13,9 @@
 #include "commands.hpp"
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/render/review.hpp"
 #include "mapfkc/validator/validator.hpp"
@@ -31,8 +33,33 @@ struct ReportFlags {
   double speed = 1;
   double lead = 3;
   double tolerance = 1e-6;
+  std::string video;  // "on", "off" or empty: on up to kVideoByDefaultMaxAgents agents
   ModelFlags model;
 };
+
+/// `value` with every string and key that is not UTF-8 escaped (printable()):
+/// an importer copies the file's name into the plan's metadata, and the page
+/// embeds that as JSON, which must be UTF-8 (issue 26, item 5).
+Json valid_utf8(const Json& value) {
+  if (value.is_string()) {
+    const std::string& text = value.get_ref<const std::string&>();
+    return is_valid_utf8(text) ? value : Json(printable(text, text.size() * 4 + 4));
+  }
+  if (value.is_array()) {
+    Json out = Json::array();
+    for (const Json& item : value) out.push_back(valid_utf8(item));
+    return out;
+  }
+  if (value.is_object()) {
+    Json out = Json::object();
+    for (auto it = value.begin(); it != value.end(); ++it) {
+      const std::string& key = it.key();
+      out[is_valid_utf8(key) ? key : printable(key, key.size() * 4 + 4)] = valid_utf8(it.value());
+    }
+    return out;
+  }
+  return value;
+}
 
 Report report_for(const Plan& plan, const ReportFlags& f) {
   if (!f.report.empty()) {
@@ -40,7 +67,9 @@ Report report_for(const Plan& plan, const ReportFlags& f) {
       throw InputError("--report", "",
                        "the model flags judge the plan here; a given report has its own limits");
     }
-    return read_report(f.report);
+    Report report = read_report(f.report);
+    check_report_of_plan(report, f.report, plan, f.plan);
+    return report;
   }
   validator::ValidatorOptions o;
   o.radius_m = f.model.radius;
@@ -58,17 +87,28 @@ int run_report(const ReportFlags& f) {
   options.video.fps = f.fps;
   options.video.speed = f.speed;
   options.lead_s = f.lead;
-  options.title = std::filesystem::path(f.plan).filename().string();
-  const Plan plan = f.import.load(f.plan);
+  // The page and its JSON need valid UTF-8; a file name need not be one.
+  options.title = printable(std::filesystem::path(f.plan).filename().string(), 200);
+  Plan plan = f.import.load(f.plan);
+  plan.planner = valid_utf8(plan.planner);
+  // The page names the map by its file name; the map is read already, so
+  // only that name is made printable.
+  if (!plan.map.embedded()) {
+    const std::string name = plan.map.file.filename().string();
+    plan.map.file.replace_filename(printable(name, name.size() * 4 + 4));
+  }
   const Report report = report_for(plan, f);
+  options.write_video =
+      f.video.empty() ? plan.agents.size() <= render::kVideoByDefaultMaxAgents : f.video == "on";
   const render::ReviewFiles files = render::write_review(plan, report, options, f.out);
   for (const std::string& warning : files.video.warnings)
     std::cerr << "mapfkc report: warning: " << warning << "\n";
   std::cout << "wrote " << files.index.string() << ": "
-            << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violations.size()
-            << (report.violations.size() == 1 ? " violation" : " violations") << "; "
-            << files.video.frames << " frames of video, a chart of " << files.chart.agents.size()
-            << " agents\n";
+            << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violation_total()
+            << (report.violation_total() == 1 ? " violation" : " violations") << "; "
+            << (options.write_video ? std::to_string(files.video.frames) + " frames of video"
+                                    : std::string("no video"))
+            << ", a chart of " << files.chart.agents.size() << " agents\n";
   return report.valid ? 0 : 1;
 }
 
@@ -78,10 +118,11 @@ void add_report_command(CLI::App& app, int& exit_code) {
   auto flags = std::make_shared<ReportFlags>();
   CLI::App* cmd = app.add_subcommand(
       "report",
-      "A review page of a plan: DIR/index.html with the verdict, a summary, the violation\n"
-      "table (a click seeks the replay video there), the replay video, the velocity\n"
-      "chart, the violation sheet and the heatmap; every file local, so it opens from\n"
-      "file:// or a CI artifact. Exit 0 feasible, 1 infeasible, 2 bad input.\n"
+      "A review page of a plan: DIR/index.html with the verdict, a summary, an interactive\n"
+      "replay (scrub, zoom, hover and follow any agent), the violation table (a click shows\n"
+      "the violation in the replay and the video), the velocity chart, the violation sheet,\n"
+      "the heatmap and the replay video; every file local, so it opens from file:// or a\n"
+      "CI artifact. Exit 0 feasible, 1 infeasible, 2 bad input.\n"
       "  mapfkc report PLAN.json [--report R.json] -o DIR\n"
       "  mapfkc report --import KIND|auto FILE --map FILE.map [--dt S] [--a-max A …] -o DIR");
   cmd->add_option("plan", flags->plan,
@@ -95,6 +136,10 @@ void add_report_command(CLI::App& app, int& exit_code) {
       ->check(positive_number());
   cmd->add_option("--speed", flags->speed, "Plan seconds per video second (default 1)")
       ->check(positive_number());
+  cmd->add_option("--video", flags->video,
+                  "Write replay.mp4 beside the page's own replay: on|off (default on up to " +
+                      std::to_string(render::kVideoByDefaultMaxAgents) + " agents, off above)")
+      ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--lead", flags->lead,
                   "Plan seconds shown before a violation when its row is clicked (default 3)")
       ->check(non_negative_number());
