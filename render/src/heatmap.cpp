@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "colour_map.hpp"
@@ -102,13 +103,20 @@ bool disk_overlaps_cell(double x, double y, double radius, int cx, int cy) {
   return dx * dx + dy * dy < radius * radius;
 }
 
-/// The cells a disk of `radius` at (x, y) overlaps.
+/// A cell index range [first, last] of one axis, cut to the map's `size`
+/// cells before it becomes an int (a huge disk or a far state stay cheap).
+std::pair<int, int> cell_range(double low, double high, int size) {
+  const double first = std::max(0.0, std::floor(low + 0.5));
+  const double last = std::min(size - 1.0, std::ceil(high - 0.5));
+  if (!(first <= last)) return {0, -1};
+  return {static_cast<int>(first), static_cast<int>(last)};
+}
+
+/// The cells of a `grid` a disk of `radius` at (x, y) overlaps.
 template <class Visit>
-void cells_under_disk(double x, double y, double radius, Visit visit) {
-  const int x0 = static_cast<int>(std::floor(x - radius + 0.5));
-  const int x1 = static_cast<int>(std::ceil(x + radius - 0.5));
-  const int y0 = static_cast<int>(std::floor(y - radius + 0.5));
-  const int y1 = static_cast<int>(std::ceil(y + radius - 0.5));
+void cells_under_disk(const Grid& grid, double x, double y, double radius, Visit visit) {
+  const auto [x0, x1] = cell_range(x - radius, x + radius, grid.width());
+  const auto [y0, y1] = cell_range(y - radius, y + radius, grid.height());
   for (int cy = y0; cy <= y1; ++cy) {
     for (int cx = x0; cx <= x1; ++cx) {
       if (disk_overlaps_cell(x, y, radius, cx, cy)) visit(cx, cy);
@@ -218,13 +226,14 @@ std::vector<Piece> monotone_pieces(const State& a, const State& b) {
 /// u in which the disk overlaps it, turned into times on each monotone piece.
 /// The u outside [0, 1] of an inconsistent segment is held at its end, as
 /// pose_between holds it.
-void add_move(CellSeconds& seconds, const State& a, const State& b, double radius, double to) {
+void add_move(CellSeconds& seconds, const Grid& grid, const State& a, const State& b, double radius,
+              double to) {
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
   const std::vector<Piece> pieces = monotone_pieces(a, b);
   const double reach = radius + 0.5;
-  const int y_first = static_cast<int>(std::floor(std::min(a.y, b.y) - reach + 0.5));
-  const int y_last = static_cast<int>(std::ceil(std::max(a.y, b.y) + reach - 0.5));
+  const auto [y_first, y_last] =
+      cell_range(std::min(a.y, b.y) - reach, std::max(a.y, b.y) + reach, grid.height());
   for (int cy = y_first; cy <= y_last; ++cy) {
     // The columns this row can touch: the segment's x over the u at which
     // its y is within reach of the row, widened by the reach.
@@ -232,8 +241,8 @@ void add_move(CellSeconds& seconds, const State& a, const State& b, double radiu
     if (rows.empty()) continue;
     const double xa = a.x + dx * rows.lo;
     const double xb = a.x + dx * rows.hi;
-    const int x_first = static_cast<int>(std::floor(std::min(xa, xb) - reach + 0.5));
-    const int x_last = static_cast<int>(std::ceil(std::max(xa, xb) + reach - 0.5));
+    const auto [x_first, x_last] =
+        cell_range(std::min(xa, xb) - reach, std::max(xa, xb) + reach, grid.width());
     for (int cx = x_first; cx <= x_last; ++cx) {
       const Span span = overlap_span(a.x, a.y, dx, dy, radius, cx, cy);
       if (span.empty()) continue;
@@ -289,9 +298,10 @@ CellSeconds accumulate(const Plan& plan, HeatmapQuantity what) {
                       to);
         }
       } else if (still) {
-        cells_under_disk(a.x, a.y, radius, [&](int cx, int cy) { seconds.add(cx, cy, a.t, to); });
+        cells_under_disk(plan.map.grid, a.x, a.y, radius,
+                         [&](int cx, int cy) { seconds.add(cx, cy, a.t, to); });
       } else {
-        add_move(seconds, a, b, radius, to);
+        add_move(seconds, plan.map.grid, a, b, radius, to);
       }
     }
   }

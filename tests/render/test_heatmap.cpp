@@ -111,6 +111,15 @@ TEST_CASE("the heatmap's closed form agrees with fine sampling on every cell") {
   CHECK(busiest > 1.0);
 }
 
+TEST_CASE("a disk wider than the map covers every cell, as cheaply as a small one") {
+  Plan plan = one_agent_plan();
+  plan.agents[0].model = plan.model;
+  plan.agents[0].model->radius_m = 1e9;  // positive, so a plan may say it
+  plan.agents[0].goal = {0, 0};          // never reached: every state counts
+  for (const double s : heatmap_seconds(plan, HeatmapQuantity::occupancy))
+    CHECK(s == doctest::Approx(7.0));
+}
+
 TEST_CASE("the heatmap counts a cell once when two agents are there at once") {
   Plan plan = one_agent_plan();
   PlanAgent other = plan.agents[0];
