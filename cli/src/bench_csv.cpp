@@ -434,8 +434,10 @@ class GridCheck {
     }
   }
   void check_agents(const std::string& file, const BenchRow& r) {
+    // Across files only: one grid may run two maps of one file name (from
+    // two folders) with their own agents.
     const auto [it, added] = agents_.try_emplace(r.map, r.agents, file);
-    if (!added && it->second.first != r.agents) {
+    if (!added && it->second.second != file && it->second.first != r.agents) {
       refuse_mix(file, r.map + " with " + std::to_string(r.agents) + " agents in " + file + ", " +
                            std::to_string(it->second.first) + " in " + it->second.second);
     }
