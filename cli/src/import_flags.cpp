@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/import/importer.hpp"
 
 namespace mapfkc::cli {
@@ -23,6 +24,10 @@ ImportOptions options_from(const ImportFlags& f, std::string_view kind) {
   refuse_unless(f.lorr_paths.empty() || kind == "lorr", "--lorr-paths", "--import lorr");
   refuse_unless(f.scen.empty() || kind == "tracker", "--scen", "--import tracker");
   refuse_unless(!f.scen_agents || kind == "tracker", "--scen-agents", "--import tracker");
+  // The XML logs time every section themselves: a --dt would be ignored.
+  refuse_unless(!f.dt || (kind != "ccbs" && kind != "aasipp"), "--dt",
+                "the grid formats (lacam, lorr, tracker, libmrp, eecbs); a " + std::string(kind) +
+                    " log gives every section its duration");
   ImportOptions o;
   if (!f.map.empty()) o.map = f.map;
   if (f.dt) {
@@ -78,7 +83,9 @@ Plan ImportFlags::load(const std::string& input) const {
   }
   const Importer& importer = kind == "auto" ? detect_importer(input) : find_importer(kind);
   if (kind == "auto") {
-    std::cerr << "mapfkc: --import auto: reading " << input << " as " << importer.name << "\n";
+    // Escaped as in error messages: a file name can hold terminal escapes.
+    std::cerr << "mapfkc: --import auto: reading " << printable(input, 1024) << " as "
+              << importer.name << "\n";
   }
   return importer.read(input, options_from(*this, importer.name));
 }

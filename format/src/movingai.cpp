@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <queue>
 
 #include "mapfkc/format/file_io.hpp"
@@ -14,8 +15,10 @@ namespace mapfkc {
 
 Grid parse_movingai_map(std::string_view text, const std::string& file) {
   TextLines lines(text, file);
+  std::optional<TextLine> pending;  // a first line that is already `height`
   auto header_value = [&](std::string_view key) {
-    TextLine line = lines.next_nonblank();
+    TextLine line = pending ? *pending : lines.next_nonblank();
+    pending.reset();
     std::vector<std::string_view> words = split_words(line.text);
     if (words.size() != 2 || words[0] != key) {
       line.fail(
@@ -28,8 +31,14 @@ Grid parse_movingai_map(std::string_view text, const std::string& file) {
     // have its first line printed.
     TextLine first = lines.next_nonblank();
     const std::vector<std::string_view> words = split_words(first.text);
-    if (words.size() != 2 || words[0] != "type")
-      first.fail(1, "not a MovingAI map: it does not begin with 'type <value>'");
+    // The `type` line is optional, as in lacam's reader: Kei18's
+    // mapf-visualizer ships its tunnel.map starting at `height`.
+    if (words.size() == 2 && words[0] == "height") {
+      pending = first;
+    } else if (words.size() != 2 || words[0] != "type") {
+      first.fail(1,
+                 "not a MovingAI map: it does not begin with 'type <value>' or 'height <value>'");
+    }
   }
   auto [height_line, height_text] = header_value("height");
   const int height = parse_int(height_line, height_text, "height");
@@ -94,6 +103,24 @@ void write_movingai_map(const Grid& grid, const std::filesystem::path& path) {
   write_text_file_atomic(path, format_movingai_map(grid));
 }
 
+namespace {
+
+/// The tab-separated fields of a line, each trimmed of spaces around it.
+std::vector<std::string_view> split_tabs(std::string_view text) {
+  std::vector<std::string_view> fields;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t tab = text.find('\t', begin);
+    fields.push_back(trim(text.substr(begin, tab == std::string_view::npos ? tab : tab - begin)));
+    if (tab == std::string_view::npos) break;
+    begin = tab + 1;
+  }
+  while (!fields.empty() && fields.back().empty()) fields.pop_back();  // a trailing tab
+  return fields;
+}
+
+}  // namespace
+
 std::vector<ScenEntry> parse_scen(std::string_view text, const std::string& file) {
   TextLines lines(text, file);
   std::vector<ScenEntry> entries;
@@ -101,7 +128,12 @@ std::vector<ScenEntry> parse_scen(std::string_view text, const std::string& file
   while (!lines.done()) {
     TextLine line = lines.next();
     if (trim(line.text).empty()) continue;
-    std::vector<std::string_view> words = split_words(line.text);
+    // MovingAI's lines are tab-separated, so a map name may hold spaces
+    // ("my map.map"); lines without a tab are split on spaces, as older
+    // files and hand-written ones are.
+    std::vector<std::string_view> words = line.text.find('\t') == std::string_view::npos
+                                              ? split_words(line.text)
+                                              : split_tabs(line.text);
     if (first && !words.empty() && words[0] == "version") {
       first = false;
       continue;
@@ -138,6 +170,12 @@ std::string format_scen(const std::vector<ScenEntry>& entries) {
   std::string text = "version 1\n";
   char length[64];
   for (const ScenEntry& e : entries) {
+    // A tab or line break would split the field when the file is read back.
+    if (e.map_name.find_first_of("\t\n\r") != std::string::npos || e.map_name.empty()) {
+      throw InputError(e.map_name, "",
+                       "a .scen names its map in a tab-separated field: the map's file name "
+                       "must not be empty or hold a tab or a line break");
+    }
     std::snprintf(length, sizeof length, "%.8f", e.optimal_length);
     text += std::to_string(e.bucket) + "\t" + e.map_name + "\t" + std::to_string(e.map_width) +
             "\t" + std::to_string(e.map_height) + "\t" + std::to_string(e.start.x) + "\t" +

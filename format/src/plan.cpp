@@ -8,6 +8,18 @@
 #include "stream_reader.hpp"
 
 namespace mapfkc {
+
+double arrival_time(const PlanAgent& agent) {
+  if (agent.states.empty()) return 0.0;
+  constexpr double kAt = 1e-9;  // m: standing at the goal
+  auto at_goal = [&](const State& s) {
+    return std::abs(s.x - agent.goal.x) <= kAt && std::abs(s.y - agent.goal.y) <= kAt && s.v == 0.0;
+  };
+  std::size_t k = agent.states.size();
+  while (k > 0 && at_goal(agent.states[k - 1])) --k;
+  if (k == agent.states.size()) return agent.states.back().t;  // not at its goal at the end
+  return agent.states[k].t;
+}
 namespace fs = std::filesystem;
 
 std::size_t Plan::state_count() const {

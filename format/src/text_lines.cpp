@@ -14,6 +14,11 @@ void TextLine::fail(int column, const std::string& message) const {
                    message);
 }
 
+std::string_view without_utf8_bom(std::string_view text) {
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  return text;
+}
+
 TextLine TextLines::next() {
   const std::size_t end = text_.find('\n', position_);
   const std::size_t stop = end == std::string_view::npos ? text_.size() : end;

@@ -6,6 +6,8 @@
 
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/text_lines.hpp"
 #include "mapfkc/import/aasipp_import.hpp"
 #include "mapfkc/import/ccbs_import.hpp"
 #include "mapfkc/import/lacam_import.hpp"
@@ -26,18 +28,41 @@ MapRef required_map(const ImportOptions& options, std::string_view kind) {
   return read_map_file(*options.map);
 }
 
+/// What mapfkc writes, it reads: an imported plan whose times, coordinates
+/// or speeds lie beyond a plan's own bounds (limits::kMaxStateMagnitude,
+/// e.g. a long Tracker plan at --dt 1e6) is refused here rather than
+/// written into a plan or report that `validate` then refuses.
+Plan within_bounds(Plan plan, const std::filesystem::path& file) {
+  for (const PlanAgent& agent : plan.agents) {
+    for (const State& s : agent.states) {
+      for (const auto& [value, what] : {std::pair{s.t, "time"}, std::pair{s.x, "x"},
+                                        std::pair{s.y, "y"}, std::pair{s.v, "speed"}}) {
+        if (std::isfinite(value) && std::abs(value) <= limits::kMaxStateMagnitude) continue;
+        std::ostringstream text;
+        text << "agent " << agent.id << " reaches a " << what << " of " << value
+             << ", beyond a plan's limit of " << limits::kMaxStateMagnitude;
+        if (std::string_view(what) == "time") text << " s (a smaller --dt may fit)";
+        throw InputError(file.string(), "", text.str());
+      }
+    }
+  }
+  return plan;
+}
+
 bool lacam_recognises(std::string_view head) {
   return head.find("solution=") != std::string_view::npos || head.rfind("agents=", 0) == 0 ||
          head.rfind("0:(", 0) == 0;
 }
 
 Plan lacam_read(const std::filesystem::path& file, const ImportOptions& options) {
-  return read_lacam_solution(file, required_map(options, "lacam"), options.dt_or_default());
+  return within_bounds(
+      read_lacam_solution(file, required_map(options, "lacam"), options.dt_or_default()), file);
 }
 
 Plan lorr_read(const std::filesystem::path& file, const ImportOptions& options) {
-  return read_lorr_output(file, required_map(options, "LoRR"), options.dt_or_default(),
-                          options.lorr_paths);
+  return within_bounds(read_lorr_output(file, required_map(options, "LoRR"),
+                                        options.dt_or_default(), options.lorr_paths),
+                       file);
 }
 
 Plan tracker_read(const std::filesystem::path& file, const ImportOptions& options) {
@@ -45,8 +70,10 @@ Plan tracker_read(const std::filesystem::path& file, const ImportOptions& option
     throw InputError("--scen", "",
                      "an imported MAPF Tracker plan needs --scen FILE.scen (its starts and goals)");
   }
-  return read_tracker_solution(file, required_map(options, "MAPF Tracker"), *options.scen,
-                               options.scen_agents, options.dt_or_default());
+  return within_bounds(
+      read_tracker_solution(file, required_map(options, "MAPF Tracker"), *options.scen,
+                            options.scen_agents, options.dt_or_default()),
+      file);
 }
 
 Plan libmrp_read(const std::filesystem::path& file, const ImportOptions& options) {
@@ -54,20 +81,21 @@ Plan libmrp_read(const std::filesystem::path& file, const ImportOptions& options
     throw InputError("--map", "",
                      "an imported libmrp schedule needs --map (its input YAML or a map)");
   }
-  return read_lmrp_schedule(file, *options.map, options.dt_or_default());
+  return within_bounds(read_lmrp_schedule(file, *options.map, options.dt_or_default()), file);
 }
 
 Plan ccbs_read(const std::filesystem::path& file, const ImportOptions& options) {
-  return read_ccbs_log(file, options.map);
+  return within_bounds(read_ccbs_log(file, options.map), file);
 }
 
 Plan aasipp_read(const std::filesystem::path& file, const ImportOptions& options) {
-  return read_aasipp_log(file, options.map);
+  return within_bounds(read_aasipp_log(file, options.map), file);
 }
 
 Plan paths_read(const std::filesystem::path& file, const ImportOptions& options) {
   if (!options.map) throw InputError("--map", "", "an imported eecbs paths file needs --map FILE");
-  return read_agent_paths(file, read_map_file(*options.map), options.dt_or_default());
+  return within_bounds(read_agent_paths(file, read_map_file(*options.map), options.dt_or_default()),
+                       file);
 }
 
 constexpr std::array kImporters{
@@ -127,7 +155,8 @@ const Importer& find_importer(std::string_view name, const std::string& flag) {
 }
 
 const Importer& detect_importer(const std::filesystem::path& file) {
-  const std::string head = read_file_head(file, 4096);
+  const std::string bytes = read_file_head(file, 4096);
+  const std::string_view head = without_utf8_bom(bytes);
   for (const Importer& importer : kImporters) {
     if (importer.recognises(head)) return importer;
   }

@@ -11,6 +11,7 @@
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/import/classical_path.hpp"
+#include "mapfkc/import/importer.hpp"
 #include "mapfkc/import/map_file.hpp"
 
 namespace mapfkc {
@@ -145,11 +146,21 @@ std::vector<Entry> read_entries(const YamlReader& yaml, const YAML::Node& list, 
   return entries;
 }
 
-/// One cell per timestep from the first entry's t: a gap is a wait in the
-/// earlier cell, then the move in the last step.
-std::vector<Cell> fill_timesteps(const YamlReader& yaml, const std::vector<Entry>& entries,
-                                 const std::string& name) {
-  std::vector<Cell> path{entries.front().cell};
+/// The cells of a schedule with each time gap cut to one wait: `ticks[i]` is
+/// the timestep of `cells[i]` since the first entry. A gap is a wait in the
+/// earlier cell, then the move in the last step; since the writer merges a
+/// wait into one interval, the states of the short path only need their
+/// times mapped back (timed_states), so memory follows the entries, not
+/// the numbers in `t`.
+struct SparsePath {
+  std::vector<Cell> cells;
+  std::vector<long long> ticks;
+};
+
+SparsePath fill_timesteps(const YamlReader& yaml, const std::vector<Entry>& entries,
+                          const std::string& name) {
+  SparsePath path{{entries.front().cell}, {0}};
+  const long long t0 = entries.front().t;
   for (std::size_t k = 1; k < entries.size(); ++k) {
     const Entry& a = entries[k - 1];
     const Entry& b = entries[k];
@@ -158,10 +169,26 @@ std::vector<Cell> fill_timesteps(const YamlReader& yaml, const std::vector<Entry
                             std::to_string(a.cell.y) + ") to (" + std::to_string(b.cell.x) + ", " +
                             std::to_string(b.cell.y) + "); a step moves at most one cell");
     }
-    path.insert(path.end(), static_cast<std::size_t>(b.t - a.t - 1), a.cell);
-    path.push_back(b.cell);
+    if (b.t - a.t > 1) {
+      path.cells.push_back(a.cell);
+      path.ticks.push_back(static_cast<long long>(b.t) - 1 - t0);
+    }
+    path.cells.push_back(b.cell);
+    path.ticks.push_back(static_cast<long long>(b.t) - t0);
   }
   return path;
+}
+
+/// classical_path_states of the short path, each state at its real time
+/// (states fall on ticks of the short path, see SparsePath).
+std::vector<State> timed_states(const SparsePath& path, long long first_tick, double dt_s) {
+  std::vector<State> states = classical_path_states(path.cells, 1.0);
+  for (State& s : states) {
+    const auto index = static_cast<std::size_t>(std::llround(s.t));
+    s.t = static_cast<double>(first_tick + path.ticks[index]) * dt_s;
+    s.v /= dt_s;
+  }
+  return states;
 }
 
 Point point_of(Cell c) { return {static_cast<double>(c.x), static_cast<double>(c.y)}; }
@@ -209,7 +236,8 @@ Plan parse_lmrp_schedule(std::string_view text, const std::string& file, const M
   for (const LmrpAgent& agent : agents) known[agent.name] = &agent;
   Plan plan;
   plan.map = map;
-  plan.model = Model{0.5, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
+  plan.model =
+      Model{import_defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
   plan.planner = Json{{"imported", "libmrp"},
                       {"file", std::filesystem::path(file).filename().string()},
                       {"dt", dt_s}};
@@ -224,6 +252,7 @@ Plan parse_lmrp_schedule(std::string_view text, const std::string& file, const M
       agent.id = agent_number(yaml, item.first, name);
       const auto it = known.find(name);
       const LmrpAgent* input = it == known.end() ? nullptr : it->second;
+      if (input) known.erase(it);
       const std::vector<Entry> entries = read_entries(yaml, item.second, map.grid, name);
       if (input) agent.start = point_of(input->start);
       if (entries.empty()) {
@@ -232,12 +261,16 @@ Plan parse_lmrp_schedule(std::string_view text, const std::string& file, const M
         agent.goal = point_of(input->goal);
         agent.states = {State{0.0, agent.start->x, agent.start->y, kHeadingEast, 0.0}};
       } else {
-        const std::vector<Cell> path = fill_timesteps(yaml, entries, name);
-        states += path.size();
+        const SparsePath path = fill_timesteps(yaml, entries, name);
+        const double end_s = static_cast<double>(entries.back().t) * dt_s;
+        if (end_s > limits::kMaxStateMagnitude) {
+          yaml.fail(entries.back().node, name + " ends at " + std::to_string(end_s) +
+                                             " s, beyond a plan's limit of 1e9 s");
+        }
+        agent.goal = input ? point_of(input->goal) : point_of(path.cells.back());
+        agent.states = timed_states(path, entries.front().t, dt_s);
+        states += agent.states.size();
         if (states > limits::kMaxPlanStates) yaml.fail(item.second, "the schedule is too large");
-        agent.goal = input ? point_of(input->goal) : point_of(path.back());
-        agent.states = classical_path_states(path, dt_s);
-        for (State& s : agent.states) s.t += entries.front().t * dt_s;
       }
       plan.agents.push_back(std::move(agent));
       if (plan.agents.size() > limits::kMaxAgents) yaml.fail(item.first, "too many agents");
@@ -245,6 +278,18 @@ Plan parse_lmrp_schedule(std::string_view text, const std::string& file, const M
   } catch (const YAML::Exception& e) {
     throw InputError(file, where(e.mark), e.msg);
   }
+  // Agents of the input that the schedule leaves out are not dropped: each
+  // stays at its start without a path, so its goal is reported unreached.
+  for (const auto& [name, input] : known) {
+    PlanAgent agent;
+    agent.id = std::stoi(name.substr(5));  // agent_number checked the name when reading
+    agent.start = point_of(input->start);
+    agent.goal = point_of(input->goal);
+    agent.states = {State{0.0, agent.start->x, agent.start->y, kHeadingEast, 0.0}};
+    without_path.push_back(agent.id);
+    plan.agents.push_back(std::move(agent));
+  }
+  if (plan.agents.empty()) throw InputError(file, "", "the schedule has no agents");
   std::sort(plan.agents.begin(), plan.agents.end(),
             [](const PlanAgent& a, const PlanAgent& b) { return a.id < b.id; });
   for (std::size_t k = 1; k < plan.agents.size(); ++k) {
@@ -252,6 +297,7 @@ Plan parse_lmrp_schedule(std::string_view text, const std::string& file, const M
       throw InputError(file, "", "agent" + std::to_string(plan.agents[k].id) + " appears twice");
     }
   }
+  std::sort(without_path.begin(), without_path.end());
   if (!without_path.empty()) plan.planner["without_path"] = without_path;
   return plan;
 }

@@ -267,8 +267,9 @@ Header read_header(const JsonCursor& root) {
   }
   const JsonCursor team = root["teamSize"];
   const int agents = team.integer();
-  if (agents < 0 || static_cast<std::size_t>(agents) > limits::kMaxAgents)
-    team.fail("must be between 0 and " + std::to_string(limits::kMaxAgents));
+  // teamSize 0 would import nothing and call it feasible.
+  if (agents < 1 || static_cast<std::size_t>(agents) > limits::kMaxAgents)
+    team.fail("must be between 1 and " + std::to_string(limits::kMaxAgents));
   h.agents = static_cast<std::size_t>(agents);
   return h;
 }
@@ -288,10 +289,15 @@ Plan parse_lorr_output(std::string_view text, const std::string& file, const Map
   const JsonCursor root(document, file);
   const Header h = read_header(root);
   const char* field = paths == LorrPaths::actual ? "actualPaths" : "plannerPaths";
+  // Every agent of the file or none: a path or start beyond teamSize is not
+  // dropped, the file is refused.
+  const std::string team = "teamSize says " + std::to_string(h.agents) + " agents, ";
   const JsonCursor path_list = root[field];
-  path_list.array_size(h.agents);
+  if (const std::size_t n = path_list.array_size(h.agents); n != h.agents)
+    path_list.fail(team + "the file has " + std::to_string(n) + " paths");
   const JsonCursor starts = root["start"];
-  starts.array_size(h.agents);
+  if (const std::size_t n = starts.array_size(h.agents); n != h.agents)
+    starts.fail(team + "the file has " + std::to_string(n) + " starts");
 
   Plan plan;
   plan.map = map;

@@ -10,11 +10,12 @@
 namespace mapfkc {
 
 MapFileKind map_file_kind(std::string_view text) {
-  if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF) text.remove_prefix(3);
-  const std::string_view head = trim(text.substr(0, 256));
+  const std::string_view head = trim(without_utf8_bom(text).substr(0, 256));
   if (!head.empty() && head.front() == '<') return MapFileKind::xml_grid;
   const std::vector<std::string_view> words = split_words(head.substr(0, head.find('\n')));
-  if (!words.empty() && words.front() == "type") return MapFileKind::movingai;
+  // A MovingAI header; Kei18's tunnel.map (mapf-visualizer) starts at `height`.
+  if (words.size() == 2 && (words.front() == "type" || words.front() == "height"))
+    return MapFileKind::movingai;
   return MapFileKind::lmrp_yaml;
 }
 

@@ -10,6 +10,7 @@
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/text_lines.hpp"
 #include "mapfkc/import/classical_path.hpp"
+#include "mapfkc/import/importer.hpp"
 
 namespace mapfkc {
 namespace {
@@ -89,7 +90,8 @@ Plan parse_agent_paths(std::string_view text, const std::string& file, const Map
   }
   Plan plan;
   plan.map = map;
-  plan.model = Model{0.5, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
+  plan.model =
+      Model{import_defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
   plan.planner = Json{{"imported", "paths"},
                       {"file", std::filesystem::path(file).filename().string()},
                       {"dt", dt_s}};

@@ -6,6 +6,7 @@
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/text_lines.hpp"
 #include "mapfkc/import/classical_path.hpp"
 #include "mapfkc/import/importer.hpp"
 
@@ -204,12 +205,16 @@ ChosenPlan choose_row(const std::vector<CsvRow>& rows, const Locator& where,
   return chosen;
 }
 
+/// Tracker's `u` is row + 1: its server swaps u and d between what a user
+/// submits and what its validator (u: y − 1) reads (mapf-tracker
+/// submissionRequestValidatorWorker.ts), and PlanViz's tracker_transfer.py
+/// swaps U and D too.
 Cell step(Cell c, char move) {
   switch (move) {
     case 'u':
-      return {c.x, c.y - 1};
-    case 'd':
       return {c.x, c.y + 1};
+    case 'd':
+      return {c.x, c.y - 1};
     case 'l':
       return {c.x - 1, c.y};
     case 'r':
@@ -225,6 +230,7 @@ Plan parse_tracker_solution(std::string_view text, const std::string& file, cons
                             const std::vector<ScenEntry>& scen, const TrackerSelection& select,
                             double dt_s) {
   check_timestep(dt_s, file);
+  text = without_utf8_bom(text);  // PlanViz commits its Tracker CSV with one
   const Locator where(text, file);
   ChosenPlan chosen{0, std::string(text), std::nullopt};
   const std::size_t first_line_end = std::min(text.find('\n'), text.size());
@@ -259,6 +265,13 @@ Plan parse_tracker_solution(std::string_view text, const std::string& file, cons
                       {"dt", dt_s}};
   for (std::size_t i = 0; i < n; ++i) {
     const ScenEntry& e = scen[i];
+    if (e.map_width != map.grid.width() || e.map_height != map.grid.height()) {
+      throw InputError(select.scen_name, "line " + std::to_string(e.line),
+                       "the scenario is for a " + std::to_string(e.map_width) + "x" +
+                           std::to_string(e.map_height) + " map, --map is " +
+                           std::to_string(map.grid.width()) + "x" +
+                           std::to_string(map.grid.height()));
+    }
     if (!map.grid.in_bounds(e.start) || !map.grid.in_bounds(e.goal)) {
       where.fail(chosen.offset, "scenario entry " + std::to_string(i) + " lies outside the " +
                                     std::to_string(map.grid.width()) + "x" +

@@ -31,10 +31,22 @@ Ends read_ends(const Document& document, const pugi::xml_node& section) {
          "a section needs start_i/start_j/goal_i/goal_j or start.x/start.y/"
          "goal.x/goal.y");
   }
-  return {
-      {required_number(document, section, "start.x"),
-       required_number(document, section, "start.y")},
-      {required_number(document, section, "goal.x"), required_number(document, section, "goal.y")}};
+  // finish.x/finish.y: the CCBS_Focal and CCBS-graphs branches and
+  // AA-SIPP-m's different_agent_sizes branch (their CNS_TAG_ATTR_FX).
+  const bool finish = !section.attribute("goal.x") && section.attribute("finish.x");
+  return {{required_number(document, section, "start.x"),
+           required_number(document, section, "start.y")},
+          {required_number(document, section, finish ? "finish.x" : "goal.x"),
+           required_number(document, section, finish ? "finish.y" : "goal.y")}};
+}
+
+/// A bound on a state coordinate or time: what mapfkc writes, it reads back.
+void check_magnitude(const Document& document, const pugi::xml_node& section, double value,
+                     const char* what) {
+  if (std::abs(value) > limits::kMaxStateMagnitude) {
+    fail(document, section,
+         std::string(what) + " beyond a plan's limit of 1e9: " + std::to_string(value));
+  }
 }
 
 }  // namespace
@@ -46,15 +58,37 @@ std::optional<double> heading_attribute(const Document& document, const pugi::xm
   return heading_from_y_up(required_number(document, node, name));
 }
 
+pugi::xml_node section_parent(const pugi::xml_node& path) {
+  // CCBS-kc, CCBS_Focal, CCBS-graphs and AA-SIPP-m's different_agent_sizes
+  // put the sections under <path><hplevel>.
+  if (!path.child("section") && path.child("hplevel")) return path.child("hplevel");
+  return path;
+}
+
 SectionList read_sections(const Document& document, const pugi::xml_node& path) {
   SectionList list;
-  for (pugi::xml_node section = path.child("section"); section;
+  double total_s = 0.0;
+  for (pugi::xml_node section = section_parent(path).child("section"); section;
        section = section.next_sibling("section")) {
     const Ends ends = read_ends(document, section);
-    const double duration = required_number(document, section, "duration");
+    // `length` is the older writers' name for the section's duration (their
+    // `iter->g - it->g`, time including waits and turns).
+    const char* duration_name =
+        !section.attribute("duration") && section.attribute("length") ? "length" : "duration";
+    const double duration = required_number(document, section, duration_name);
     if (duration < 0.0) fail(document, section, "the duration must not be negative");
-    const bool moves = std::hypot(ends.to.x - ends.from.x, ends.to.y - ends.from.y) > 1e-9;
+    for (const double value : {ends.from.x, ends.from.y, ends.to.x, ends.to.y})
+      check_magnitude(document, section, value, "a coordinate");
+    total_s += duration;
+    check_magnitude(document, section, total_s, "the path's time");
+    const double distance = std::hypot(ends.to.x - ends.from.x, ends.to.y - ends.from.y);
+    const bool moves = distance > 1e-9;
     if (moves && duration <= 0.0) fail(document, section, "a move needs a positive duration");
+    if (moves && !(distance / duration <= limits::kMaxStateMagnitude)) {
+      fail(document, section,
+           "the move is faster than a plan can hold (" + std::to_string(distance) + " m in " +
+               std::to_string(duration) + " s)");
+    }
     if (!list.sections.empty()) {
       const Point end = list.sections.back().to;
       if (std::hypot(end.x - ends.from.x, end.y - ends.from.y) > kJoinTolerance) {
@@ -126,6 +160,11 @@ ImportedAgent import_agent(const Document& document, const pugi::xml_node& agent
 
 void assemble_plan(Plan& plan, std::vector<ImportedAgent> agents, const Model& fallback,
                    const std::string& file) {
+  if (agents.size() > limits::kMaxAgents) {
+    throw InputError(file, "",
+                     "the log has " + std::to_string(agents.size()) +
+                         " agents, more than the limit of " + std::to_string(limits::kMaxAgents));
+  }
   std::sort(agents.begin(), agents.end(),
             [](const ImportedAgent& a, const ImportedAgent& b) { return a.agent.id < b.agent.id; });
   plan.model = fallback;

@@ -25,6 +25,10 @@ struct SectionList {
 /// duration or a section that does not start where the one before ended.
 SectionList read_sections(const Document& document, const pugi::xml_node& path);
 
+/// The element holding a `<path>`'s sections: the path itself or, in the
+/// older writers' layout, its `<hplevel>`.
+pugi::xml_node section_parent(const pugi::xml_node& path);
+
 /// A heading attribute converted to mapfkc's convention; nullopt when absent
 /// or "whatever" (AA-SIPP-m's free goal heading).
 std::optional<double> heading_attribute(const Document& document, const pugi::xml_node& node,
@@ -57,7 +61,8 @@ struct ImportedAgent {
 
 /// Fills `plan.agents` and `plan.model` (the first agent's model; an agent
 /// whose model differs carries its own), sorts by id, refuses duplicate ids
-/// and lists the agents without a path in `planner.without_path`.
+/// and more agents than limits::kMaxAgents, and lists the agents without a
+/// path in `planner.without_path`.
 void assemble_plan(Plan& plan, std::vector<ImportedAgent> agents, const Model& fallback,
                    const std::string& file);
 

@@ -69,9 +69,7 @@ double acceleration_at(const PlanAgent& agent, double t) {
 std::vector<std::size_t> longest_plans(const Plan& plan, std::size_t count) {
   std::vector<std::size_t> order(plan.agents.size());
   std::iota(order.begin(), order.end(), 0);
-  auto end_of = [&](std::size_t i) {
-    return plan.agents[i].states.empty() ? 0.0 : plan.agents[i].states.back().t;
-  };
+  auto end_of = [&](std::size_t i) { return arrival_time(plan.agents[i]); };
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     if (end_of(a) != end_of(b)) return end_of(a) > end_of(b);
     return plan.agents[a].id < plan.agents[b].id;

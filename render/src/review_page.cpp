@@ -15,7 +15,7 @@ using html::escape;
 using html::fixed;
 
 /// Sum of costs and makespan as the planner counts them: each agent's
-/// arrival is the time of its last state.
+/// arrival is when it reaches its goal for good (arrival_time).
 struct PlanTotals {
   double sum_of_costs_s = 0;
   double makespan_s = 0;
@@ -25,7 +25,7 @@ struct PlanTotals {
 PlanTotals totals_of(const Plan& plan) {
   PlanTotals totals;
   for (const PlanAgent& agent : plan.agents) {
-    const double arrival = agent.states.empty() ? 0.0 : agent.states.back().t;
+    const double arrival = arrival_time(agent);
     totals.sum_of_costs_s += arrival;
     totals.makespan_s = std::max(totals.makespan_s, arrival);
     if (agent.model) ++totals.own_models;

@@ -168,3 +168,66 @@ TEST_CASE("cli import: generate instance --format scen writes MovingAI's tab-sep
     CHECK(entries[i].bucket == static_cast<int>(entries[i].optimal_length / 4));
   }
 }
+
+TEST_CASE("cli import: --dt on an XML log is refused, the log times every section (26.20)") {
+  ScratchDir dir;
+  const auto r =
+      run_mapfkc("validate --import ccbs " + data("ccbs/log.xml") + " --dt 2", dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(has(r.err, "--dt: only for the grid formats"));
+  const auto a =
+      run_mapfkc("validate --import auto " + data("aasipp/log.xml") + " --dt 2", dir.path());
+  CHECK(a.exit_code == 2);
+  CHECK(has(a.err, "--dt: only for the grid formats"));
+}
+
+TEST_CASE("cli import: the auto line escapes the file name as error messages do (26.25)") {
+  ScratchDir dir;
+  const std::string name = "p\x1b[31m.json";
+  fs::copy_file(fs::path(MAPFKC_TEST_DATA) / "import" / "lorr_2026.json", dir / name);
+  const auto r = run_mapfkc("validate --import auto '" + name + "'" + kMap, dir.path());
+  CHECK(r.exit_code == 0);
+  CHECK(has(r.err, "reading p\\x1b[31m.json as lorr"));
+  CHECK_FALSE(has(r.err, "\x1b"));
+}
+
+TEST_CASE("cli import: a plan beyond a plan's bounds is refused and nothing is written (26.7)") {
+  ScratchDir dir;
+  // 1100 moves at --dt 1e6 end after 1.1e9 s, past the 1e9 a plan may hold.
+  mapfkc::test::write_file(dir / "long.txt", "550r550l\n");
+  mapfkc::test::write_file(
+      dir / "line.map", "type octile\nheight 1\nwidth 600\nmap\n" + std::string(600, '.') + "\n");
+  mapfkc::test::write_file(dir / "line-even-1.scen",
+                           "version 1\n0\tline.map\t600\t1\t0\t0\t0\t0\t0\n");
+  const auto r = run_mapfkc(
+      "convert --import tracker long.txt --map line.map --scen line-even-1.scen --dt 1e6 -o p.json",
+      dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(has(r.err, "beyond a plan's limit"));
+  CHECK_FALSE(fs::exists(dir / "p.json"));
+  const auto ok = run_mapfkc(
+      "convert --import tracker long.txt --map line.map --scen line-even-1.scen --dt 1e5 -o p.json",
+      dir.path());
+  CHECK(ok.exit_code == 0);
+  CHECK(run_mapfkc("validate p.json", dir.path()).exit_code == 0);
+}
+
+TEST_CASE(
+    "cli generate: a .scen for a map named with a space reads back; a tab is refused (26.13)") {
+  ScratchDir dir;
+  mapfkc::test::write_file(dir / "my map.map", "type octile\nheight 2\nwidth 3\nmap\n...\n...\n");
+  const auto r = run_mapfkc(
+      "generate instance --map 'my map.map' --agents 2 --seed 1 --format scen -o 'my map-1.scen'",
+      dir.path());
+  REQUIRE(r.exit_code == 0);
+  const std::vector<mapfkc::ScenEntry> entries = mapfkc::read_scen(dir / "my map-1.scen");
+  REQUIRE(entries.size() == 2);
+  CHECK(entries[0].map_name == "my map.map");
+  fs::copy_file(dir / "my map.map", dir / "tab\tmap.map");
+  const auto t = run_mapfkc(
+      "generate instance --map 'tab\tmap.map' --agents 2 --seed 1 --format scen -o t.scen",
+      dir.path());
+  CHECK(t.exit_code == 2);
+  CHECK(has(t.err, "must not be empty or hold a tab"));
+  CHECK_FALSE(fs::exists(dir / "t.scen"));
+}

@@ -71,3 +71,21 @@ TEST_CASE("a .scen file is parsed") {
                      "s.scen: line 2, column 15: start y: expected an integer, found 'q'");
   expect_input_error([] { parse_scen("version 1\n", "s.scen"); }, "scenario has no entries");
 }
+
+TEST_CASE("a .scen round-trips a map name with spaces; a tab in it is refused when written") {
+  ScenEntry e;
+  e.map_name = "my map.map";
+  e.map_width = 3;
+  e.map_height = 2;
+  e.start = {0, 0};
+  e.goal = {2, 1};
+  e.optimal_length = 2.41421356;
+  const std::vector<ScenEntry> back = parse_scen(format_scen({e}), "s.scen");
+  REQUIRE(back.size() == 1);
+  CHECK(back[0].map_name == "my map.map");
+  CHECK(back[0].goal == Cell{2, 1});
+  // Space-separated lines (older and hand-written files) still read.
+  CHECK(parse_scen("version 1\n0 m.map 3 2 0 0 2 1 2.4\n", "s.scen")[0].map_name == "m.map");
+  e.map_name = "tab\tmap.map";
+  CHECK_THROWS_AS(format_scen({e}), InputError);
+}

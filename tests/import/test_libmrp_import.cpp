@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "import_checks.hpp"
+#include "mapfkc/import/importer.hpp"
 #include "mapfkc/import/libmrp_import.hpp"
 #include "mapfkc/import/map_file.hpp"
 
@@ -11,7 +12,8 @@ TEST_CASE(
     "libmrp import: the schedule with its input YAML, waits filled, an agent without a path") {
   const Plan plan = read_lmrp_schedule(import_data("libmrp/schedule.yaml"),
                                        import_data("libmrp/input.yaml"), 1.0);
-  CHECK(plan.model == Model{0.5, 1.0, std::nullopt, std::nullopt, 0.0});
+  CHECK(plan.model ==
+        Model{import_defaults::kClassicalRadius, 1.0, std::nullopt, std::nullopt, 0.0});
   CHECK(plan.map.embedded());
   CHECK(plan.map.grid.rows() == std::vector<std::string>{".....", ".@.@.", "....."});
   REQUIRE(plan.agents.size() == 3);

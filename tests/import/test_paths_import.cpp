@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include "import_checks.hpp"
+#include "mapfkc/import/importer.hpp"
 #include "mapfkc/import/map_file.hpp"
 #include "mapfkc/import/paths_import.hpp"
 
@@ -14,7 +15,8 @@ MapRef grid() { return read_map_file(import_data("import_grid.map")); }
 TEST_CASE("eecbs paths import: (row,col) cells, waits repeat the cell, feasible as planned") {
   const Plan plan = read_agent_paths(import_data("eecbs/paths.txt"), grid(), 1.0);
   REQUIRE(plan.agents.size() == 3);
-  CHECK(plan.model == Model{0.5, 1.0, std::nullopt, std::nullopt, 0.0});
+  CHECK(plan.model ==
+        Model{import_defaults::kClassicalRadius, 1.0, std::nullopt, std::nullopt, 0.0});
   CHECK(plan.agents[0].goal == Point{4, 0});                         // (0,4): row 0, column 4
   CHECK(plan.agents[1].states[1] == State{2.0, 4, 2, 180, 0.0});     // waits two steps, facing west
   CHECK(plan.agents[2].states.back() == State{6.0, 2, 2, 90, 0.0});  // then one step south

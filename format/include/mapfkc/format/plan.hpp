@@ -45,6 +45,14 @@ struct Plan {
   std::size_t state_count() const;
 };
 
+/// The agent's cost: the time it reaches its goal for good, i.e. of the
+/// first state from which it stands at its goal to the end (waits and turns
+/// there included), as lacam, the MAPF Tracker and the planner count it; an
+/// imported agent's final wait until the makespan adds nothing. An agent that
+/// does not end at its goal costs the time of its last state. The sums of
+/// costs, makespans and "longest" agents of pages, charts and stats use it.
+double arrival_time(const PlanAgent& agent);
+
 inline constexpr std::string_view kPlanFormat = "mapfkc.plan";
 
 class JsonBytes;

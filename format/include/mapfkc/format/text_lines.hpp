@@ -17,9 +17,14 @@ struct TextLine {
   [[noreturn]] void fail(int column, const std::string& message) const;
 };
 
+/// `text` without a leading UTF-8 byte order mark (Windows editors and
+/// PlanViz write one); columns are then counted after it.
+std::string_view without_utf8_bom(std::string_view text);
+
 class TextLines {
  public:
-  TextLines(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  TextLines(std::string_view text, const std::string& file)
+      : text_(without_utf8_bom(text)), file_(file) {}
   bool done() const { return position_ >= text_.size(); }
   TextLine next();
   /// The next line that is not blank; fails at the end of the text.

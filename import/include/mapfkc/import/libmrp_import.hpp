@@ -33,7 +33,8 @@ struct LmrpInput {
 LmrpInput parse_lmrp_input(std::string_view text, const std::string& file);
 LmrpInput read_lmrp_input(const std::filesystem::path& path);
 
-/// The schedule as a mapfkc plan with the classical model (radius 0.5,
+/// The schedule as a mapfkc plan with the classical model (radius
+/// import_defaults::kClassicalRadius: vertex and swap conflicts forbidden, following allowed;
 /// v_max 1/dt, a_max and d_max unlimited, turn_time 0). `agents` (from the
 /// input file, may be empty) give each agent's start and goal. An agent whose
 /// schedule is empty (`agentN: []`, libMultiRobotPlanning's mark of an agent

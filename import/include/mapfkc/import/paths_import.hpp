@@ -13,7 +13,8 @@
 
 namespace mapfkc {
 
-/// The paths as a mapfkc plan with the classical model (radius 0.5, v_max
+/// The paths as a mapfkc plan with the classical model (radius
+/// import_defaults::kClassicalRadius: vertex and swap conflicts forbidden, following allowed; v_max
 /// 1/dt, a_max and d_max unlimited, turn_time 0); each agent's goal is its
 /// last cell. InputError ("line L, column C") on other line shapes, a
 /// repeated agent, a jump of more than one cell, a cell outside the map.
