@@ -215,7 +215,9 @@ TEST_CASE("cli import: a plan beyond a plan's bounds is refused and nothing is w
 TEST_CASE(
     "cli generate: a .scen for a map named with a space reads back; a tab is refused (26.13)") {
   ScratchDir dir;
-  mapfkc::test::write_file(dir / "my map.map", "type octile\nheight 2\nwidth 3\nmap\n...\n...\n");
+  mapfkc::test::write_file(
+      dir / "my map.map",
+      "type octile\nheight 4\nwidth 8\nmap\n........\n........\n........\n........\n");
   const auto r = run_mapfkc(
       "generate instance --map 'my map.map' --agents 2 --seed 1 --format scen -o 'my map-1.scen'",
       dir.path());
