@@ -1,0 +1,3 @@
+﻿schedule:
+  agent0:
+    - {x: 0, y: 0, t: 0}

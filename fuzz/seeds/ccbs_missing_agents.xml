@@ -1,0 +1,13 @@
+<?xml version="1.0" ?>
+<root>
+    <agent start_i="0" start_j="0" goal_i="0" goal_j="4"/>
+    <agent start_i="2" start_j="0" goal_i="2" goal_j="4"/>
+    <agent start_i="1" start_j="0" goal_i="1" goal_j="2"/>
+    <log>
+        <agent number="0">
+            <path duration="4">
+                <section number="0" start_i="0" start_j="0" goal_i="0" goal_j="4" duration="4"/>
+            </path>
+        </agent>
+    </log>
+</root>
