@@ -52,8 +52,8 @@ void ImportFlags::add_to(CLI::App& cmd, bool required) {
   if (required) import->required();
   cmd.add_option("--map", map, "The .map file an imported plan was made on")->group("Import");
   cmd.add_option("--dt", dt,
-                 "Seconds per timestep (per action for LoRR) of an imported plan (default 1;\n"
-                 "between 1e-6 and 1e6)")
+                 "Seconds per timestep (per action for LoRR) of an imported grid plan (default\n"
+                 "1; between 1e-6 and 1e6); ccbs and aasipp logs time their own sections")
       ->check(positive_number())
       ->group("Import");
   cmd.add_option("--lorr-paths", lorr_paths,

@@ -85,11 +85,14 @@ TEST_CASE("a chart has its lines and axes where the data puts them") {
 TEST_CASE("by default a chart shows a few of the longest plans") {
   ScratchDir dir;
   Plan plan = test::aisle_plan(map_ref_from_file(test::samples("maps/map1.map")), 20, 20.0);
-  // Make three agents clearly the longest.
+  // Make three agents clearly the longest: they start later, so they reach
+  // their goals later (a wait after the goal would not count: arrival_time).
   for (int id : {3, 11, 17}) {
-    State last = plan.agents[id].states.back();
-    last.t += 50.0 + id;
-    plan.agents[id].states.push_back(last);
+    std::vector<State>& states = plan.agents[id].states;
+    for (State& s : states) s.t += 50.0 + id;
+    State first = states.front();
+    first.t = 0.0;
+    states.insert(states.begin(), first);
   }
   ChartOptions options;
   options.width = 640;
