@@ -1,6 +1,8 @@
 #include "xml_input.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <vector>
@@ -11,7 +13,68 @@
 
 namespace mapfkc::xml {
 
+namespace {
+
+/// Elements the importers and the map reader never read (search traces of a
+/// high loglevel, anything else) that a document may hold: the DOM costs
+/// about 64 bytes an element whatever its size in the file (`<a/>` is 4),
+/// so memory is bounded by what is kept, not by the file.
+constexpr std::size_t kMaxUnreadElements = 1000000;
+
+bool is_read(std::string_view name) {
+  static constexpr std::array<std::string_view, 22> kRead{"root",    "map",
+                                                          "width",   "height",
+                                                          "grid",    "row",
+                                                          "agent",   "agents",
+                                                          "log",     "path",
+                                                          "hplevel", "section",
+                                                          "summary", "mapfilename",
+                                                          "startx",  "starty",
+                                                          "finishx", "finishy",
+                                                          "size",    "taskfilename",
+                                                          "options", "defaultparameters"};
+  return std::find(kRead.begin(), kRead.end(), name) != kRead.end();
+}
+
+/// Elements of any name a log within the limits can need: its sections, a
+/// few per agent (agent, path, hplevel, summary and the task's), the rows.
+constexpr std::size_t kMaxElements = limits::kMaxPlanStates / 4 + 8 * limits::kMaxAgents +
+                                     2 * limits::kMaxMapSide + kMaxUnreadElements;
+
+/// Counts the start tags, and those whose names the readers do not use,
+/// without parsing.
+void check_unread_elements(std::string_view text, const std::string& file) {
+  std::size_t unread = 0;
+  std::size_t elements = 0;
+  for (std::size_t at = text.find('<'); at != std::string_view::npos; at = text.find('<', at + 1)) {
+    const std::size_t begin = at + 1;
+    if (begin >= text.size()) break;
+    const char c = text[begin];
+    if (c == '/' || c == '?' || c == '!') continue;
+    std::size_t end = begin;
+    while (end < text.size() && !std::isspace(static_cast<unsigned char>(text[end])) &&
+           text[end] != '/' && text[end] != '>')
+      ++end;
+    if (++elements > kMaxElements) {
+      throw InputError(file, "",
+                       "more than " + std::to_string(kMaxElements) +
+                           " elements, more than any log within the limits holds");
+    }
+    if (is_read(text.substr(begin, end - begin))) continue;
+    if (++unread > kMaxUnreadElements) {
+      throw InputError(file, "",
+                       "more than " + std::to_string(kMaxUnreadElements) +
+                           " elements that no importer reads (e.g. <" +
+                           std::string(text.substr(begin, std::min<std::size_t>(end - begin, 40))) +
+                           ">); write the log with a lower loglevel");
+    }
+  }
+}
+
+}  // namespace
+
 void parse(Document& document, std::string_view text, const std::string& file) {
+  check_unread_elements(text, file);
   document.file = file;
   document.text = std::string(text);
   const pugi::xml_parse_result result =

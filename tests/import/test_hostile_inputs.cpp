@@ -159,3 +159,20 @@ TEST_CASE("26.19 auto: a CCBS kinematic log with size and movespeed is read as C
   CHECK(detect_importer(dir / "kin.xml").name == "ccbs");
   CHECK(detect_importer(import_data("aasipp/log.xml")).name == "aasipp");
 }
+
+TEST_CASE("26.17 xml: elements no importer reads are refused before the DOM is built") {
+  // 40 MB of `<a/>` took 749 MB as a DOM; now refused after a scan of the text.
+  std::string log = "<root><agent start_i='0' start_j='0' goal_i='0' goal_j='1'/><log>";
+  for (int k = 0; k < 1000001; ++k) log += "<a/>";
+  log += "</log></root>";
+  const MapRef map = read_map_file(import_data("import_grid.map"));
+  CHECK(contains(input_error([&] { parse_ccbs_log(log, "big.xml", map); }),
+                 "big.xml: more than 1000000 elements that no importer reads (e.g. <a>)"));
+  // The readers' own elements are not counted: a log of the same size in
+  // sections is read (here refused later, for its sections' content only).
+  std::string sections = "<root><log><agent number='0'><path>";
+  for (int k = 0; k < 1000001; ++k) sections += "<hplevel/>";
+  sections += "</path></agent></log></root>";
+  CHECK_FALSE(contains(input_error([&] { parse_ccbs_log(sections, "s.xml", map); }),
+                       "elements that no importer reads"));
+}
