@@ -11,7 +11,8 @@ namespace mapfkc {
 
 double arrival_time(const PlanAgent& agent) {
   if (agent.states.empty()) return 0.0;
-  constexpr double kAt = 1e-9;  // m: standing at the goal
+  // m: standing at the goal; a plan written with rounded coordinates still is.
+  constexpr double kAt = 1e-6;
   auto at_goal = [&](const State& s) {
     return std::abs(s.x - agent.goal.x) <= kAt && std::abs(s.y - agent.goal.y) <= kAt && s.v == 0.0;
   };

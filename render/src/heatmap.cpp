@@ -263,28 +263,12 @@ void add_move(CellSeconds& seconds, const Grid& grid, const State& a, const Stat
   }
 }
 
-/// The time agent `agent` reaches its goal for good: the first of its last
-/// states that all stand at the goal (its last state's time when it ends
-/// elsewhere). An imported plan holds agents at their goals to the makespan;
-/// that parking is not congestion.
-double arrival_for_good_s(const PlanAgent& agent) {
-  const std::vector<State>& s = agent.states;
-  // Within a micrometre: a plan written with rounded coordinates is still at its goal.
-  const auto at_goal = [&](const State& state) {
-    return std::abs(state.x - agent.goal.x) <= 1e-6 && std::abs(state.y - agent.goal.y) <= 1e-6;
-  };
-  std::size_t k = s.size() - 1;
-  if (!at_goal(s[k])) return s[k].t;
-  while (k > 0 && at_goal(s[k - 1])) --k;
-  return s[k].t;
-}
-
 CellSeconds accumulate(const Plan& plan, HeatmapQuantity what) {
   CellSeconds seconds(plan.map.grid);
   for (const PlanAgent& agent : plan.agents) {
     if (agent.states.empty()) continue;
     const double radius = plan.model_of(agent).radius_m;
-    const double end = arrival_for_good_s(agent);
+    const double end = arrival_time(agent);  // parking at the goal is not congestion
     for (std::size_t k = 0; k + 1 < agent.states.size(); ++k) {
       const State& a = agent.states[k];
       const State& b = agent.states[k + 1];
