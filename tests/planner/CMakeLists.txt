@@ -9,5 +9,6 @@ mapfkc_test(test_planner
     test_trajectory.cpp
     test_planner.cpp
     test_plan_command.cpp
+    test_plan_digests.cpp
   LIBS mapfkc::planner mapfkc::generate mapfkc::validator)
 add_dependencies(test_planner mapfkc)
