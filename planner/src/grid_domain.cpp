@@ -3,31 +3,10 @@
 #include <algorithm>
 #include <cassert>
 
+#include "first_not_before.hpp"
 #include "mapfkc/planner/direction.hpp"
 
 namespace mapfkc::planner {
-namespace {
-
-// Intersection of two sorted lists of closed intervals; intervals that miss
-// each other by less than kTimeEps meet in a point.
-void intersect(const std::vector<TimeInterval>& a, const std::vector<TimeInterval>& b,
-               std::vector<TimeInterval>& out) {
-  out.clear();
-  std::size_t i = 0;
-  std::size_t j = 0;
-  while (i < a.size() && j < b.size()) {
-    const double lo = std::max(a[i].begin, b[j].begin);
-    const double hi = std::min(a[i].end, b[j].end);
-    if (lo <= hi + kTimeEps) out.push_back({lo, std::max(lo, hi)});
-    if (a[i].end < b[j].end) {
-      ++i;
-    } else {
-      ++j;
-    }
-  }
-}
-
-}  // namespace
 
 GridDomain::GridDomain(const Grid& grid, const FreeSpace& free_space, const SpeedTransitions& table,
                        const TransitionSweeps& sweeps, const ReservationTable& reservations,
@@ -106,6 +85,23 @@ void GridDomain::successors(const SearchNode& node, std::vector<Successor>& out)
     expand_move(cell, dir, table_.index_of(t), node.lo, node.hi, out);
 }
 
+// The targets of the moves successors() tries, without their sweeps: the
+// neighbours' states at the levels reachable from the node's.
+void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const {
+  const int cell = cell_of(node.state);
+  const Cell c = grid_.cell(cell);
+  const auto add = [&](int d, int level) {
+    if (!free_.move_free(cell, d)) return;
+    const int target = grid_.index({c.x + kDirX[d], c.y + kDirY[d]});
+    for (const Transition& t : table_.from(level)) out.push_back(state_id(target, d, t.to));
+  };
+  if (!node.can_wait) {
+    add(dir_of(node.state), level_of(node.state));
+    return;
+  }
+  for (int d = 0; d < kDirs; ++d) add(d, 0);
+}
+
 void GridDomain::feasible_departures(int cell, int dir, int transition, double lo, double hi) {
   pieces_.clear();
   pieces_.push_back({lo, hi});
@@ -123,30 +119,55 @@ void GridDomain::feasible_departures(int cell, int dir, int transition, double l
     }
     const auto reserved = reservations_.reserved(c);
     if (reserved.empty()) continue;
-    // Gap k is [reserved[k-1].end, reserved[k].begin]; departing at tau
-    // keeps (tau + t_begin, tau + t_end) inside it iff
-    // tau in [gap begin - t_begin, gap end - t_end]. The bounds stay exact
-    // (touching is exactly touching); kTimeEps only forgives rounding.
-    const double p_lo = pieces_.front().begin;
-    const double p_hi = pieces_.back().end;
-    auto k = static_cast<std::size_t>(
-        std::lower_bound(reserved.begin(), reserved.end(), p_lo + s.t_end - kTimeEps,
-                         [](const TimeInterval& r, double t) { return r.begin < t; }) -
-        reserved.begin());
-    allowed_.clear();
-    for (; k <= reserved.size(); ++k) {
-      const double gap_begin = k == 0 ? -kInfinity : reserved[k - 1].end;
-      if (gap_begin == kInfinity) break;  // reserved for good
-      const double gap_end = k == reserved.size() ? kInfinity : reserved[k].begin;
-      const double a = gap_begin - s.t_begin;
-      if (a > p_hi + kTimeEps) break;
-      const double b = gap_end - s.t_end;
-      if (a <= b + kTimeEps) allowed_.push_back({a, std::max(a, b)});
-    }
-    intersect(pieces_, allowed_, merged_);
-    std::swap(pieces_, merged_);
+    keep_departures_between(reserved, s.t_begin, s.t_end);
     if (pieces_.empty()) return;
   }
+}
+
+// pieces_ = pieces_ ∩ the departures that keep (tau + t_begin, tau + t_end)
+// inside a gap of `reserved`. Gap k is [reserved[k-1].end, reserved[k].begin];
+// departing at tau fits it iff tau in [gap begin - t_begin, gap end - t_end].
+// The bounds stay exact (touching is exactly touching); kTimeEps only
+// forgives rounding. The allowed intervals are made as the intersection
+// (of two sorted lists; intervals that miss each other by less than
+// kTimeEps meet in a point) consumes them, not listed first.
+void GridDomain::keep_departures_between(std::span<const TimeInterval> reserved, double t_begin,
+                                         double t_end) {
+  const double p_hi = pieces_.back().end;
+  const std::size_t n = reserved.size();
+  std::size_t k = first_not_before(reserved, pieces_.front().begin + t_end - kTimeEps,
+                                   [](const TimeInterval& r, double t) { return r.begin < t; });
+  const auto next_allowed = [&](TimeInterval& out) {
+    for (; k <= n; ++k) {
+      const double gap_begin = k == 0 ? -kInfinity : reserved[k - 1].end;
+      const double a = gap_begin - t_begin;
+      if (gap_begin == kInfinity || a > p_hi + kTimeEps) break;  // reserved for good; or past
+      const double gap_end = k == n ? kInfinity : reserved[k].begin;
+      const double b = gap_end - t_end;
+      if (a <= b + kTimeEps) {
+        out = {a, std::max(a, b)};
+        ++k;
+        return true;
+      }
+    }
+    k = n + 1;
+    return false;
+  };
+  merged_.clear();
+  TimeInterval allowed;
+  bool more = next_allowed(allowed);
+  for (std::size_t i = 0; i < pieces_.size() && more;) {
+    const TimeInterval& p = pieces_[i];
+    const double a = std::max(p.begin, allowed.begin);
+    const double b = std::min(p.end, allowed.end);
+    if (a <= b + kTimeEps) merged_.push_back({a, std::max(a, b)});
+    if (p.end < allowed.end) {
+      ++i;
+    } else {
+      more = next_allowed(allowed);
+    }
+  }
+  std::swap(pieces_, merged_);
 }
 
 void GridDomain::expand_move(int cell, int dir, int transition, double lo, double hi,
@@ -174,10 +195,8 @@ void GridDomain::expand_move(int cell, int dir, int transition, double lo, doubl
   for (const TimeInterval& p : pieces_) {
     const double a = p.begin + t.duration_s;
     const double b = p.end + t.duration_s;
-    auto k = static_cast<std::size_t>(
-        std::lower_bound(rest.begin(), rest.end(), a - kTimeEps,
-                         [](const TimeInterval& r, double time) { return r.begin < time; }) -
-        rest.begin());
+    std::size_t k = first_not_before(
+        rest, a - kTimeEps, [](const TimeInterval& r, double time) { return r.begin < time; });
     for (; k <= rest.size(); ++k) {
       const double gap_begin = k == 0 ? -kInfinity : rest[k - 1].end;
       const double gap_end = k == rest.size() ? kInfinity : rest[k].begin;

@@ -46,14 +46,14 @@ void OpenList::push(std::int32_t node, double f, double g) {
   if (position_.size() <= static_cast<std::size_t>(node))
     position_.resize(static_cast<std::size_t>(node) + 1, -1);
   assert(position_[static_cast<std::size_t>(node)] < 0);
-  heap_.push_back(Entry{f, g, node});
-  sift_up(heap_.size() - 1, Entry{f, g, node});
+  heap_.push_back(entry(node, f, g));
+  sift_up(heap_.size() - 1, entry(node, f, g));
 }
 
 void OpenList::update(std::int32_t node, double f, double g) {
   const std::int32_t at = position_[static_cast<std::size_t>(node)];
   assert(at >= 0);
-  const Entry e{f, g, node};
+  const Entry e = entry(node, f, g);
   const auto i = static_cast<std::size_t>(at);
   if (i > 0 && before(e, heap_[(i - 1) / 4])) {
     sift_up(i, e);

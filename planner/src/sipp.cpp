@@ -5,6 +5,7 @@
 #include <cmath>
 #include <span>
 
+#include "first_not_before.hpp"
 #include "mapfkc/planner/time_interval.hpp"
 
 namespace mapfkc::planner {
@@ -18,6 +19,12 @@ Sipp::Slot& Sipp::slot(std::uint32_t state) {
   std::unique_ptr<Slot[]>& page = pages_[state >> kPageBits];
   if (!page) page = std::make_unique<Slot[]>(std::size_t{1} << kPageBits);  // stamps 0: empty
   return page[state & ((1U << kPageBits) - 1)];
+}
+
+void Sipp::prefetch_slot(std::uint32_t state) const {
+  const std::size_t page = state >> kPageBits;
+  if (page < pages_.size() && pages_[page])
+    __builtin_prefetch(&pages_[page][state & ((1U << kPageBits) - 1)]);
 }
 
 void Sipp::reset(std::size_t state_count) {
@@ -41,6 +48,10 @@ void Sipp::reset(std::size_t state_count) {
 void Sipp::push(const Successor& s, std::int32_t parent) {
   if (!std::isfinite(s.h) || !std::isfinite(s.node.lo)) return;
   Slot& slot = slot_for_search(s.node.state);
+  if (slot.overflow < 0 && slot.count == 0) {  // the state's first arrival: nothing to cut
+    open_first(s, parent, slot);
+    return;
+  }
   // A moving state's arrivals within `gap` of one already reached count as
   // reached (see arrival_resolution_s). At rest the window only ever loses
   // its end, so there is no gap.
@@ -54,6 +65,18 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
   merge_windows(first, last, near, reused);
   splice(slot, list, static_cast<std::size_t>(first - list.begin()),
          static_cast<std::size_t>(last - list.begin()));
+}
+
+// What push() does for a state not reached yet, without its lists: one
+// node, one window.
+void Sipp::open_first(const Successor& s, std::int32_t parent, Slot& slot) {
+  SearchNode node = s.node;
+  node.parent = parent;
+  const auto index = static_cast<std::int32_t>(nodes_.size());
+  nodes_.push_back(Record{node, kOpen});
+  open_.push(index, node.lo + weight_ * s.h, node.lo);
+  slot.inline_windows[0] = Window{node.lo, node.hi, index};
+  slot.count = 1;
 }
 
 Sipp::Slot& Sipp::slot_for_search(std::uint32_t state) {
@@ -76,8 +99,9 @@ std::span<const Sipp::Window> Sipp::windows_of(const Slot& slot) const {
 std::pair<Sipp::WindowIt, Sipp::WindowIt> Sipp::near_range(std::span<const Window> list,
                                                            const Near& n) const {
   const double reach = n.gap + kTimeEps;
-  const auto first = std::lower_bound(list.begin(), list.end(), n.lo - reach,
-                                      [](const Window& w, double t) { return w.hi < t; });
+  const auto first =
+      list.begin() + static_cast<std::ptrdiff_t>(first_not_before(
+                         list, n.lo - reach, [](const Window& w, double t) { return w.hi < t; }));
   auto last = first;
   while (last != list.end() && last->lo <= n.hi + reach) ++last;
   return {first, last};
@@ -210,6 +234,8 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
   if (!domain.start(start)) return result;
   push(start, -1);
   while (!open_.empty()) {
+    // Its record is rarely in cache: fetch it while the heap is restored.
+    __builtin_prefetch(&nodes_[static_cast<std::size_t>(open_.top())]);
     const std::int32_t index = open_.pop();
     Record& record = nodes_[static_cast<std::size_t>(index)];
     assert(record.status == kOpen);
@@ -225,10 +251,13 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
       result.status = SearchStatus::timed_out;
       return result;
     }
+    // The successors' slots are scattered over memory: fetch them while
+    // the domain computes the successors.
+    likely_.clear();
+    domain.likely_states(node, likely_);
+    for (const std::uint32_t state : likely_) prefetch_slot(state);
     successors_.clear();
     domain.successors(node, successors_);
-    // The successors' slots are scattered over memory: fetch them together.
-    for (const Successor& s : successors_) __builtin_prefetch(&slot(s.node.state));
     for (const Successor& s : successors_) push(s, index);
   }
   return result;

@@ -7,6 +7,7 @@
 // table this is the baseline's domain.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "mapfkc/format/grid.hpp"
@@ -35,6 +36,7 @@ class GridDomain final : public SearchDomain {
   std::size_t state_count() const override;
   bool start(Successor& out) const override;
   void successors(const SearchNode& node, std::vector<Successor>& out) override;
+  void likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const override;
   bool is_goal(const SearchNode& node) const override;
 
   std::uint32_t state_id(int cell, int dir, int level) const {
@@ -59,6 +61,8 @@ class GridDomain final : public SearchDomain {
   /// Departure times in [lo, hi] at which the move's whole sweep fits the
   /// safe intervals, into pieces_.
   void feasible_departures(int cell, int dir, int transition, double lo, double hi);
+  void keep_departures_between(std::span<const TimeInterval> reserved, double t_begin,
+                               double t_end);
 
   const Grid& grid_;
   const FreeSpace& free_;
@@ -74,9 +78,8 @@ class GridDomain final : public SearchDomain {
   int goal_cell_ = 0;
   const GoalHeuristic* heuristic_ = nullptr;
 
-  std::vector<TimeInterval> pieces_;   // scratch
-  std::vector<TimeInterval> allowed_;  // scratch
-  std::vector<TimeInterval> merged_;   // scratch
+  std::vector<TimeInterval> pieces_;  // scratch
+  std::vector<TimeInterval> merged_;  // scratch
 };
 
 }  // namespace mapfkc::planner

@@ -3,6 +3,9 @@
 // "update x in OPEN") and nodes removed, so that nothing stale lingers.
 #pragma once
 
+#include <bit>
+#include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -21,15 +24,31 @@ class OpenList {
   void update(std::int32_t node, double f, double g);
   void remove(std::int32_t node);
   std::int32_t pop();
+  /// The node pop() returns next.
+  std::int32_t top() const { return heap_.front().node; }
 
  private:
+  // f and g as integers that order as the doubles do (g reversed: larger
+  // first), so that a comparison is two integer compares, not four
+  // floating-point ones with their unordered cases.
   struct Entry {
-    double f, g;
+    std::uint64_t f, g;
     std::int32_t node;
   };
+  // The bits of a double, flipped so that unsigned order is numeric order
+  // (negatives reversed below the positives); -0 is first made +0, as the
+  // doubles compare them equal. Keys are never NaN (Sipp::push drops those).
+  static std::uint64_t ordered(double x) {
+    assert(!std::isnan(x));
+    const auto bits = std::bit_cast<std::uint64_t>(x + 0.0);
+    return bits >> 63 ? ~bits : bits | (std::uint64_t{1} << 63);
+  }
+  static Entry entry(std::int32_t node, double f, double g) {
+    return Entry{ordered(f), ~ordered(g), node};
+  }
   static bool before(const Entry& a, const Entry& b) {
     if (a.f != b.f) return a.f < b.f;
-    if (a.g != b.g) return a.g > b.g;
+    if (a.g != b.g) return a.g < b.g;
     return a.node < b.node;
   }
   void place(std::size_t i, const Entry& e);

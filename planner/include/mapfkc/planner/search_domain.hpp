@@ -42,6 +42,11 @@ class SearchDomain {
   virtual bool start(Successor& out) const = 0;
   /// Appends the successors of `node` to `out`.
   virtual void successors(const SearchNode& node, std::vector<Successor>& out) = 0;
+  /// Appends states successors() is likely to return for `node`, cheaply
+  /// and before it runs, so that the loop can fetch their search data while
+  /// successors() works (a hint: any subset is correct, none included).
+  virtual void likely_states(const SearchNode& /*node*/,
+                             std::vector<std::uint32_t>& /*out*/) const {}
   virtual bool is_goal(const SearchNode& node) const = 0;
 };
 

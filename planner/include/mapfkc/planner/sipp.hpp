@@ -81,6 +81,7 @@ class Sipp {
 
   void reset(std::size_t state_count);
   void push(const Successor& s, std::int32_t parent);
+  void open_first(const Successor& s, std::int32_t parent, Slot& slot);
   Slot& slot_for_search(std::uint32_t state);
   std::span<const Window> windows_of(const Slot& slot) const;
   std::pair<WindowIt, WindowIt> near_range(std::span<const Window> list, const Near& n) const;
@@ -95,10 +96,12 @@ class Sipp {
   std::vector<Record> nodes_;
   OpenList open_;
   std::vector<Successor> successors_;
+  std::vector<std::uint32_t> likely_;  // the domain's hint of the next successors
   // Slots in pages allocated on first use: memory follows what the
   // searches touch, not the size of the state space.
   static constexpr unsigned kPageBits = 12;
   Slot& slot(std::uint32_t state);
+  void prefetch_slot(std::uint32_t state) const;  // only where a page exists
   std::vector<std::unique_ptr<Slot[]>> pages_;
   std::vector<std::vector<Window>> lists_;  // sorted, disjoint; reused
   std::size_t lists_used_ = 0;
