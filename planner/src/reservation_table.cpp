@@ -32,16 +32,23 @@ void ReservationTable::insert(std::vector<TimeInterval>& list, TimeInterval inte
   }
 }
 
+// Edited as a vector (`many`, whose capacity stays), kept inline when few.
+void ReservationTable::insert(CellReservations& cell, TimeInterval interval) {
+  if (cell.count <= kInline) cell.many.assign(cell.few, cell.few + cell.count);
+  insert(cell.many, interval);
+  cell.count = static_cast<std::uint32_t>(cell.many.size());
+  if (cell.count <= kInline) std::copy(cell.many.begin(), cell.many.end(), cell.few);
+}
+
 void ReservationTable::reserve(int cell, TimeInterval interval) {
   if (!(interval.begin < interval.end)) return;
-  insert(sweep_[static_cast<std::size_t>(cell)].intervals, interval);
+  insert(sweep_[static_cast<std::size_t>(cell)], interval);
   if (trivial_footprint_) return;
   const int x = cell % width_;
   const int y = cell / width_;
   for (const CellOffset& f : footprint_) {
     if (in_map(x + f.along, y + f.side)) {
-      insert(rest_[static_cast<std::size_t>((y + f.side) * width_ + x + f.along)].intervals,
-             interval);
+      insert(rest_[static_cast<std::size_t>((y + f.side) * width_ + x + f.along)], interval);
     }
   }
 }

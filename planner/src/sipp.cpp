@@ -100,7 +100,7 @@ std::pair<Sipp::WindowIt, Sipp::WindowIt> Sipp::near_range(std::span<const Windo
                                                            const Near& n) const {
   const double reach = n.gap + kTimeEps;
   const auto first =
-      list.begin() + static_cast<std::ptrdiff_t>(first_not_before(
+      list.begin() + static_cast<std::ptrdiff_t>(first_not_before_near_end(
                          list, n.lo - reach, [](const Window& w, double t) { return w.hi < t; }));
   auto last = first;
   while (last != list.end() && last->lo <= n.hi + reach) ++last;

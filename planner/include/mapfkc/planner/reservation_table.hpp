@@ -4,6 +4,7 @@
 // agents not planned yet. Safe intervals are the gaps between reservations.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -30,7 +31,7 @@ class ReservationTable {
 
   /// Swept intervals of planned agents at this cell, sorted and disjoint.
   std::span<const TimeInterval> reserved(int cell) const {
-    return sweep_[static_cast<std::size_t>(cell)].intervals;
+    return sweep_[static_cast<std::size_t>(cell)].intervals();
   }
   /// Reserved for all time (an unplanned agent's endpoint sweeps it).
   bool held(int cell) const { return sweep_[static_cast<std::size_t>(cell)].held > 0; }
@@ -40,18 +41,28 @@ class ReservationTable {
 
   /// The same for an agent at rest at `cell`: the union over its footprint.
   std::span<const TimeInterval> rest_reserved(int cell) const {
-    return trivial_footprint_ ? reserved(cell) : rest_[static_cast<std::size_t>(cell)].intervals;
+    return trivial_footprint_ ? reserved(cell) : rest_[static_cast<std::size_t>(cell)].intervals();
   }
   bool rest_held(int cell) const {
     return trivial_footprint_ ? held(cell) : rest_[static_cast<std::size_t>(cell)].held > 0;
   }
 
  private:
-  // A cell's reservations and its hold count side by side (one cache line).
-  struct CellReservations {
-    std::vector<TimeInterval> intervals;
+  // A cell's reservations and its hold count in one cache line, the
+  // intervals inside it while they are few (most cells): the search reads
+  // a swept cell with one memory access, not two.
+  static constexpr std::uint32_t kInline = 2;
+  struct alignas(64) CellReservations {
+    TimeInterval few[kInline];
+    std::vector<TimeInterval> many;  // the intervals when count > kInline
+    std::uint32_t count = 0;
     int held = 0;
+    std::span<const TimeInterval> intervals() const {
+      return count <= kInline ? std::span<const TimeInterval>(few, count)
+                              : std::span<const TimeInterval>(many);
+    }
   };
+  static void insert(CellReservations& cell, TimeInterval interval);
   static void insert(std::vector<TimeInterval>& list, TimeInterval interval);
   bool in_map(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
 
