@@ -4,6 +4,7 @@
 // probe costs more than the compare. Same result as std::lower_bound.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 
@@ -23,21 +24,28 @@ std::size_t first_not_before(std::span<const T> list, const Key& key, Before bef
   return static_cast<std::size_t>(base - list.data()) + (before(*base, key) ? 1 : 0);
 }
 
-/// The same, galloping back from the end first: for keys usually near it
-/// (a state's windows, where A* reaches later times later), the probes stay
-/// in the list's last, recently written cache lines.
+/// The same, galloping from `start` (a guess of the answer) toward it: a
+/// few probes near the guess instead of a search over the whole list.
 template <typename T, typename Key, typename Before>
-std::size_t first_not_before_near_end(std::span<const T> list, const Key& key, Before before) {
+std::size_t first_not_before_from(std::span<const T> list, const Key& key, Before before,
+                                  std::size_t start) {
   const std::size_t n = list.size();
-  if (n == 0 || before(list[n - 1], key)) return n;
-  std::size_t hi = n - 1;  // !before(list[hi], key): the answer is at most hi
+  std::size_t at = std::min(start, n);
   std::size_t step = 1;
-  while (hi >= step && !before(list[hi - step], key)) {
-    hi -= step;
+  if (at < n && before(list[at], key)) {  // the answer is after `at`
+    while (at + step < n && before(list[at + step], key)) {
+      at += step;
+      step *= 2;
+    }
+    const std::size_t end = std::min(at + step, n);  // the answer is in (at, end]
+    return at + 1 + first_not_before(list.subspan(at + 1, end - (at + 1)), key, before);
+  }
+  while (at >= step && !before(list[at - step], key)) {  // the answer is at most `at`
+    at -= step;
     step *= 2;
   }
-  const std::size_t lo = hi >= step ? hi - step : 0;  // before(list[lo], key) unless lo is 0
-  return lo + first_not_before(list.subspan(lo, hi - lo), key, before);
+  const std::size_t lo = at >= step ? at - step : 0;  // before(list[lo], key) unless lo is 0
+  return lo + first_not_before(list.subspan(lo, at - lo), key, before);
 }
 
 }  // namespace mapfkc::planner

@@ -16,7 +16,8 @@ GridDomain::GridDomain(const Grid& grid, const FreeSpace& free_space, const Spee
       table_(table),
       reservations_(reservations),
       turn_s_(turn_time_s),
-      levels_(table.level_count()) {
+      levels_(table.level_count()),
+      found_(static_cast<std::size_t>(grid.cell_count()), 0) {
   const std::size_t count = table.all().size();
   sweeps_.resize(count * kDirs);
   for (std::size_t t = 0; t < count; ++t) {
@@ -119,7 +120,7 @@ void GridDomain::feasible_departures(int cell, int dir, int transition, double l
     }
     const auto reserved = reservations_.reserved(c);
     if (reserved.empty()) continue;
-    keep_departures_between(reserved, s.t_begin, s.t_end);
+    keep_departures_between(reserved, s.t_begin, s.t_end, found_[static_cast<std::size_t>(c)]);
     if (pieces_.empty()) return;
   }
 }
@@ -132,11 +133,13 @@ void GridDomain::feasible_departures(int cell, int dir, int transition, double l
 // (of two sorted lists; intervals that miss each other by less than
 // kTimeEps meet in a point) consumes them, not listed first.
 void GridDomain::keep_departures_between(std::span<const TimeInterval> reserved, double t_begin,
-                                         double t_end) {
+                                         double t_end, std::uint32_t& hint) {
   const double p_hi = pieces_.back().end;
   const std::size_t n = reserved.size();
-  std::size_t k = first_not_before(reserved, pieces_.front().begin + t_end - kTimeEps,
-                                   [](const TimeInterval& r, double t) { return r.begin < t; });
+  std::size_t k = first_not_before_from(
+      reserved, pieces_.front().begin + t_end - kTimeEps,
+      [](const TimeInterval& r, double t) { return r.begin < t; }, hint);
+  hint = static_cast<std::uint32_t>(k);
   const auto next_allowed = [&](TimeInterval& out) {
     for (; k <= n; ++k) {
       const double gap_begin = k == 0 ? -kInfinity : reserved[k - 1].end;

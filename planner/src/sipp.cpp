@@ -99,9 +99,12 @@ std::span<const Sipp::Window> Sipp::windows_of(const Slot& slot) const {
 std::pair<Sipp::WindowIt, Sipp::WindowIt> Sipp::near_range(std::span<const Window> list,
                                                            const Near& n) const {
   const double reach = n.gap + kTimeEps;
+  // From the end: A* reaches later times later, so new windows come near
+  // it and the probes stay in the list's last, recently written lines.
   const auto first =
-      list.begin() + static_cast<std::ptrdiff_t>(first_not_before_near_end(
-                         list, n.lo - reach, [](const Window& w, double t) { return w.hi < t; }));
+      list.begin() +
+      static_cast<std::ptrdiff_t>(first_not_before_from(
+          list, n.lo - reach, [](const Window& w, double t) { return w.hi < t; }, list.size()));
   auto last = first;
   while (last != list.end() && last->lo <= n.hi + reach) ++last;
   return {first, last};

@@ -61,8 +61,8 @@ class GridDomain final : public SearchDomain {
   /// Departure times in [lo, hi] at which the move's whole sweep fits the
   /// safe intervals, into pieces_.
   void feasible_departures(int cell, int dir, int transition, double lo, double hi);
-  void keep_departures_between(std::span<const TimeInterval> reserved, double t_begin,
-                               double t_end);
+  void keep_departures_between(std::span<const TimeInterval> reserved, double t_begin, double t_end,
+                               std::uint32_t& hint);
 
   const Grid& grid_;
   const FreeSpace& free_;
@@ -71,6 +71,10 @@ class GridDomain final : public SearchDomain {
   double turn_s_;
   int levels_;
   std::vector<std::vector<WorldSweep>> sweeps_;  // [transition * 4 + dir]
+  // Per cell, where the last search of its reservations ended: the moves
+  // tried from one node sweep the same cells at nearly the same times, so
+  // the next search starts there (any start gives the same answer).
+  std::vector<std::uint32_t> found_;
 
   Cell start_;
   int start_dir_ = 0;
