@@ -10,12 +10,14 @@ void OpenList::clear() {
   position_.clear();
 }
 
-void OpenList::place(std::size_t i, const Entry& e) {
+[[gnu::always_inline]] inline void OpenList::place(std::size_t i, const Entry& e) {
   heap_[i] = e;
   position_[static_cast<std::size_t>(e.node)] = static_cast<std::int32_t>(i);
 }
 
-void OpenList::sift_up(std::size_t i, Entry e) {
+// The sifts are inlined: an Entry passed on the stack is written in halves
+// and read whole, which stalls the load (store forwarding fails).
+[[gnu::always_inline]] inline void OpenList::sift_up(std::size_t i, Entry e) {
   while (i > 0) {
     const std::size_t parent = (i - 1) / 4;
     if (!before(e, heap_[parent])) break;
@@ -25,7 +27,7 @@ void OpenList::sift_up(std::size_t i, Entry e) {
   place(i, e);
 }
 
-void OpenList::sift_down(std::size_t i, Entry e) {
+[[gnu::always_inline]] inline void OpenList::sift_down(std::size_t i, Entry e) {
   const std::size_t n = heap_.size();
   for (;;) {
     const std::size_t child = 4 * i + 1;
