@@ -9,6 +9,7 @@ add_library(mapfkc_format
   src/message_text.cpp
   src/movingai.cpp
   src/plan.cpp
+  src/plan_digest.cpp
   src/report.cpp
   src/signal_cleanup.cpp
   src/stream_reader.cpp
