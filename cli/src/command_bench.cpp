@@ -26,6 +26,7 @@ struct BenchFlags {
   std::vector<double> speed_steps{0.1, 0.25, 0.4, 0.5, 0.66, 1.0};
   std::vector<std::string> heuristics{"h1", "h2", "h3"};
   std::vector<double> fixed_speeds{1.0, 2.0};
+  std::vector<double> execute_speeds;
   ModelFlags model;
   double time_limit_s = 0;
   double arrival_resolution_s = planner::PlannerOptions{}.arrival_resolution_s;
@@ -50,11 +51,7 @@ void show_progress(const BenchProgress& p) {
   std::cerr << "\r[" << p.done << "/" << p.total << "] " << clock_text(p.elapsed_s) << " elapsed, ~"
             << clock_text(left) << " left";
   if (p.last) {
-    std::cerr << "  " << p.last->map << " #" << p.last->instance << " "
-              << (p.last->mode == "fixed"
-                      ? "fixed " + std::to_string(p.last->fixed_speed).substr(0, 4)
-                      : p.last->heuristic + " step " +
-                            std::to_string(p.last->speed_step).substr(0, 4))
+    std::cerr << "  " << p.last->map << " #" << p.last->instance << " " << bench_run_label(*p.last)
               << "   ";
   }
   if (p.done == p.total) std::cerr << "\n";
@@ -73,6 +70,7 @@ BenchConfig grid_config(const BenchFlags& f) {
   for (const std::string& h : f.heuristics)
     config.heuristics.push_back(parse_heuristic(h, "--heuristics"));
   config.fixed_speeds = f.fixed_speeds;
+  config.execute_speeds = f.execute_speeds;
   config.model = f.model.apply(Model{});
   config.time_limit_s = f.time_limit_s;
   config.arrival_resolution_s = f.arrival_resolution_s;
@@ -87,6 +85,12 @@ BenchConfig grid_config(const BenchFlags& f) {
   for (double v : config.fixed_speeds) {
     if (!(v > 0.0) || v > config.model.v_max) {
       throw InputError("--fixed-speeds", "",
+                       "a fixed speed must be in (0, v_max], found " + std::to_string(v));
+    }
+  }
+  for (double v : config.execute_speeds) {
+    if (!(v > 0.0) || v > config.model.v_max) {
+      throw InputError("--execute-speeds", "",
                        "a fixed speed must be in (0, v_max], found " + std::to_string(v));
     }
   }
@@ -117,8 +121,8 @@ bool write_outputs(const std::vector<BenchRow>& rows, const BenchConfig& config,
     if (!r.valid) {
       ++invalid;
       std::cerr << "mapfkc bench: error: infeasible plan: " << r.map << " instance " << r.instance
-                << " seed " << r.seed << " " << r.mode << " " << r.heuristic << " " << r.speed_step
-                << r.fixed_speed << ": " << r.violations << " violations\n";
+                << " seed " << r.seed << " " << bench_run_label(r) << ": " << r.violations
+                << " violations\n";
     }
   }
   if (!f.csv.empty()) write_text_file_atomic(f.csv, format_bench_csv(rows));
@@ -151,11 +155,7 @@ int run_grid(const BenchFlags& f) {
 // and written (the rows' own verdicts are in the summary line).
 int run_merge(const BenchFlags& f) {
   check_outputs(f);
-  std::vector<BenchRow> rows;
-  for (const std::string& file : f.merge) {
-    std::vector<BenchRow> part = read_bench_csv(file);
-    rows.insert(rows.end(), part.begin(), part.end());
-  }
+  const std::vector<BenchRow> rows = merge_bench_csvs(f.merge);
   BenchConfig titles;  // the plot's titles name the model only
   titles.model = f.model.apply(Model{});
   write_outputs(rows, titles, f);
@@ -167,8 +167,9 @@ int run_merge(const BenchFlags& f) {
 void add_bench_command(CLI::App& app, int& exit_code) {
   auto f = std::make_shared<BenchFlags>();
   CLI::App* cmd = app.add_subcommand("bench",
-                                     "Run the paper's experiment: heuristics x speed steps and "
-                                     "fixed-speed baselines, as CSV and plots");
+                                     "Run the paper's experiment: heuristics x speed steps, "
+                                     "fixed-speed baselines and executed fixed-speed plans, as "
+                                     "CSV and plots");
   CLI::Option* map = cmd->add_option("--map", f->maps, "A .map file (repeat for several)");
   cmd->add_option("--agents", f->agents,
                   "Agents per instance: one number, or one per --map (comma-separated)")
@@ -191,6 +192,11 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                   "Speeds for the fixed-speed baseline, m/s (comma-separated)")
       ->delimiter(',')
       ->capture_default_str();
+  cmd->add_option("--execute-speeds", f->execute_speeds,
+                  "Method execute: plan at each of these fixed speeds (m/s, comma-separated),\n"
+                  "then drive the plan with the model's limits (mapfkc execute); runtime is\n"
+                  "planning plus execution, costs are the executed plan's (default: none)")
+      ->delimiter(',');
   f->model.add_to(*cmd);
   cmd->add_option("--time-limit", f->time_limit_s, "Seconds per run (0: none)")
       ->check(non_negative_number());

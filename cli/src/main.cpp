@@ -72,7 +72,7 @@ int run(int argc, char** argv) {
   app.fallthrough(false);
 
   if (const auto empty = empty_argument(argc, argv)) {
-    std::cerr << "mapfkc: error: " << *empty << " (give a file name or leave the option out)\n";
+    std::cerr << "mapfkc: error: " << *empty << " (give a value or leave the option out)\n";
     return 2;
   }
   // No command may overwrite a file it read (`validate p.json --report p.json`).
@@ -81,6 +81,7 @@ int run(int argc, char** argv) {
   int exit_code = 0;
   mapfkc::cli::add_plan_command(app, exit_code);
   mapfkc::cli::add_validate_command(app, exit_code);
+  mapfkc::cli::add_execute_command(app, exit_code);
   mapfkc::cli::add_convert_command(app, exit_code);
   mapfkc::cli::add_generate_command(app, exit_code);
   mapfkc::cli::add_bench_command(app, exit_code);
