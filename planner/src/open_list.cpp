@@ -10,12 +10,14 @@ void OpenList::clear() {
   position_.clear();
 }
 
-void OpenList::place(std::size_t i, const Entry& e) {
+[[gnu::always_inline]] inline void OpenList::place(std::size_t i, const Entry& e) {
   heap_[i] = e;
   position_[static_cast<std::size_t>(e.node)] = static_cast<std::int32_t>(i);
 }
 
-void OpenList::sift_up(std::size_t i, Entry e) {
+// The sifts are inlined: an Entry passed on the stack is written in halves
+// and read whole, which stalls the load (store forwarding fails).
+[[gnu::always_inline]] inline void OpenList::sift_up(std::size_t i, Entry e) {
   while (i > 0) {
     const std::size_t parent = (i - 1) / 4;
     if (!before(e, heap_[parent])) break;
@@ -25,7 +27,7 @@ void OpenList::sift_up(std::size_t i, Entry e) {
   place(i, e);
 }
 
-void OpenList::sift_down(std::size_t i, Entry e) {
+[[gnu::always_inline]] inline void OpenList::sift_down(std::size_t i, Entry e) {
   const std::size_t n = heap_.size();
   for (;;) {
     const std::size_t child = 4 * i + 1;
@@ -46,14 +48,14 @@ void OpenList::push(std::int32_t node, double f, double g) {
   if (position_.size() <= static_cast<std::size_t>(node))
     position_.resize(static_cast<std::size_t>(node) + 1, -1);
   assert(position_[static_cast<std::size_t>(node)] < 0);
-  heap_.push_back(Entry{f, g, node});
-  sift_up(heap_.size() - 1, Entry{f, g, node});
+  heap_.push_back(entry(node, f, g));
+  sift_up(heap_.size() - 1, entry(node, f, g));
 }
 
 void OpenList::update(std::int32_t node, double f, double g) {
   const std::int32_t at = position_[static_cast<std::size_t>(node)];
   assert(at >= 0);
-  const Entry e{f, g, node};
+  const Entry e = entry(node, f, g);
   const auto i = static_cast<std::size_t>(at);
   if (i > 0 && before(e, heap_[(i - 1) / 4])) {
     sift_up(i, e);
