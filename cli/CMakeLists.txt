@@ -30,6 +30,17 @@ mapfkc_warnings(mapfkc)
 # The binary sits at build/mapfkc, where the Makefile and the docs look.
 set_target_properties(mapfkc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
+# The "runtime" component (CMAKE_INSTALL_DEFAULT_COMPONENT_NAME): the
+# package mapfkc; the module sits where MAPFKC_DRAW_MODULE_DIR points.
+install(TARGETS mapfkc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Without the drawing module (-DMAPFKC_RENDER=OFF) the binary says, for a
+# drawing command, that it is not built (draw_module.cpp).
+if(NOT MAPFKC_RENDER)
+  target_compile_definitions(mapfkc PRIVATE MAPFKC_NO_DRAW_MODULE)
+  return()
+endif()
+
 # The commands that draw. Their symbols stay inside the module (hidden), so
 # its copies of the format layer never clash with the binary's.
 add_library(mapfkc_draw MODULE
@@ -54,8 +65,4 @@ set_target_properties(mapfkc_draw PROPERTIES PREFIX "" OUTPUT_NAME mapfkc-draw
 mapfkc_warnings(mapfkc_draw)
 # `mapfkc` alone cannot draw: building it builds the module too.
 add_dependencies(mapfkc mapfkc_draw)
-
-# The "runtime" component (CMAKE_INSTALL_DEFAULT_COMPONENT_NAME): the
-# package mapfkc; the module sits where MAPFKC_DRAW_MODULE_DIR points.
-install(TARGETS mapfkc RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS mapfkc_draw LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mapfkc)

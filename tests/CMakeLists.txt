@@ -3,8 +3,10 @@ include(${doctest_DIR}/doctest.cmake)
 
 # One test executable per component; fixtures are found through
 # MAPFKC_TEST_DATA and MAPFKC_SAMPLES, never through the working directory.
+# DRAWING_CASES: the names of the cases that run a drawing command, disabled
+# (ctest: "Not Run (Disabled)") in a build without the drawing module.
 function(mapfkc_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;DRAWING_CASES" ${ARGN})
   add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/test_main.cpp ${T_SOURCES})
   target_link_libraries(${name} PRIVATE doctest::doctest ${T_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -15,9 +17,29 @@ function(mapfkc_test name)
     MAPFKC_BINARY="$<TARGET_FILE:mapfkc>")
   mapfkc_warnings(${name})
   doctest_discover_tests(${name} ADD_LABELS 1)
+  if(NOT MAPFKC_RENDER AND T_DRAWING_CASES)
+    # Read by ctest after the discovered cases (the include files' order).
+    set(script "")
+    foreach(case IN LISTS T_DRAWING_CASES)
+      string(APPEND script "set_tests_properties([==[${case}]==] PROPERTIES DISABLED TRUE)\n")
+    endforeach()
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${name}_drawing_cases.cmake "${script}")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES
+      ${CMAKE_CURRENT_BINARY_DIR}/${name}_drawing_cases.cmake)
+  endif()
 endfunction()
 
-foreach(component format generate planner validator render cli browser)
+set(components format generate planner validator cli python)
+if(MAPFKC_RENDER)
+  list(APPEND components render browser)
+else()
+  # What the binary says for a drawing command it was built without: one
+  # line, exit 3 (the exit code of a missing drawing module).
+  add_test(NAME cli.drawing_not_built COMMAND sh -c
+    "out=$(\"$0\" render p.json -o r.mp4 2>&1); rc=$?; echo \"$out\"; [ $rc -eq 3 ] && echo \"$out\" | grep -q 'drawing commands are not built'"
+    $<TARGET_FILE:mapfkc>)
+endif()
+foreach(component ${components})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

@@ -7,6 +7,7 @@ add_library(mapfkc_validator STATIC
   src/obstacles.cpp
   src/polynomial.cpp
   src/report_text.cpp
+  src/sample.cpp
   src/validator.cpp
 )
 add_library(mapfkc::validator ALIAS mapfkc_validator)

@@ -25,6 +25,11 @@ std::vector<fs::path> module_candidates() {
 /// The module's handle; it stays loaded for the life of the process (the
 /// commands' callbacks are its code).
 void* open_module() {
+#ifdef MAPFKC_NO_DRAW_MODULE
+  throw DrawModuleError(
+      "the drawing commands are not built in this mapfkc (configured with -DMAPFKC_RENDER=OFF; "
+      "rebuild with -DMAPFKC_RENDER=ON, which needs OpenCV and OSMesa)");
+#endif
   const std::vector<fs::path> candidates = module_candidates();
   for (const fs::path& path : candidates) {
     std::error_code ec;

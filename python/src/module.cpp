@@ -1,0 +1,96 @@
+// `import mapfkc`: the validator, the importers, the planner and the
+// generator in-process (docs/python.md). mapfkc::InputError becomes
+// mapfkc.InputError (a ValueError) with the CLI's one-line message.
+#include <cmath>
+#include <sstream>
+
+#include "bindings.hpp"
+#include "mapfkc/format/input_error.hpp"
+
+#ifndef MAPFKC_VERSION
+#define MAPFKC_VERSION "unknown"
+#endif
+
+namespace mapfkc::python {
+
+std::string json_text(const py::handle& value) {
+  return py::module_::import("json").attr("dumps")(value).cast<std::string>();
+}
+
+py::object from_json_text(const std::string& text) {
+  return py::module_::import("json").attr("loads")(text);
+}
+
+namespace {
+
+std::optional<double> checked(const char* name, std::optional<double> value, bool zero_allowed) {
+  if (!value) return value;
+  const double v = *value;
+  if (std::isfinite(v) && (v > 0.0 || (zero_allowed && v == 0.0))) return value;
+  std::ostringstream found;
+  found << v;
+  throw InputError(name, "",
+                   std::string("must be ") +
+                       (zero_allowed ? "zero or a positive number" : "a positive number") +
+                       ", found '" + found.str() + "'");
+}
+
+}  // namespace
+
+std::optional<double> positive(const char* name, std::optional<double> value) {
+  return checked(name, value, false);
+}
+std::optional<double> non_negative(const char* name, std::optional<double> value) {
+  return checked(name, value, true);
+}
+
+Model ModelOverrides::apply(Model base) const {
+  if (radius) base.radius_m = *radius;
+  if (v_max) base.v_max = *v_max;
+  if (a_max) base.a_max = *a_max;
+  if (d_max) base.d_max = *d_max;
+  if (turn_time) base.turn_time_s = *turn_time;
+  return base;
+}
+
+ModelOverrides model_overrides(std::optional<double> radius, std::optional<double> v_max,
+                               std::optional<double> a_max, std::optional<double> d_max,
+                               std::optional<double> turn_time) {
+  return {positive("radius", radius), positive("v_max", v_max), positive("a_max", a_max),
+          positive("d_max", d_max), non_negative("turn_time", turn_time)};
+}
+
+}  // namespace mapfkc::python
+
+PYBIND11_MODULE(_mapfkc, m) {
+  namespace py = pybind11;
+  m.doc() =
+      "mapfkc: multi-agent path finding with kinematic constraints.\n"
+      "Plans that respect speed and acceleration limits, an independent\n"
+      "continuous-time validator, and importers of other planners' plans.";
+  m.attr("__version__") = MAPFKC_VERSION;
+
+  // Bad input: the message `mapfkc` prints after "mapfkc: error: ", with
+  // its parts as attributes.
+  static py::exception<mapfkc::InputError> input_error(m, "InputError", PyExc_ValueError);
+  input_error.doc() =
+      "Bad input: a malformed file, an unknown name, a value out of range. str() is the\n"
+      "one line `mapfkc` prints (file, place, message); .file, .where and .message hold\n"
+      "its parts. A plan that is well-formed but infeasible is no error: it is a Report.";
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const mapfkc::InputError& e) {
+      py::object error = py::handle(input_error.ptr())(e.what());
+      error.attr("file") = e.file();
+      error.attr("where") = e.where();
+      error.attr("message") = e.message();
+      PyErr_SetObject(input_error.ptr(), error.ptr());
+    }
+  });
+
+  mapfkc::python::bind_plan(m);
+  mapfkc::python::bind_report(m);
+  mapfkc::python::bind_import(m);
+  mapfkc::python::bind_planner(m);
+}
