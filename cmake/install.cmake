@@ -1,15 +1,20 @@
 # Installing mapfkc: the libraries mapfkc::format, ::generate, ::planner,
-# ::validator and ::render with their public headers, and a CMake package
+# ::validator and ::render (without it when MAPFKC_RENDER is OFF) with their
+# public headers, and a CMake package
 # (find_package(mapfkc 0.2 REQUIRED COMPONENTS validator)) whose components
 # are those libraries. Each component's find_dependency() calls are derived
 # from what its target links, so a dependency added to a component's
 # CMakeLists.txt reaches the package without an edit here. Installs without
 # a COMPONENT (the binary, the drawing module) are the "runtime" component;
-# everything here is "development". `cpack -G DEB` packages both (packaging.cmake).
+# everything here is "development"; the Python package (python/) is
+# "python". `cpack -G DEB` packages each (packaging.cmake).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(MAPFKC_COMPONENTS format generate planner validator render)  # dependencies first
+set(MAPFKC_COMPONENTS format generate planner validator)  # dependencies first
+if(MAPFKC_RENDER)
+  list(APPEND MAPFKC_COMPONENTS render)
+endif()
 set(MAPFKC_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mapfkc)
 
 # The CMake lines that make `dep` (one entry of a target's LINK_LIBRARIES)

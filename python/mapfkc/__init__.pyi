@@ -2,6 +2,7 @@
 # Keep in step with python/src/bind_*.cpp; tests/python/test_stub.py checks
 # that every public name of the module is declared here and vice versa.
 import os
+import pathlib
 from typing import Any, Optional, Sequence, Union
 
 import numpy as np
@@ -37,7 +38,7 @@ class Plan:
     @property
     def state_count(self) -> int: ...
     @property
-    def map_file(self) -> Optional[str]: ...
+    def map_file(self) -> Optional[pathlib.Path]: ...
     @property
     def map_rows(self) -> list[str]: ...
     @property
