@@ -8,8 +8,12 @@ JOBS        ?= 2
 OUT         ?= out
 FUZZ_SECONDS ?= 60
 
+# What the `mapfkc` binary and its drawing module are built from (make demo).
 DEPS := g++ cmake pkg-config make libopencv-dev libosmesa6-dev nlohmann-json3-dev \
-        libcli11-dev doctest-dev ffmpeg libyaml-cpp-dev libpugixml-dev chromium
+        libcli11-dev libyaml-cpp-dev libpugixml-dev
+# What only the tests add: doctest, ffprobe (ffmpeg), the browser test's
+# chromium, and the Python module with its pytest suite.
+TEST_DEPS := doctest-dev ffmpeg chromium python3-dev pybind11-dev python3-numpy python3-pytest
 FUZZ_DEPS := clang libclang-rt-14-dev
 # Node for the browser test, from Debian, only where no node/npm is installed.
 NODE_DEPS := nodejs npm
@@ -21,7 +25,13 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 CCACHE := $(shell command -v ccache 2>/dev/null)
 LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
 
-.PHONY: all deps node-deps fuzz-deps build demo test test-debug test-asan fuzz fuzz-build format clean
+# The Python module is built for Debian's interpreter, whose packages
+# (pybind11, numpy, pytest) TEST_DEPS installs.
+PYTHON ?= /usr/bin/python3
+TEST_CONFIG := -DMAPFKC_TESTS=ON -DMAPFKC_PYTHON=ON -DPython3_EXECUTABLE=$(PYTHON)
+
+.PHONY: all deps test-deps node-deps fuzz-deps build build-demo demo test test-debug test-asan \
+        fuzz fuzz-build format clean
 
 all: build
 
@@ -40,6 +50,9 @@ endef
 
 deps:
 	$(call install_missing,$(DEPS))
+
+test-deps: deps
+	$(call install_missing,$(TEST_DEPS))
 	@command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || \
 	  $(MAKE) --no-print-directory node-deps
 	@$(MAKE) --no-print-directory $(BROWSER_TESTS)/node_modules/.package-lock.json
@@ -56,11 +69,17 @@ $(BROWSER_TESTS)/node_modules/.package-lock.json: $(BROWSER_TESTS)/package.json 
 fuzz-deps:
 	$(call install_missing,$(FUZZ_DEPS))
 
-build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(LAUNCHER) >/dev/null
+# Everything, tests and the Python module included.
+build: test-deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(TEST_CONFIG) $(LAUNCHER) >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 
-demo: build
+# Only what the demo runs: the binary and its drawing module, no tests.
+build-demo: deps
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DMAPFKC_TESTS=OFF $(LAUNCHER) >/dev/null
+	@cmake --build $(BUILD) -j$(JOBS) --target mapfkc
+
+demo: build-demo
 	./$(BUILD)/mapfkc demo --out $(OUT)
 
 test: build
@@ -69,8 +88,11 @@ test: build
 test-debug:
 	$(MAKE) test BUILD=build-debug BUILD_TYPE=Debug
 
-test-asan: deps
-	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAPFKC_SANITIZE=ON $(LAUNCHER) >/dev/null
+# Without the Python module: an instrumented module cannot be loaded into
+# Debian's uninstrumented interpreter.
+test-asan: test-deps
+	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAPFKC_SANITIZE=ON \
+	  -DMAPFKC_TESTS=ON -DMAPFKC_PYTHON=OFF $(LAUNCHER) >/dev/null
 	@cmake --build build-asan -j$(JOBS)
 	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \

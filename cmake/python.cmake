@@ -12,7 +12,12 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 
 set(mapfkc_python_found FALSE)
-if(NOT DEFINED MAPFKC_PYTHON OR MAPFKC_PYTHON)
+if(MAPFKC_SANITIZE)
+  # An instrumented module cannot be loaded into an uninstrumented python3.
+  if(MAPFKC_PYTHON)
+    message(FATAL_ERROR "MAPFKC_PYTHON needs MAPFKC_SANITIZE OFF")
+  endif()
+elseif(NOT DEFINED MAPFKC_PYTHON OR MAPFKC_PYTHON)
   find_package(Python3 3.9 QUIET COMPONENTS Interpreter Development.Module)
   if(Python3_FOUND)
     # After Python3: pybind11 then uses this interpreter (its FindPython mode).
@@ -30,8 +35,9 @@ if(MAPFKC_PYTHON AND NOT mapfkc_python_found)
     message(FATAL_ERROR "MAPFKC_PYTHON is ON but pybind11 (pybind11-dev) was not found")
   endif()
   message(FATAL_ERROR "MAPFKC_PYTHON is ON but Python 3's headers (python3-dev) were not found")
-elseif(NOT MAPFKC_PYTHON AND NOT mapfkc_python_found AND NOT DEFINED CACHE{mapfkc_python_noted})
-  message(STATUS "The Python module is not built: python3-dev or pybind11-dev is missing")
+elseif(NOT MAPFKC_PYTHON AND NOT MAPFKC_SANITIZE AND NOT DEFINED CACHE{mapfkc_python_noted})
+  message(STATUS "The Python module is not built (python3-dev or pybind11-dev missing, or "
+    "-DMAPFKC_PYTHON=OFF); with both installed, -DMAPFKC_PYTHON=ON builds it")
   set(mapfkc_python_noted TRUE CACHE INTERNAL "")
 endif()
 
