@@ -82,8 +82,13 @@ void load_drawing_commands(CLI::App& app, int& exit_code) {
 void require_drawing_module() { open_checked_module(); }
 
 void add_drawing_command_summaries(CLI::App& app) {
+#ifdef MAPFKC_NO_DRAW_MODULE
+  const std::string note = " (not built: -DMAPFKC_RENDER=OFF)";
+#else
+  const std::string note;
+#endif
   for (const DrawingCommand& c : kDrawingCommands)
-    app.add_subcommand(std::string(c.name), std::string(c.summary))->allow_extras();
+    app.add_subcommand(std::string(c.name), std::string(c.summary) + note)->allow_extras();
 }
 
 // `bench --plot` draws too: the binary's write_bench_plot forwards to the

@@ -1,5 +1,20 @@
 mapfkc_test(test_cli
   SOURCES test_bench_command.cpp test_usage.cpp test_generate_command.cpp test_golden_plan.cpp
     test_outputs.cpp test_import_command.cpp test_fast_start.cpp test_report_command.cpp
-  LIBS mapfkc::format)
+  LIBS mapfkc::format
+  # The cases that run a drawing command (left out without MAPFKC_RENDER).
+  DRAWING_CASES
+    "the shards of the grid, concatenated in order, are the whole grid"
+    "fast start: without the drawing module, validate works and render says why, exit 3"
+    "determinism: planning, validating and rendering twice give identical bytes"
+    "an output that is one of the command's inputs is refused and the input kept"
+    "empty values, seeds past 2^64, too many agents and one file for two outputs are refused"
+    "demo reads a .scen as a scenario"
+    "mapfkc report writes the review folder of an infeasible plan and exits 1"
+    "mapfkc report writes the same bytes for the same input"
+    "mapfkc report shows a given report, and its limits, instead of judging again"
+    "mapfkc report refuses bad input with one line, exit 2 and no page"
+    "mapfkc report --import judges a classical plan against the given limits"
+    "every subcommand explains itself with --help"
+    "bad flag values exit 2 with one line naming the flag and the value, before any work")
 add_dependencies(test_cli mapfkc)

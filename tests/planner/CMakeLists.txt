@@ -9,5 +9,7 @@ mapfkc_test(test_planner
     test_trajectory.cpp
     test_planner.cpp
     test_plan_command.cpp
-  LIBS mapfkc::planner mapfkc::generate mapfkc::validator)
+  LIBS mapfkc::planner mapfkc::generate mapfkc::validator
+  # The cases that run a drawing command (left out without MAPFKC_RENDER).
+  DRAWING_CASES "hardening 17.2: plan, bench and demo refuse too many speed levels with exit 2")
 add_dependencies(test_planner mapfkc)
