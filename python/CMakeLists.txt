@@ -13,7 +13,7 @@ pybind11_add_module(mapfkc_python MODULE NO_EXTRAS
   src/bind_planner.cpp
   src/bind_report.cpp
 )
-target_link_libraries(mapfkc_python PRIVATE mapfkc::format mapfkc::generate mapfkc::planner
+target_link_libraries(mapfkc_python PRIVATE mapfkc::format mapfkc::import mapfkc::generate mapfkc::planner
   mapfkc::validator)
 target_compile_definitions(mapfkc_python PRIVATE MAPFKC_VERSION="${PROJECT_VERSION}")
 set_target_properties(mapfkc_python PROPERTIES OUTPUT_NAME _mapfkc

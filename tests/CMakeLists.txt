@@ -29,7 +29,7 @@ function(mapfkc_test name)
   endif()
 endfunction()
 
-set(components format generate planner validator cli python)
+set(components format import generate planner validator cli python)
 if(MAPFKC_RENDER)
   list(APPEND components render browser)
 else()
@@ -62,4 +62,6 @@ add_test(NAME library_consumer COMMAND ${CMAKE_COMMAND}
   "-D CXX_FLAGS=${consumer_flags}"
   -D FEASIBLE=${PROJECT_SOURCE_DIR}/tests/data/validator/spec_example.json
   -D INFEASIBLE=${PROJECT_SOURCE_DIR}/tests/data/validator/golden_plan.json
+  -D IMPORT_PATHS=${PROJECT_SOURCE_DIR}/tests/data/import/eecbs/paths.txt
+  -D IMPORT_MAP=${PROJECT_SOURCE_DIR}/tests/data/import/import_grid.map
   -P ${PROJECT_SOURCE_DIR}/tests/consumer/run.cmake)

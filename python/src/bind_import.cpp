@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "bindings.hpp"
-#include "mapfkc/format/importer.hpp"
+#include "mapfkc/import/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
 
 namespace mapfkc::python {

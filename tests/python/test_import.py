@@ -6,7 +6,7 @@ import pytest
 import mapfkc
 from conftest import DATA, cli_error
 
-F = DATA / "format"
+F = DATA / "import"
 V = DATA / "validator"
 
 # kind, file, keywords of import_plan, the same as CLI flags.
