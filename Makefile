@@ -31,7 +31,7 @@ PYTHON ?= /usr/bin/python3
 TEST_CONFIG := -DMAPFKC_TESTS=ON -DMAPFKC_PYTHON=ON -DPython3_EXECUTABLE=$(PYTHON)
 
 .PHONY: all deps test-deps node-deps fuzz-deps build build-demo demo test test-debug test-asan \
-        fuzz fuzz-build format clean
+        test-lean fuzz fuzz-build format clean
 
 all: build
 
@@ -98,6 +98,14 @@ test-asan: test-deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  ctest --test-dir build-asan -j$(JOBS) --output-on-failure
 
+# Without the drawing module, as on a machine without OpenCV and OSMesa
+# (their CMake and pkg-config files are not even looked for).
+test-lean: test-deps
+	@cmake -S . -B build-lean -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DMAPFKC_RENDER=OFF \
+	  -DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON $(TEST_CONFIG) $(LAUNCHER) >/dev/null
+	@cmake --build build-lean -j$(JOBS)
+	ctest --test-dir build-lean -j$(JOBS) --output-on-failure
+
 fuzz-build: deps fuzz-deps
 	@cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DMAPFKC_FUZZ=ON -DMAPFKC_TESTS=OFF $(LAUNCHER) >/dev/null
@@ -111,4 +119,4 @@ format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
 clean:
-	rm -rf build build-debug build-asan build-fuzz
+	rm -rf build build-debug build-asan build-fuzz build-lean
