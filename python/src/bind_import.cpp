@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include "bindings.hpp"
-#include "mapfkc/import/importer.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/import/importer.hpp"
 
 namespace mapfkc::python {
 namespace {
