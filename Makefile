@@ -12,8 +12,10 @@ FUZZ_SECONDS ?= 60
 DEPS := g++ cmake pkg-config make libopencv-dev libosmesa6-dev nlohmann-json3-dev \
         libcli11-dev libyaml-cpp-dev libpugixml-dev
 # What only the tests add: doctest, ffprobe (ffmpeg), the browser test's
-# chromium, and the Python module with its pytest suite.
-TEST_DEPS := doctest-dev ffmpeg chromium python3-dev pybind11-dev python3-numpy python3-pytest
+# chromium, xmllint (libxml2-utils) for the JUnit check, and the Python
+# module with its pytest suite.
+TEST_DEPS := doctest-dev ffmpeg chromium libxml2-utils python3-dev pybind11-dev python3-numpy \
+             python3-pytest
 FUZZ_DEPS := clang libclang-rt-14-dev
 # Node for the browser test, from Debian, only where no node/npm is installed.
 NODE_DEPS := nodejs npm
