@@ -93,15 +93,6 @@ py::object to_pandas(const Report& report) {
   return pandas.attr("DataFrame")(violation_columns(report));
 }
 
-/// What `mapfkc validate` prints: a line per listed violation, the omitted
-/// counts, the verdict.
-std::string report_text(const Report& report) {
-  std::string text;
-  for (const Violation& v : report.violations) text += validator::violation_line(v) + "\n";
-  for (const std::string& line : validator::omitted_lines(report)) text += line + "\n";
-  return text + validator::verdict_line(report) + "\n";
-}
-
 const char* const kValidateDoc =
     "Check a plan for feasibility in continuous time: speed, acceleration, turning,\n"
     "consistency of every segment, start and goal, obstacles, the map's border and\n"
@@ -206,8 +197,15 @@ void bind_report(py::module_& m) {
       .def(
           "write", [](const Report& r, const fs::path& path) { write_report(r, path); },
           py::arg("path"), "Writes the report JSON to `path` atomically, as --report does")
-      .def("text", &report_text,
-           "What `mapfkc validate` prints: a line per violation, then the verdict")
+      .def(
+          "text",
+          [](const Report& r, bool summary_only) {
+            return validator::report_text(r, {.summary_only = summary_only});
+          },
+          py::arg("summary_only") = false,
+          "What `mapfkc validate` prints: a line per violation (not with summary_only, as\n"
+          "--summary), the counts per type and class, the agents with most violations,\n"
+          "then the verdict")
       .def("__bool__", [](const Report& r) { return r.valid; })
       .def("__repr__",
            [](const Report& r) { return "<mapfkc.Report " + validator::verdict_line(r) + ">"; });

@@ -140,3 +140,10 @@ def test_help_reads_like_the_cli_help(cli):
     assert "Check a plan for feasibility in continuous time" in doc
     for text in ["Maximum acceleration, m/s^2", "Agent radius, m", "Seconds for a 90 degree turn in place"]:
         assert text in cli_help and text in doc
+
+
+def test_summary_only_is_what_validate_summary_prints(cli):
+    run = cli("validate", GOLDEN, "--summary")
+    report = mapfkc.validate(mapfkc.read_plan(GOLDEN))
+    assert report.text(summary_only=True) == run.out
+    assert report.text(summary_only=True) != report.text()
