@@ -9,7 +9,7 @@ OUT         ?= out
 FUZZ_SECONDS ?= 60
 
 # What the `mapfkc` binary and its drawing module are built from (make demo).
-DEPS := g++ cmake pkg-config make libopencv-dev libosmesa6-dev nlohmann-json3-dev \
+DEMO_DEPS := g++ cmake pkg-config make libopencv-dev libosmesa6-dev nlohmann-json3-dev \
         libcli11-dev libyaml-cpp-dev libpugixml-dev
 # What only the tests add: doctest, ffprobe (ffmpeg), the browser test's
 # chromium, xmllint (libxml2-utils) for the JUnit check, and the Python
@@ -32,7 +32,7 @@ LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
 PYTHON ?= /usr/bin/python3
 TEST_CONFIG := -DMAPFKC_TESTS=ON -DMAPFKC_PYTHON=ON -DPython3_EXECUTABLE=$(PYTHON)
 
-.PHONY: all deps test-deps node-deps fuzz-deps build build-demo demo test test-debug test-asan \
+.PHONY: all deps demo-deps node-deps fuzz-deps build build-demo demo test test-debug test-asan \
         test-lean fuzz fuzz-build format clean
 
 all: build
@@ -50,10 +50,11 @@ define install_missing
 	fi
 endef
 
-deps:
-	$(call install_missing,$(DEPS))
+demo-deps:
+	$(call install_missing,$(DEMO_DEPS))
 
-test-deps: deps
+# Everything: the demo's packages and the tests' (make test).
+deps: demo-deps
 	$(call install_missing,$(TEST_DEPS))
 	@command -v node >/dev/null 2>&1 && command -v npm >/dev/null 2>&1 || \
 	  $(MAKE) --no-print-directory node-deps
@@ -72,12 +73,12 @@ fuzz-deps:
 	$(call install_missing,$(FUZZ_DEPS))
 
 # Everything, tests and the Python module included.
-build: test-deps
+build: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(TEST_CONFIG) $(LAUNCHER) >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 
 # Only what the demo runs: the binary and its drawing module, no tests.
-build-demo: deps
+build-demo: demo-deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DMAPFKC_TESTS=OFF $(LAUNCHER) >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS) --target mapfkc
 
@@ -92,7 +93,7 @@ test-debug:
 
 # Without the Python module: an instrumented module cannot be loaded into
 # Debian's uninstrumented interpreter.
-test-asan: test-deps
+test-asan: deps
 	@cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAPFKC_SANITIZE=ON \
 	  -DMAPFKC_TESTS=ON -DMAPFKC_PYTHON=OFF $(LAUNCHER) >/dev/null
 	@cmake --build build-asan -j$(JOBS)
@@ -102,13 +103,13 @@ test-asan: test-deps
 
 # Without the drawing module, as on a machine without OpenCV and OSMesa
 # (their CMake and pkg-config files are not even looked for).
-test-lean: test-deps
+test-lean: deps
 	@cmake -S . -B build-lean -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DMAPFKC_RENDER=OFF \
 	  -DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON $(TEST_CONFIG) $(LAUNCHER) >/dev/null
 	@cmake --build build-lean -j$(JOBS)
 	ctest --test-dir build-lean -j$(JOBS) --output-on-failure
 
-fuzz-build: deps fuzz-deps
+fuzz-build: demo-deps fuzz-deps
 	@cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DMAPFKC_FUZZ=ON -DMAPFKC_TESTS=OFF $(LAUNCHER) >/dev/null
 	@cmake --build build-fuzz -j$(JOBS) --target fuzz_targets
