@@ -36,12 +36,13 @@ Array states_array(const PlanAgent& agent) {
   return out;
 }
 
-/// (times × agents × 4) from the validator's motion model, GIL released.
+/// (*times.shape, agents, 4) from the validator's motion model, GIL released.
 Array sample(const Plan& plan, const Array& times) {
-  const py::ssize_t count = times.size();
-  const auto agents = static_cast<py::ssize_t>(plan.agents.size());
-  Array out({count, agents, static_cast<py::ssize_t>(validator::kSampleFields)});
-  const std::span<const double> in(times.data(), static_cast<std::size_t>(count));
+  std::vector<py::ssize_t> shape(times.shape(), times.shape() + times.ndim());
+  shape.push_back(static_cast<py::ssize_t>(plan.agents.size()));
+  shape.push_back(static_cast<py::ssize_t>(validator::kSampleFields));
+  Array out(shape);
+  const std::span<const double> in(times.data(), static_cast<std::size_t>(times.size()));
   const std::span<double> values(out.mutable_data(), static_cast<std::size_t>(out.size()));
   {
     py::gil_scoped_release release;
@@ -144,20 +145,15 @@ void bind_plan(py::module_& m) {
           py::arg("agent"), "The model agent `agent` is judged by: its own, else the plan's")
       .def(
           "positions",
-          [](const Plan& plan, double t) {
-            Array times(1);
-            *times.mutable_data() = t;
-            return sample(plan, times)
-                .attr("reshape")(plan.agents.size(), validator::kSampleFields);
-          },
+          [](const Plan& plan, double t) { return sample(plan, Array(py::float_(t))); },
           py::arg("t"),
           "Every agent at time t (s) as an (agents, 4) float array: x (m), y (m),\n"
           "heading (degrees), speed (m/s); the motion the validator judges (constant\n"
           "acceleration along a move, a turn in place at a constant rate). NaN before an\n"
           "agent's first state; parked at its last after it.")
       .def("sample", &sample, py::arg("times"),
-           "positions() at many times at once: a (len(times), agents, 4) float array;\n"
-           "times in any order (each agent's states are walked once)")
+           "positions() at many times at once: a (*times.shape, agents, 4) float array\n"
+           "(times of any shape, in any order; each agent's states are walked once)")
       .def(
           "to_json",
           [](const Plan& plan, const std::optional<fs::path>& path) {

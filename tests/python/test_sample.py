@@ -91,3 +91,14 @@ def test_the_speeds_sampled_are_those_the_validator_limits(planned):
     accel = np.diff(speeds, axis=0) / np.diff(times)[:, None]
     assert np.nanmax(accel) <= plan.model.a_max + 1e-6
     assert np.nanmin(accel) >= -plan.model.d_max - 1e-6
+
+
+def test_the_result_takes_the_shape_of_the_times(planned):
+    plan, _ = planned
+    grid = np.array([[0.0, 5.0, 10.0], [15.0, 20.0, 25.0]])
+    sampled = plan.sample(grid)
+    assert sampled.shape == (2, 3, len(plan), 4)
+    np.testing.assert_array_equal(sampled.reshape(6, len(plan), 4), plan.sample(grid.ravel()))
+    assert plan.sample(7.5).shape == (len(plan), 4)
+    np.testing.assert_array_equal(plan.sample(7.5), plan.positions(7.5))
+    assert plan.sample([]).shape == (0, len(plan), 4)
