@@ -16,6 +16,11 @@ mapfkc_test(test_cli
     "mapfkc report shows a given report, and its limits, instead of judging again"
     "mapfkc report refuses bad input with one line, exit 2 and no page"
     "mapfkc report --import judges a classical plan against the given limits"
+    "mapfkc report refuses the report of another plan, naming both files (issue 24.5)"
+    "mapfkc report checks its options before writing anything (issue 26.6)"
+    "mapfkc report replaces a review folder whole or not at all (issue 26.6)"
+    "mapfkc report never replaces a folder that is not a review"
+    "mapfkc report --import with a file name that is not UTF-8 writes a whole page (26.5)"
     "every subcommand explains itself with --help"
     "bad flag values exit 2 with one line naming the flag and the value, before any work")
 add_dependencies(test_cli mapfkc)
