@@ -33,14 +33,15 @@ ReviewFiles write_review(const Plan& plan, const Report& report, const ReviewOpt
   write_report(report, dir / kReport);
   // The video first: its checks that need the plan (the frame count) come
   // before the other pictures' work.
-  files.video = render_video(plan, &report, options.video, dir / kVideo, progress);
+  if (options.write_video)
+    files.video = render_video(plan, &report, options.video, dir / kVideo, progress);
   files.chart = render_chart(plan, &report, options.chart, dir / kChart);
   files.sheet = render_violation_sheet(plan, report, options.sheet, dir / kSheet);
   files.heatmap = render_heatmap(plan, options.heatmap, dir / kHeatmap);
 
   ReviewPageAssets assets;
   assets.title = options.title;
-  assets.video = kVideo;
+  if (options.write_video) assets.video = kVideo;
   assets.video_from_s = options.video.from_s.value_or(0.0);
   assets.video_speed = options.video.speed;
   assets.lead_s = options.lead_s;
