@@ -1,5 +1,5 @@
 # Installing mapfkc: the libraries mapfkc::format, ::import, ::generate,
-# ::planner, ::validator and ::render (without it when MAPFKC_RENDER is OFF)
+# ::planner, ::execute, ::validator and ::render (without it when MAPFKC_RENDER is OFF)
 # with their public headers, and a CMake package
 # (find_package(mapfkc 0.2 REQUIRED COMPONENTS validator)) whose components
 # are those libraries. Each component's find_dependency() calls are derived
@@ -11,7 +11,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(MAPFKC_COMPONENTS format import generate planner validator)  # dependencies first
+set(MAPFKC_COMPONENTS format import generate planner execute validator)  # dependencies first
 if(MAPFKC_RENDER)
   list(APPEND MAPFKC_COMPONENTS render)
 endif()

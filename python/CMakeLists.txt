@@ -8,13 +8,14 @@ set(package_dir ${PROJECT_BINARY_DIR}/python/mapfkc)
 # libraries are built without LTO anyway); symbols hidden below.
 pybind11_add_module(mapfkc_python MODULE NO_EXTRAS
   src/module.cpp
+  src/bind_execute.cpp
   src/bind_import.cpp
   src/bind_plan.cpp
   src/bind_planner.cpp
   src/bind_report.cpp
 )
-target_link_libraries(mapfkc_python PRIVATE mapfkc::format mapfkc::import mapfkc::generate mapfkc::planner
-  mapfkc::validator)
+target_link_libraries(mapfkc_python PRIVATE mapfkc::format mapfkc::import mapfkc::generate
+  mapfkc::planner mapfkc::execute mapfkc::validator)
 target_compile_definitions(mapfkc_python PRIVATE MAPFKC_VERSION="${PROJECT_VERSION}")
 set_target_properties(mapfkc_python PROPERTIES OUTPUT_NAME _mapfkc
   LIBRARY_OUTPUT_DIRECTORY ${package_dir}

@@ -1,7 +1,8 @@
 """mapfkc: multi-agent path finding with kinematic constraints, from Python.
 
-The validator, the importers of other planners' plans, the planner and the
-instance generator of the `mapfkc` command, in-process (docs/python.md):
+The validator, the importers of other planners' plans, the planner, the
+instance generator and the executor of the `mapfkc` command, in-process
+(docs/python.md):
 
     import mapfkc
     plan = mapfkc.read_plan("out/plan.json")
@@ -13,6 +14,7 @@ mapfkc.InputError with the message `mapfkc` prints.
 """
 
 from ._mapfkc import (
+    ExecuteResult,
     InputError,
     Instance,
     Model,
@@ -22,6 +24,7 @@ from ._mapfkc import (
     Violation,
     __version__,
     detect_format,
+    execute,
     generate_instance,
     import_formats,
     import_plan,
@@ -31,6 +34,7 @@ from ._mapfkc import (
 )
 
 __all__ = [
+    "ExecuteResult",
     "InputError",
     "Instance",
     "Model",
@@ -40,6 +44,7 @@ __all__ = [
     "Violation",
     "__version__",
     "detect_format",
+    "execute",
     "generate_instance",
     "import_formats",
     "import_plan",

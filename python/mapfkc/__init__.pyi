@@ -127,6 +127,16 @@ class PlanResult:
     @property
     def stats(self) -> dict[str, float]: ...
 
+class ExecuteResult:
+    @property
+    def plan(self) -> Plan: ...
+    @property
+    def complete(self) -> bool: ...
+    @property
+    def deadlocks(self) -> list[dict[str, Any]]: ...
+    @property
+    def stats(self) -> dict[str, Any]: ...
+
 def read_plan(path: PathLike) -> Plan: ...
 def validate(
     plan: Plan,
@@ -181,3 +191,16 @@ def generate_instance(
     d_max: Optional[float] = None,
     turn_time: Optional[float] = None,
 ) -> Instance: ...
+def execute(
+    plan: Plan,
+    *,
+    model: Optional[Model] = None,
+    radius: Optional[float] = None,
+    v_max: Optional[float] = None,
+    a_max: Optional[float] = None,
+    d_max: Optional[float] = None,
+    turn_time: Optional[float] = None,
+    delay: Optional[tuple[float, float]] = None,
+    seed: int = 1,
+    partial: bool = False,
+) -> ExecuteResult: ...

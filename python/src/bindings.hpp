@@ -1,5 +1,6 @@
 // The pieces of the Python module `mapfkc._mapfkc`, one area per source file
-// (plans, reports, importers, the planner and the generator), and the
+// (plans, reports, importers, the planner and the generator, the executor),
+// and the
 // conversions they share. Each binding forwards to one library call.
 #pragma once
 
@@ -22,6 +23,7 @@ void bind_plan(py::module_& m);
 void bind_report(py::module_& m);
 void bind_import(py::module_& m);
 void bind_planner(py::module_& m);
+void bind_execute(py::module_& m);
 
 /// A dict (or list) as JSON text, through Python's json module, for the
 /// library's readers: a dict is read exactly as the same file would be.

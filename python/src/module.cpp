@@ -1,5 +1,5 @@
-// `import mapfkc`: the validator, the importers, the planner and the
-// generator in-process (docs/python.md). mapfkc::InputError becomes
+// `import mapfkc`: the validator, the importers, the planner, the generator
+// and the executor in-process (docs/python.md). mapfkc::InputError becomes
 // mapfkc.InputError (a ValueError) with the CLI's one-line message.
 #include <cmath>
 #include <sstream>
@@ -93,4 +93,5 @@ PYBIND11_MODULE(_mapfkc, m) {
   mapfkc::python::bind_report(m);
   mapfkc::python::bind_import(m);
   mapfkc::python::bind_planner(m);
+  mapfkc::python::bind_execute(m);
 }

@@ -1,7 +1,7 @@
 mapfkc_test(test_cli
   SOURCES test_bench_command.cpp test_usage.cpp test_generate_command.cpp test_golden_plan.cpp
     test_outputs.cpp test_import_command.cpp test_fast_start.cpp test_report_command.cpp
-    test_ci_outputs.cpp
+    test_execute_command.cpp test_ci_outputs.cpp
   LIBS mapfkc::format
   # The cases that run a drawing command (left out without MAPFKC_RENDER).
   DRAWING_CASES
@@ -25,7 +25,7 @@ mapfkc_test(test_cli
     "bad flag values exit 2 with one line naming the flag and the value, before any work")
 add_dependencies(test_cli mapfkc)
 # The JUnit schema check of test_ci_outputs.cpp: xmllint from Debian's
-# libxml2-utils (`make test-deps` installs it); without it those tests fail saying so.
+# libxml2-utils (`make deps` installs it); without it those tests fail saying so.
 find_program(MAPFKC_XMLLINT_PROGRAM xmllint)
 if(NOT MAPFKC_XMLLINT_PROGRAM)
   set(MAPFKC_XMLLINT_PROGRAM "")
