@@ -51,3 +51,10 @@ def test_help_of_plan_and_import_reads_like_the_cli(cli):
     convert_help = cli("convert", "--help").out
     for kind in mapfkc.import_formats():
         assert f"  {kind}: " in convert_help and f"  {kind}: " in mapfkc.import_plan.__doc__
+
+
+def test_help_of_execute_reads_like_the_cli(cli):
+    execute_help = cli("execute", "--help").out
+    for text in ["Drive a grid plan with a robot's limits: each agent follows its cells (waits",
+                 "after the agent that came before it in the source plan has left it (an action"]:
+        assert text in execute_help and text in mapfkc.execute.__doc__
