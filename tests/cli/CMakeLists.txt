@@ -6,6 +6,7 @@ mapfkc_test(test_cli
   # The cases that run a drawing command (left out without MAPFKC_RENDER).
   DRAWING_CASES
     "the shards of the grid, concatenated in order, are the whole grid"
+    "--merge reads the executor's rows (mode execute) as it reads fixed ones, and plots them"
     "fast start: without the drawing module, validate works and render says why, exit 3"
     "determinism: planning, validating and rendering twice give identical bytes"
     "an output that is one of the command's inputs is refused and the input kept"
