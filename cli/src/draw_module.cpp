@@ -25,6 +25,11 @@ std::vector<fs::path> module_candidates() {
 /// The module's handle; it stays loaded for the life of the process (the
 /// commands' callbacks are its code).
 void* open_module() {
+#ifdef MAPFKC_NO_DRAW_MODULE
+  throw DrawModuleError(
+      "the drawing commands are not built in this mapfkc (configured with -DMAPFKC_RENDER=OFF; "
+      "rebuild with -DMAPFKC_RENDER=ON, which needs OpenCV and OSMesa)");
+#endif
   const std::vector<fs::path> candidates = module_candidates();
   for (const fs::path& path : candidates) {
     std::error_code ec;
@@ -77,8 +82,13 @@ void load_drawing_commands(CLI::App& app, int& exit_code) {
 void require_drawing_module() { open_checked_module(); }
 
 void add_drawing_command_summaries(CLI::App& app) {
+#ifdef MAPFKC_NO_DRAW_MODULE
+  const std::string note = " (not built: -DMAPFKC_RENDER=OFF)";
+#else
+  const std::string note;
+#endif
   for (const DrawingCommand& c : kDrawingCommands)
-    app.add_subcommand(std::string(c.name), std::string(c.summary))->allow_extras();
+    app.add_subcommand(std::string(c.name), std::string(c.summary) + note)->allow_extras();
 }
 
 // `bench --plot` draws too: the binary's write_bench_plot forwards to the
