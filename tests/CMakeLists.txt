@@ -45,6 +45,10 @@ foreach(component ${components})
   endif()
 endforeach()
 
+# Every case name must survive as a ctest name (check_case_names.cmake says why).
+add_test(NAME test_case_names COMMAND ${CMAKE_COMMAND} -D DIR=${CMAKE_CURRENT_SOURCE_DIR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case_names.cmake)
+
 # The installed package, used from outside: tests/consumer built against a
 # tree installed into the build folder, with this build's compiler and flags
 # (a sanitizer build's libraries need the sanitizer at link time too).

@@ -1,37 +1,18 @@
 // The reference positions for the browser test of the review page's replay
 // (issue 24): every agent's centre at the given times from the validator's
-// own motion model (validator/motion.hpp, AgentPieces and Piece::at), as
+// own motion model (validator/sample.hpp, over the pieces of motion.hpp), as
 // JSON the test compares with the page's. Test-only; not installed.
 //   replay_positions PLAN.json T1 [T2 ...]
 // prints {"times": [...], "positions": [[x0, y0, x1, y1, ...], ...]} with
 // null for an agent not in the world yet (before its first state).
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <vector>
 
 #include "mapfkc/format/plan.hpp"
-#include "mapfkc/validator/motion.hpp"
-
-namespace {
-
-using mapfkc::validator::AgentPieces;
-using mapfkc::validator::Piece;
-
-/// The piece that holds t: the last one (by start) beginning at or before
-/// t, as the page takes it; none before the first state.
-const Piece* piece_at(const std::vector<Piece>& pieces, double t) {
-  const Piece* found = nullptr;
-  for (const Piece& piece : pieces) {
-    if (piece.t_begin <= t)
-      found = &piece;
-    else
-      break;
-  }
-  return found;
-}
-
-}  // namespace
+#include "mapfkc/validator/sample.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {
@@ -40,26 +21,24 @@ int main(int argc, char** argv) {
   }
   try {
     const mapfkc::Plan plan = mapfkc::read_plan(argv[1]);
-    std::vector<std::vector<Piece>> pieces(plan.agents.size());
-    for (std::size_t i = 0; i < plan.agents.size(); ++i) {
-      AgentPieces agent(plan.agents[i], static_cast<int>(i),
-                        plan.model_of(plan.agents[i]).radius_m);
-      for (; !agent.done(); agent.advance()) pieces[i].push_back(agent.current());
-    }
+    std::vector<double> times;
+    for (int k = 2; k < argc; ++k) times.push_back(std::atof(argv[k]));
+    const std::size_t agents = plan.agents.size();
+    constexpr std::size_t kFields = mapfkc::validator::kSampleFields;
+    std::vector<double> sampled(times.size() * agents * kFields);
+    mapfkc::validator::sample_plan(plan, times, sampled);
+
     std::printf("{\"times\": [");
-    for (int k = 2; k < argc; ++k) std::printf("%s%.17g", k > 2 ? ", " : "", std::atof(argv[k]));
+    for (std::size_t k = 0; k < times.size(); ++k) std::printf("%s%.17g", k ? ", " : "", times[k]);
     std::printf("],\n\"positions\": [");
-    for (int k = 2; k < argc; ++k) {
-      const double t = std::atof(argv[k]);
-      std::printf("%s\n[", k > 2 ? "," : "");
-      for (std::size_t i = 0; i < pieces.size(); ++i) {
-        const Piece* piece = piece_at(pieces[i], t);
-        if (piece == nullptr) {
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      std::printf("%s\n[", k ? "," : "");
+      for (std::size_t i = 0; i < agents; ++i) {
+        const double* at = &sampled[(k * agents + i) * kFields];
+        if (std::isnan(at[0]))
           std::printf("%snull, null", i ? ", " : "");
-        } else {
-          const mapfkc::Point p = piece->at(t);
-          std::printf("%s%.17g, %.17g", i ? ", " : "", p.x, p.y);
-        }
+        else
+          std::printf("%s%.17g, %.17g", i ? ", " : "", at[0], at[1]);
       }
       std::printf("]");
     }

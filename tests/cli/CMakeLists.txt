@@ -23,7 +23,10 @@ mapfkc_test(test_cli
     "mapfkc report never replaces a folder that is not a review"
     "mapfkc report --import with a file name that is not UTF-8 writes a whole page (26.5)"
     "every subcommand explains itself with --help"
-    "bad flag values exit 2 with one line naming the flag and the value, before any work")
+    "bad flag values exit 2 with one line naming the flag and the value, before any work"
+    "fast start: --version, --help and validate load no drawing library, render does"
+    "cli import: convert, render and chart take the same flags, model flags are recorded"
+    "mapfkc report --video off writes no video, the count said is the count found")
 add_dependencies(test_cli mapfkc)
 # The JUnit schema check of test_ci_outputs.cpp: xmllint from Debian's
 # libxml2-utils (`make deps` installs it); without it those tests fail saying so.

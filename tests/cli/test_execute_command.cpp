@@ -73,7 +73,7 @@ TEST_CASE("cli execute: plan --fixed-speed, execute, validate with no flags") {
   CHECK(has(r.err, "executed 25/25 agents"));
 }
 
-TEST_CASE("cli execute: a lacam rotation is a deadlock; --partial writes what ran") {
+TEST_CASE("cli execute: a lacam rotation is a deadlock, --partial writes what ran") {
   ScratchDir dir;
   auto r =
       run_mapfkc("execute --import lacam " + data("rotation.txt") + kOpen + kRobot + " -o out.json",

@@ -45,7 +45,7 @@ bool loads_render_libraries(const std::string& ld_debug_output) {
 
 }  // namespace
 
-TEST_CASE("fast start: --version, --help and validate load no drawing library; render does") {
+TEST_CASE("fast start: --version, --help and validate load no drawing library, render does") {
   ScratchDir dir;
   for (const std::string& args :
        {std::string("--version"), std::string("--help"), std::string("validate --help"),

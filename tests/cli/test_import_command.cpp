@@ -88,7 +88,7 @@ TEST_CASE("cli import: hand-made colliding plans are reported, tracker and lacam
   CHECK(has(slow.out, "turn_rate"));
 }
 
-TEST_CASE("cli import: convert, render and chart take the same flags; model flags are recorded") {
+TEST_CASE("cli import: convert, render and chart take the same flags, model flags are recorded") {
   ScratchDir dir;
   auto r = run_mapfkc(
       "convert --import lorr " + data("lorr_2026.json") + kMap + " --dt 0.5 --a-max 2 -o p.json",

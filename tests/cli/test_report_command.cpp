@@ -226,7 +226,7 @@ TEST_CASE("mapfkc report --import with a file name that is not UTF-8 writes a wh
   CHECK(leftovers(dir.path()) == 0);
 }
 
-TEST_CASE("mapfkc report --video off writes no video; the count said is the count found") {
+TEST_CASE("mapfkc report --video off writes no video, the count said is the count found") {
   ScratchDir dir;
   // One violation per type listed: the report knows 3, lists 2 (issue 26, item 12).
   REQUIRE(run_mapfkc("validate " + kPlan + " --violations-per-type 1 --report r.json", dir.path())

@@ -82,7 +82,7 @@ TEST_CASE("execute imports: grid plans of every grid format execute and validate
   }
 }
 
-TEST_CASE("execute imports: a LoRR swap deadlocks; off-grid and unfinished plans are refused") {
+TEST_CASE("execute imports: a LoRR swap deadlocks, off-grid and unfinished plans are refused") {
   const execute::ExecuteResult swap =
       execute::execute_plan(imported("lorr", "lorr_collide.json", "lorr.map"), robot(0.5));
   CHECK_FALSE(swap.complete);

@@ -72,7 +72,7 @@ TEST_CASE("a .scen file is parsed") {
   expect_input_error([] { parse_scen("version 1\n", "s.scen"); }, "scenario has no entries");
 }
 
-TEST_CASE("a .scen round-trips a map name with spaces; a tab in it is refused when written") {
+TEST_CASE("a .scen round-trips a map name with spaces, a tab in it is refused when written") {
   ScenEntry e;
   e.map_name = "my map.map";
   e.map_width = 3;

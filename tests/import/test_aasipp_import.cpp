@@ -34,7 +34,7 @@ TEST_CASE("aasipp import: each agent's own model, in-place rotations, an agent w
   CHECK(std::count(types.begin(), types.end(), "turn_rate") == 2);
 }
 
-TEST_CASE("aasipp import: a head-on pair collides; malformed numbers name the element") {
+TEST_CASE("aasipp import: a head-on pair collides, malformed numbers name the element") {
   const std::string map = import_data("import_grid.map");
   CHECK(violation_types(read_aasipp_log(import_data("aasipp/collide.xml"), map)) ==
         std::vector<std::string>{"collision"});

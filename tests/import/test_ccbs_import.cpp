@@ -9,7 +9,7 @@
 using namespace mapfkc;
 using namespace mapfkc::test;
 
-TEST_CASE("ccbs import: i is the row, j the column; unit speed, waits, the log's own map") {
+TEST_CASE("ccbs import: i is the row, j the column, unit speed, waits, the log's own map") {
   const Plan plan = read_ccbs_log(import_data("ccbs/log.xml"), std::nullopt);
   CHECK(plan.model == Model{std::sqrt(2.0) / 4.0, 1.0, std::nullopt, std::nullopt, 0.0});
   CHECK(plan.map.grid.rows().back() == ".....@");
@@ -31,7 +31,7 @@ TEST_CASE("ccbs import: i is the row, j the column; unit speed, waits, the log's
   CHECK(violation_types(plan, wide).empty());
 }
 
-TEST_CASE("ccbs import: a head-on pair collides; the kinematic branch's headings are y-up") {
+TEST_CASE("ccbs import: a head-on pair collides, the kinematic branch's headings are y-up") {
   const std::string map = import_data("import_grid.map");
   CHECK(violation_types(read_ccbs_log(import_data("ccbs/collide.xml"), map)) ==
         std::vector<std::string>{"collision"});

@@ -14,7 +14,7 @@ std::string demo() { return "'" + mapfkc::test::samples("instances/demo.json").s
 
 }  // namespace
 
-TEST_CASE("plan: writes a feasible plan and one summary line; exit 0 when all are solved") {
+TEST_CASE("plan: writes a feasible plan and one summary line, exit 0 when all are solved") {
   ScratchDir dir;
   const auto r = run_mapfkc("plan --instance " + demo() + " -o plan.json", dir.path());
   CHECK(r.exit_code == 0);
@@ -36,7 +36,7 @@ TEST_CASE("plan: without -o the plan goes to stdout and the summary to stderr") 
   CHECK(r.err.rfind("solved 20/20", 0) == 0);
 }
 
-TEST_CASE("plan: exit 1 lists the unsolved agents; exit 2 for bad input and usage") {
+TEST_CASE("plan: exit 1 lists the unsolved agents, exit 2 for bad input and usage") {
   ScratchDir dir;
   const auto limited =
       run_mapfkc("plan --instance " + demo() + " --time-limit 0.000000001 -o p.json", dir.path());
@@ -102,7 +102,7 @@ TEST_CASE("hardening 17.2: plan, bench and demo refuse too many speed levels wit
   CHECK(!std::filesystem::exists(dir / "p.json"));
 }
 
-TEST_CASE("hardening 17.14/17.17: out-of-range limits exit 2; a huge time limit is none") {
+TEST_CASE("hardening 17.14/17.17: out-of-range limits exit 2, a huge time limit is none") {
   ScratchDir dir;
   const auto accel =
       run_mapfkc("plan --instance " + demo() + " --a-max 1e5 --d-max 1e5 -o p.json", dir.path());

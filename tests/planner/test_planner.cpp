@@ -227,7 +227,7 @@ TEST_CASE("the baseline's plan: a_max and d_max null, speed jumps, the metadata 
   CHECK(k.plan.model == instance.model);
 }
 
-TEST_CASE("the plan's bytes depend only on the input; --stats adds the timings") {
+TEST_CASE("the plan's bytes depend only on the input, --stats adds the timings") {
   const Instance instance = generated("map1.map", 25, 11);
   PlannerOptions o = with(Heuristic::h2);
   const std::string a = format_plan(plan_instance(instance, o).plan, "p.json");

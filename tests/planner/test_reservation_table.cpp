@@ -5,7 +5,7 @@
 
 using namespace mapfkc::planner;
 
-TEST_CASE("reservations stay sorted and disjoint; touching and overlapping intervals merge") {
+TEST_CASE("reservations stay sorted and disjoint, touching and overlapping intervals merge") {
   ReservationTable table(4, 3, 1.0);
   const int c = 5;
   table.reserve(c, {5, 6});
@@ -37,7 +37,7 @@ TEST_CASE("safe intervals are the closed gaps between reservations") {
   CHECK(safe_interval_at({}, 7) == TimeInterval{-kInfinity, kInfinity});
 }
 
-TEST_CASE("endpoints are held until released; a wider footprint holds its neighbours too") {
+TEST_CASE("endpoints are held until released, a wider footprint holds its neighbours too") {
   ReservationTable narrow(5, 5, 1.0);
   narrow.hold_endpoint(12, +1);
   narrow.hold_endpoint(12, +1);

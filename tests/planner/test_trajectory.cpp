@@ -39,7 +39,7 @@ TEST_CASE(
   CHECK(states[4] == State{6, 2, 4, 90, 0});
 }
 
-TEST_CASE("the trapezoid has two inner states; moves through cells keep their speed levels") {
+TEST_CASE("the trapezoid has two inner states, moves through cells keep their speed levels") {
   const SpeedTransitions slow = SpeedTransitions::kinematic(0.5, 1, 1, 0.25);
   Trajectory tr;
   tr.start = {0, 0};

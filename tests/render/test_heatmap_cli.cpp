@@ -43,7 +43,7 @@ const std::string kLacam = quoted(mapfkc::test::data("render/parked_lacam.txt"))
 
 }  // namespace
 
-TEST_CASE("mapfkc heatmap --import reads a foreign plan; parking at the goal is not counted") {
+TEST_CASE("mapfkc heatmap --import reads a foreign plan, parking at the goal is not counted") {
   ScratchDir dir;
   Run r = heatmap(dir, kLacam + " -o " + quoted(dir / "o.png"));
   REQUIRE(r.exit_code == 0);

@@ -184,7 +184,7 @@ TEST_CASE("the summary lists the planner's metadata as keys and values, long one
   CHECK(huge.size() < 100000);
 }
 
-TEST_CASE("a cut never splits a UTF-8 character; control bytes are shown, not written") {
+TEST_CASE("a cut never splits a UTF-8 character, control bytes are shown, not written") {
   // Issue 26, item 22: the 160-byte cut of the planner JSON split "é".
   const std::string e_acute = "\xC3\xA9";
   std::string accents;
