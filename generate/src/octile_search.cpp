@@ -1,5 +1,6 @@
 #include "mapfkc/generate/octile_search.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <queue>
@@ -57,6 +58,25 @@ OctileSearch::OctileSearch(const Grid& grid)
 double OctileSearch::length(Cell start, Cell goal) {
   expanded_ = 0;
   if (!grid_.passable(start) || !grid_.passable(goal)) return -1.0;
+  // A* must open every cell whose f is below the optimum. When a detour is
+  // forced near one end (the goal in a pocket open only on the far side),
+  // the search towards that end opens the whole parallelogram of cells
+  // whose f is the octile distance, while the search from that end leaves
+  // the pocket at once. So both directions are tried with a budget of
+  // openings that grows fourfold, and the first to finish answers: the map
+  // is undirected (a diagonal step needs the same two cells either way), so
+  // both give the same exact length, and the cost is at most a few times
+  // that of the cheaper direction.
+  for (std::size_t budget = 1 << 12;; budget *= 4) {
+    for (const bool forward : {true, false}) {
+      const Outcome outcome = forward ? search(start, goal, budget) : search(goal, start, budget);
+      if (outcome.status == Status::found) return outcome.length.metres();
+      if (outcome.status == Status::unreachable) return -1.0;
+    }
+  }
+}
+
+OctileSearch::Outcome OctileSearch::search(Cell start, Cell goal, std::size_t budget) {
   if (++search_ == 0) {  // the stamps wrapped around: start them afresh
     std::fill(seen_.begin(), seen_.end(), 0);
     search_ = 1;
@@ -74,14 +94,17 @@ double OctileSearch::length(Cell start, Cell goal) {
   improve(grid_.index(start), {});
   open.push({octile(start, goal), {}, grid_.index(start)});
   const int target = grid_.index(goal);
+  std::size_t opened = 0;
   while (!open.empty()) {
     const Entry e = open.top();
     open.pop();
     const auto i = static_cast<std::size_t>(e.cell);
     if (closed_[i] || compare(e.g, g_[i]) > 0) continue;  // a stale entry
+    if (opened == budget) return {Status::over_budget, {}};
     closed_[i] = 1;
+    ++opened;
     ++expanded_;
-    if (e.cell == target) return e.g.metres();
+    if (e.cell == target) return {Status::found, e.g};
     const Cell c = grid_.cell(e.cell);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
@@ -97,7 +120,7 @@ double OctileSearch::length(Cell start, Cell goal) {
       }
     }
   }
-  return -1.0;
+  return {Status::unreachable, {}};
 }
 
 }  // namespace mapfkc::generate

@@ -76,3 +76,21 @@ TEST_CASE("A* searches the cells between the ends, not the whole map") {
   CHECK(search.length({5, 5}, {5, 5}) == 0.0);
   CHECK(search.length({0, 0}, {3, 4}) == doctest::Approx(1 + 3 * std::sqrt(2.0)));
 }
+
+TEST_CASE("A goal or a start in a pocket that opens away from the other end stays cheap") {
+  // The goal sits in a U of blocked cells open only on the side away from
+  // the start, so its length is a little above the octile distance: A*
+  // from the start alone opens the whole parallelogram between the ends
+  // (about 85 000 cells), the search from the goal leaves the pocket at once.
+  std::vector<std::string> rows(600, std::string(600, '.'));
+  const int gx = 300, gy = 590;
+  for (int y = gy - 1; y <= gy + 1; ++y) rows[y][gx - 1] = rows[y][gx + 1] = '@';
+  rows[gy - 1][gx] = '@';
+  const Grid grid(rows);
+  OctileSearch search(grid);
+  const std::string dijkstra = scen_text(octile_shortest_length(grid, {5, 5}, {gx, gy}));
+  CHECK(scen_text(search.length({5, 5}, {gx, gy})) == dijkstra);
+  CHECK(search.expanded() < 20000);
+  CHECK(scen_text(search.length({gx, gy}, {5, 5})) == dijkstra);
+  CHECK(search.expanded() < 20000);
+}
