@@ -292,6 +292,11 @@ void TemporaryOutput::commit() {
   cleanup_slot_ = -1;
 }
 
+FolderRemovedOnSignal::FolderRemovedOnSignal(const fs::path& folder)
+    : cleanup_slot_(detail::remove_on_signal(folder, detail::Removal::folder)) {}
+
+FolderRemovedOnSignal::~FolderRemovedOnSignal() { detail::forget_on_signal(cleanup_slot_); }
+
 void write_text_file_atomic(const fs::path& path, std::string_view text) {
   check_output_path(path);
   if (is_special(path)) return write_in_place(path, path, text);

@@ -1,5 +1,7 @@
 #include "signal_cleanup.hpp"
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <limits.h>
 #include <signal.h>
 #include <unistd.h>
@@ -15,6 +17,7 @@ enum SlotState : int { kFree = 0, kFilling = 1, kLive = 2 };
 
 struct Slot {
   std::atomic<int> state{kFree};
+  Removal removal = Removal::file;
   char path[PATH_MAX];
 };
 
@@ -22,9 +25,43 @@ constexpr std::size_t kSlots = 64;
 std::array<Slot, kSlots> g_slots;  // process-wide: see the header
 constexpr std::array<int, 2> kSignals = {SIGINT, SIGTERM};
 
+bool is_dot_or_dot_dot(const char* name) {
+  return name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'));
+}
+
+// Unlinks the entries of the folder `path`, then the folder, with system calls
+// only (opendir and readdir allocate, which a handler must not). Entries are
+// read again from the start until none is left, as unlinking while reading
+// may make the kernel skip some; three passes are plenty for a flat folder.
+void remove_folder(const char* path) {
+  const int fd = ::open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0) {
+    alignas(dirent64) char buffer[4096];
+    for (int pass = 0; pass < 3; ++pass) {
+      bool removed = false;
+      ::lseek(fd, 0, SEEK_SET);
+      for (ssize_t n; (n = ::getdents64(fd, buffer, sizeof buffer)) > 0;) {
+        for (ssize_t at = 0; at < n;) {
+          const auto* entry = reinterpret_cast<const dirent64*>(buffer + at);
+          if (!is_dot_or_dot_dot(entry->d_name) && ::unlinkat(fd, entry->d_name, 0) == 0)
+            removed = true;
+          at += entry->d_reclen;
+        }
+      }
+      if (!removed) break;
+    }
+    ::close(fd);
+  }
+  ::rmdir(path);
+}
+
 extern "C" void remove_temporaries_and_die(int signal_number) {
   for (Slot& slot : g_slots) {
-    if (slot.state.load(std::memory_order_acquire) == kLive) ::unlink(slot.path);
+    if (slot.state.load(std::memory_order_acquire) != kLive) continue;
+    if (slot.removal == Removal::folder)
+      remove_folder(slot.path);
+    else
+      ::unlink(slot.path);
   }
   // Die of the same signal, so that the parent sees how we ended.
   struct sigaction fallback {};
@@ -51,7 +88,7 @@ void install_handlers() {
 
 }  // namespace
 
-int remove_on_signal(const std::filesystem::path& path) {
+int remove_on_signal(const std::filesystem::path& path, Removal removal) {
   install_handlers();  // each time: cheap, and a child may have reset the signals
   std::error_code ec;
   const std::string absolute = std::filesystem::absolute(path, ec).string();
@@ -60,6 +97,7 @@ int remove_on_signal(const std::filesystem::path& path) {
     int expected = kFree;
     if (!g_slots[i].state.compare_exchange_strong(expected, kFilling)) continue;
     std::memcpy(g_slots[i].path, absolute.c_str(), absolute.size() + 1);
+    g_slots[i].removal = removal;
     g_slots[i].state.store(kLive, std::memory_order_release);
     return static_cast<int>(i);
   }

@@ -7,11 +7,15 @@
 
 namespace mapfkc::detail {
 
+/// What the handler removes at a path: a file, or a folder with the regular
+/// files in it (a folder being filled before it is renamed into place).
+enum class Removal { file, folder };
+
 /// Remembers `path` (made absolute) for removal on SIGINT/SIGTERM; installs the
 /// handlers where those signals still have their default action.
 /// Returns the slot to pass to forget_on_signal, or -1 if the table is full
 /// or the path too long (then only the destructor removes the file).
-int remove_on_signal(const std::filesystem::path& path);
+int remove_on_signal(const std::filesystem::path& path, Removal removal = Removal::file);
 
 /// The file was committed or removed: the handler no longer touches it.
 void forget_on_signal(int slot);

@@ -74,6 +74,7 @@ TemporaryFolder::TemporaryFolder(const fs::path& target,
         target_.string(), "",
         "cannot create the output folder" + (ec ? ": " + ec.message() : std::string()));
   }
+  removed_on_signal_.emplace(temporary_);
 }
 
 TemporaryFolder::~TemporaryFolder() {
@@ -89,6 +90,7 @@ void TemporaryFolder::commit() {
     fs::rename(temporary_, target_, ec);
     if (ec) throw InputError(target_.string(), "", "cannot create the folder: " + ec.message());
     committed_ = true;
+    removed_on_signal_.reset();
     return;
   }
   // Both exist: swap them in one step, then remove the old contents, now at
@@ -108,10 +110,14 @@ void TemporaryFolder::commit() {
     }
     fs::remove_all(old, ec);
     committed_ = true;
+    removed_on_signal_.reset();
     return;
   }
+  // From here the temporary path holds the old contents: a signal may
+  // remove them too.
   committed_ = true;
   fs::remove_all(temporary_, ec);
+  removed_on_signal_.reset();
 }
 
 }  // namespace mapfkc::render

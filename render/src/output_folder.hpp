@@ -1,12 +1,15 @@
 // An output folder written whole or not at all (issue 26, item 6): the files
 // go into a temporary sibling folder, which then takes the target's place in
-// one rename; on failure the temporary folder is removed and the target, if
-// it existed, is left as it was.
+// one rename; on failure, or when SIGINT or SIGTERM stops the process, the
+// temporary folder is removed and the target, if it existed, is left as it was.
 #pragma once
 
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 #include <string_view>
+
+#include "mapfkc/format/file_io.hpp"
 
 namespace mapfkc::render {
 
@@ -34,6 +37,7 @@ class TemporaryFolder {
   std::filesystem::path temporary_;
   std::filesystem::path created_parent_;  // the first parent folder created, or empty
   bool committed_ = false;
+  std::optional<FolderRemovedOnSignal> removed_on_signal_;  // until committed
 };
 
 }  // namespace mapfkc::render

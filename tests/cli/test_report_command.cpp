@@ -1,7 +1,14 @@
 // `mapfkc report`, run as a user would: the review folder of a known
 // infeasible plan, the same bytes twice, and bad input refused.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <string>
+#include <thread>
 
 #include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/report.hpp"
@@ -249,4 +256,59 @@ TEST_CASE("mapfkc report --video off writes no video; the count said is the coun
   CHECK(on.exit_code == 1);
   CHECK(std::filesystem::file_size(dir / "on" / "replay.mp4") > 0);
   CHECK(run_mapfkc("report " + kPlan + " --video maybe -o x" + kSmall, dir.path()).exit_code == 2);
+}
+
+TEST_CASE("mapfkc report stopped by SIGTERM leaves no hidden folder and the old page as it was") {
+  ScratchDir dir;
+  for (const char* step : {"generate map --preset map3 -o m.map",
+                           "generate instance --map m.map --agents 40 --seed 1 -o i.json",
+                           "plan --instance i.json --fixed-speed 2 -o p.json", "validate p.json",
+                           "report p.json -o page --video off"}) {
+    const auto r = run_mapfkc(step, dir.path());
+    INFO(step << ": " << r.err);
+    REQUIRE(r.exit_code == 0);
+  }
+  const std::string old_page = slurp(dir / "page" / "index.html");
+  // Its video takes seconds to encode: the run is stopped inside it.
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    sigset_t none;
+    ::sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    const int null = ::open("/dev/null", O_RDWR);
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+    if (::chdir(dir.path().c_str()) == 0)
+      ::execl(MAPFKC_BINARY, "mapfkc", "report", "p.json", "-o", "page", "--video", "on",
+              static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const std::filesystem::path hidden = dir / (".page.tmp-" + std::to_string(child));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  bool running = true;
+  int status = 0;
+  // report.json is the first file of the new folder; the video comes next.
+  while (!std::filesystem::exists(hidden / "report.json") &&
+         std::chrono::steady_clock::now() < deadline) {
+    if (::waitpid(child, &status, WNOHANG) == child) {
+      running = false;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (running) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // well into the video
+    ::kill(child, SIGTERM);
+    REQUIRE(::waitpid(child, &status, 0) == child);
+  }
+  REQUIRE_MESSAGE(running, "the report ended before it could be stopped");
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGTERM);
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+    INFO(entry.path());
+    CHECK_FALSE(entry.path().filename().string().starts_with(".page"));
+  }
+  CHECK(slurp(dir / "page" / "index.html") == old_page);
+  CHECK_FALSE(std::filesystem::exists(dir / "page" / "replay.mp4"));
 }

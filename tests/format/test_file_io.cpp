@@ -124,6 +124,36 @@ TEST_CASE("SIGTERM or SIGINT while a temporary output exists removes it") {
   }
 }
 
+TEST_CASE("SIGTERM or SIGINT removes a folder being filled, and only while it is watched") {
+  for (const int signal_number : {SIGTERM, SIGINT}) {
+    ScratchDir dir;
+    const std::filesystem::path folder = dir / ".page.tmp-1";
+    const std::filesystem::path kept = dir / "kept";
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+      ::signal(signal_number, SIG_DFL);  // as in a fresh process (the test runner has its own)
+      std::filesystem::create_directory(kept);
+      { FolderRemovedOnSignal forgotten(kept); }  // gone before the signal: kept stays
+      std::filesystem::create_directory(folder);
+      FolderRemovedOnSignal watched(folder);
+      // More entries than one read of the folder returns.
+      for (int i = 0; i < 300; ++i)
+        mapfkc::test::write_file(folder / ("file-with-a-long-name-" + std::to_string(i)), "x");
+      TemporaryOutput out(folder / "index.html");  // a file being written inside it
+      mapfkc::test::write_file(out.path(), "partial");
+      ::raise(signal_number);
+      ::_exit(0);  // not reached: the signal ends the process
+    }
+    int status = 0;
+    REQUIRE(::waitpid(child, &status, 0) == child);
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == signal_number);
+    CHECK_FALSE(std::filesystem::exists(folder));
+    CHECK(std::filesystem::is_directory(kept));
+  }
+}
+
 TEST_CASE("same_file sees through symlinks and relative paths") {
   ScratchDir dir;
   mapfkc::test::write_file(dir / "a.png", "x");

@@ -73,4 +73,20 @@ class TemporaryOutput {
   int cleanup_slot_ = -1;  // in the signal handler's table, or -1
 };
 
+/// While it lives, SIGINT or SIGTERM removes the folder `folder` and the
+/// files in it (it must hold no subfolder) before the process dies: for a
+/// temporary folder that is filled and then renamed into place, so that an
+/// interrupted run leaves no hidden folder behind. Removing the folder
+/// otherwise (on failure) is its owner's work; the destructor only forgets it.
+class FolderRemovedOnSignal {
+ public:
+  explicit FolderRemovedOnSignal(const std::filesystem::path& folder);
+  ~FolderRemovedOnSignal();
+  FolderRemovedOnSignal(const FolderRemovedOnSignal&) = delete;
+  FolderRemovedOnSignal& operator=(const FolderRemovedOnSignal&) = delete;
+
+ private:
+  int cleanup_slot_ = -1;  // in the signal handler's table, or -1
+};
+
 }  // namespace mapfkc
