@@ -7,17 +7,29 @@ add_test(NAME browser.review_page
 set_tests_properties(browser.review_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
   LABELS browser)
 
-# The replay on a 1000-agent Map3 plan: the page's positions against the
+# The replay on a large Map3 plan: the page's positions against the
 # validator's (replay_positions, a test-only tool), seek, follow, hover, load
 # time and frame rate, and the summary at two widths.
 add_executable(replay_positions replay_positions.cpp)
 target_link_libraries(replay_positions PRIVATE mapfkc::validator mapfkc::format)
 mapfkc_warnings(replay_positions)
+# The issue's 1000 agents in the Release build only. Planning them at fixed
+# speed takes about 30 s there but 198 s with a Debug build's planner (3.4 s
+# for 200 agents; measured at 19:40 UTC on 2026-12-17 under load, see
+# docs/performance.md) and several times the Release time under the
+# sanitizers, which CI (.ci/run) also runs the whole suite in. Those builds
+# replay 250 agents: every check stays (positions against the validator,
+# load time, frame rate, seek, follow, the summary), and 250 is above the
+# 200 agents up to which `report` writes a video by default and gives more
+# violations than the page lists, as the checks on those need.
+if(CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT MAPFKC_SANITIZE)
+  set(replay_agents 1000)
+else()
+  set(replay_agents 250)
+endif()
 add_test(NAME browser.replay
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_replay_test.sh $<TARGET_FILE:mapfkc>
-          $<TARGET_FILE:replay_positions> ${CMAKE_CURRENT_BINARY_DIR}/replay)
-# Planning the 1000 agents takes about 30 s in a release build (the plan is
-# kept for the next run); a sanitizer build plans several times slower.
+          $<TARGET_FILE:replay_positions> ${CMAKE_CURRENT_BINARY_DIR}/replay ${replay_agents})
 if(MAPFKC_SANITIZE)
   set(replay_timeout 1800)
 else()

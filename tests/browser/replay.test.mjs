@@ -1,5 +1,6 @@
 // The review page's replay (issue 24) in a real browser: Debian's chromium,
-// headless, through puppeteer-core, over the page of a 1000-agent Map3 plan.
+// headless, through puppeteer-core, over the page of a large Map3 plan (1000
+// agents in the Release build, 250 in the others: tests/browser/CMakeLists.txt).
 //   node replay.test.mjs --page DIR/index.html --plan PLAN.json
 //        --positions REPLAY_POSITIONS [--chromium /usr/bin/chromium] [--shots DIR]
 //        [--kinematic-page DIR2/index.html --kinematic-plan PLAN2.json]
@@ -524,7 +525,7 @@ async function main() {
     report.summary.violations > report.violations.length,
     `report prints the true count ${report.summary.violations} (${report.violations.length} listed)`);
   check(!fs.existsSync(path.join(folder, "replay.mp4")) && !html.includes("<video"),
-    "a 1000-agent plan gets no video by default");
+    `a ${plan.agents.length}-agent plan gets no video by default`);
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), "mapfkc-chromium-"));
   const browser = await puppeteer.launch({
     executablePath: args.chromium,
@@ -558,7 +559,7 @@ async function main() {
       `the page loads and draws its first frame in ${loads.join(", ")} ms (first, then reloads)`);
     check((await page.evaluate(() => window.mapfkcReplay.agents)) === plan.agents.length,
       "the replay has every agent");
-    await checkPositions(page, args, args.plan, plan, "1000 agents");
+    await checkPositions(page, args, args.plan, plan, `${plan.agents.length} agents`);
     if (args["kinematic-page"]) await checkKinematic(browser, args);
     const fps = await measureFps(page);
     console.log(`     playback: ${fps.rafFps.toFixed(1)} animation frames/s, ` +

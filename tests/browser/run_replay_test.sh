@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The browser test of the review page's replay, as ctest runs it:
-#   run_replay_test.sh MAPFKC_BINARY REPLAY_POSITIONS WORK_DIR
-# Plans 1000 agents on Map3 at fixed speed and 150 kinematic ones (about
-# 35 s; the plans are kept in WORK_DIR/cache and reused while the binary is
-# older than them), checks both with the validator, gives the first a long,
+#   run_replay_test.sh MAPFKC_BINARY REPLAY_POSITIONS WORK_DIR [AGENTS]
+# Plans AGENTS (default 1000; more than 200) agents on Map3 at fixed speed and
+# 150 kinematic ones (about 35 s for 1000 in a Release build; the plans are
+# kept in WORK_DIR/cache and reused while the binary is older than them),
+# checks both with the validator, gives the first a long,
 # hostile planner object and map name, writes its page with `mapfkc report`
 # judged with a_max = d_max = 1 (so that the fixed-speed plan has rows to
 # click) and the kinematic one's with late starts and stretched segments, and
@@ -13,6 +14,7 @@ set -euo pipefail
 binary=$1
 positions=$2
 work=$3
+agents=${4:-1000}
 here=$(cd "$(dirname "$0")" && pwd)
 chromium=${MAPFKC_CHROMIUM:-/usr/bin/chromium}
 
@@ -27,12 +29,13 @@ command -v node >/dev/null || skip "node is not installed"
 
 cache="$work/cache"
 mkdir -p "$cache"
-if [ ! -s "$cache/plan.json" ] || [ "$binary" -nt "$cache/plan.json" ]; then
-  "$binary" generate map --preset map3 -o "$cache/map3.map" >/dev/null
-  "$binary" generate instance --map "$cache/map3.map" --agents 1000 --seed 1 \
-    -o "$cache/instance.json" >/dev/null
-  "$binary" plan --instance "$cache/instance.json" --fixed-speed 2 -o "$cache/plan.tmp.json"
-  mv "$cache/plan.tmp.json" "$cache/plan.json"
+plan="$cache/plan-$agents.json"
+"$binary" generate map --preset map3 -o "$cache/map3.map" >/dev/null
+if [ ! -s "$plan" ] || [ "$binary" -nt "$plan" ]; then
+  "$binary" generate instance --map "$cache/map3.map" --agents "$agents" --seed 1 \
+    -o "$cache/instance-$agents.json" >/dev/null
+  "$binary" plan --instance "$cache/instance-$agents.json" --fixed-speed 2 -o "$cache/plan.tmp.json"
+  mv "$cache/plan.tmp.json" "$plan"
 fi
 # A kinematic plan too (constant accelerations, turns in place), 150 agents.
 if [ ! -s "$cache/kinematic.json" ] || [ "$binary" -nt "$cache/kinematic.json" ]; then
@@ -42,7 +45,7 @@ if [ ! -s "$cache/kinematic.json" ] || [ "$binary" -nt "$cache/kinematic.json" ]
   mv "$cache/kinematic.tmp.json" "$cache/kinematic.json"
 fi
 # Every plan a test makes is checked by the validator.
-"$binary" validate "$cache/plan.json" >/dev/null
+"$binary" validate "$plan" >/dev/null
 "$binary" validate "$cache/kinematic.json" >/dev/null
 
 rm -rf "$work/run"
@@ -62,7 +65,7 @@ node -e '
     search: { nodes: 123456789, options: Array.from({ length: 40 }, (_, i) => "option-" + i) },
   });
   fs.writeFileSync(to, JSON.stringify(plan));
-' "$cache/plan.json" "$work/run/plan.json" "$map_name"
+' "$plan" "$work/run/plan.json" "$map_name"
 status=0
 # --lead 1: the listed violations are all within the first 2.5 s.
 "$binary" report "$work/run/plan.json" -o "$work/run/page" --a-max 1 --d-max 1 --lead 1 \
