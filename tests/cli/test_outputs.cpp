@@ -78,7 +78,7 @@ TEST_CASE(
   ScratchDir dir;
   plan_demo(dir);
   const std::string map1 = mapfkc::test::samples("maps/map1.map").string();
-  for (const std::string args :
+  for (const std::string& args :
        {std::string("plan --instance i.json -o ''"), std::string("plan --instance i.json --out="),
         std::string("validate p.json --report ''"),
         "generate instance --map '" + map1 + "' --agents 5 --seed 18446744073709551616 -o g.json",
