@@ -7,6 +7,7 @@
 // table this is the baseline's domain.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "mapfkc/format/grid.hpp"
@@ -35,6 +36,7 @@ class GridDomain final : public SearchDomain {
   std::size_t state_count() const override;
   bool start(Successor& out) const override;
   void successors(const SearchNode& node, std::vector<Successor>& out) override;
+  void likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const override;
   bool is_goal(const SearchNode& node) const override;
 
   std::uint32_t state_id(int cell, int dir, int level) const {
@@ -59,6 +61,8 @@ class GridDomain final : public SearchDomain {
   /// Departure times in [lo, hi] at which the move's whole sweep fits the
   /// safe intervals, into pieces_.
   void feasible_departures(int cell, int dir, int transition, double lo, double hi);
+  void keep_departures_between(std::span<const TimeInterval> reserved, double t_begin, double t_end,
+                               std::uint32_t& hint);
 
   const Grid& grid_;
   const FreeSpace& free_;
@@ -67,6 +71,10 @@ class GridDomain final : public SearchDomain {
   double turn_s_;
   int levels_;
   std::vector<std::vector<WorldSweep>> sweeps_;  // [transition * 4 + dir]
+  // Per cell, where the last search of its reservations ended: the moves
+  // tried from one node sweep the same cells at nearly the same times, so
+  // the next search starts there (any start gives the same answer).
+  std::vector<std::uint32_t> found_;
 
   Cell start_;
   int start_dir_ = 0;
@@ -74,9 +82,8 @@ class GridDomain final : public SearchDomain {
   int goal_cell_ = 0;
   const GoalHeuristic* heuristic_ = nullptr;
 
-  std::vector<TimeInterval> pieces_;   // scratch
-  std::vector<TimeInterval> allowed_;  // scratch
-  std::vector<TimeInterval> merged_;   // scratch
+  std::vector<TimeInterval> pieces_;  // scratch
+  std::vector<TimeInterval> merged_;  // scratch
 };
 
 }  // namespace mapfkc::planner
