@@ -6,42 +6,9 @@
 namespace mapfkc::cli {
 namespace {
 
-// Text for an XML attribute or element: printable() leaves valid UTF-8
-// without control bytes; XML 1.0 also excludes U+FFFE and U+FFFF.
-std::string xml_text(std::string_view raw) {
-  const std::string text = printable(raw, 4000);
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\xEF' && i + 2 < text.size() && text[i + 1] == '\xBF' &&
-        (text[i + 2] == '\xBE' || text[i + 2] == '\xBF')) {
-      out += text[i + 2] == '\xBE' ? "\\uFFFE" : "\\uFFFF";
-      i += 2;
-      continue;
-    }
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
+// Text for an XML attribute or element: printable() makes it one line of
+// bounded length; markup_text() escapes it for XML.
+std::string xml_text(std::string_view raw) { return markup_text(printable(raw, 4000)); }
 
 bool fails(const Report& report, const JunitOptions& options) {
   const ClassCounts counts = report.counts_by_class();

@@ -5,7 +5,31 @@
 namespace mapfkc {
 namespace {
 
-// The length of the UTF-8 sequence at `i`, or 0 if it is not a valid one.
+std::string escape_byte(unsigned char c) {
+  switch (c) {
+    case '\n':
+      return "\\n";
+    case '\r':
+      return "\\r";
+    case '\t':
+      return "\\t";
+    default: {
+      char buffer[8];
+      std::snprintf(buffer, sizeof buffer, "\\x%02x", c);
+      return buffer;
+    }
+  }
+}
+
+void append_hex_byte(std::string& out, unsigned char b) {
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  out += "\\x";
+  out += kDigits[b >> 4];
+  out += kDigits[b & 0xF];
+}
+
+}  // namespace
+
 std::size_t utf8_length(std::string_view s, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
   const unsigned char c = byte(i);
@@ -30,24 +54,6 @@ std::size_t utf8_length(std::string_view s, std::size_t i) {
   if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
   return n;
 }
-
-std::string escape_byte(unsigned char c) {
-  switch (c) {
-    case '\n':
-      return "\\n";
-    case '\r':
-      return "\\r";
-    case '\t':
-      return "\\t";
-    default: {
-      char buffer[8];
-      std::snprintf(buffer, sizeof buffer, "\\x%02x", c);
-      return buffer;
-    }
-  }
-}
-
-}  // namespace
 
 std::string printable(std::string_view text, std::size_t max_bytes) {
   std::string out;
@@ -77,6 +83,57 @@ bool is_valid_utf8(std::string_view text) {
     i += n;
   }
   return true;
+}
+
+std::string markup_text(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    if (b >= 0x80) {
+      const std::size_t n = utf8_length(text, i);
+      if (n == 0) {
+        append_hex_byte(out, b);
+        ++i;
+      } else if (n == 3 && b == 0xEF && text[i + 1] == '\xBF' &&
+                 (text[i + 2] == '\xBE' || text[i + 2] == '\xBF')) {
+        out += text[i + 2] == '\xBE' ? "\\uFFFE" : "\\uFFFF";
+        i += n;
+      } else {
+        out.append(text.substr(i, n));
+        i += n;
+      }
+      continue;
+    }
+    ++i;
+    switch (b) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      case '\t':
+      case '\n':
+        out += static_cast<char>(b);
+        break;
+      default:
+        if (b < 0x20 || b == 0x7F)
+          append_hex_byte(out, b);
+        else
+          out += static_cast<char>(b);
+    }
+  }
+  return out;
 }
 
 }  // namespace mapfkc

@@ -3,96 +3,11 @@
 #include <charconv>
 #include <cstdio>
 
+#include "mapfkc/format/message_text.hpp"
+
 namespace mapfkc::render::html {
-namespace {
 
-/// The length of the UTF-8 sequence at text[i], or 0 when the bytes there
-/// are not one (a stray continuation byte, an overlong or cut sequence).
-std::size_t utf8_length(std::string_view text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char b = byte(i);
-  if (b < 0x80) return 1;
-  std::size_t n = 0;
-  unsigned min = 0;
-  if ((b & 0xE0) == 0xC0) {
-    n = 2;
-    min = 0x80;
-  } else if ((b & 0xF0) == 0xE0) {
-    n = 3;
-    min = 0x800;
-  } else if ((b & 0xF8) == 0xF0) {
-    n = 4;
-    min = 0x10000;
-  } else {
-    return 0;
-  }
-  if (i + n > text.size()) return 0;
-  unsigned code = b & (0x7F >> n);
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-    code = (code << 6) | (byte(i + k) & 0x3F);
-  }
-  if (code < min || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
-  return n;
-}
-
-void append_hex_byte(std::string& out, unsigned char b) {
-  static constexpr char kDigits[] = "0123456789ABCDEF";
-  out += "\\x";
-  out += kDigits[b >> 4];
-  out += kDigits[b & 0xF];
-}
-
-}  // namespace
-
-std::string escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size();) {
-    const char c = text[i];
-    const auto b = static_cast<unsigned char>(c);
-    if (b >= 0x80) {
-      const std::size_t n = utf8_length(text, i);
-      if (n == 0) {
-        append_hex_byte(out, b);
-        ++i;
-      } else {
-        out.append(text.substr(i, n));
-        i += n;
-      }
-      continue;
-    }
-    ++i;
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      case '\t':
-      case '\n':
-        out += c;
-        break;
-      default:
-        if (b < 0x20 || b == 0x7F) {
-          append_hex_byte(out, b);
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out;
-}
+std::string escape(std::string_view text) { return markup_text(text); }
 
 std::string cut(std::string_view text, std::size_t max_chars) {
   std::size_t chars = 0;

@@ -1,35 +1,18 @@
 // `mapfkc heatmap` run as a user would: an imported plan read directly
 // (--import, as render and chart), parked agents not counted, --size exact.
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 
 #include "render_test_support.hpp"
+#include "run_command.hpp"
 
 using mapfkc::test::ScratchDir;
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using Run = mapfkc::test::CommandResult;
 
 Run heatmap(const ScratchDir& dir, const std::string& args) {
-  const std::string out = (dir / "stdout.txt").string();
-  const std::string err = (dir / "stderr.txt").string();
-  const std::string command =
-      "env -u DISPLAY '" MAPFKC_BINARY "' heatmap " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(command.c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = mapfkc::test::file_bytes(out);
-  r.err = mapfkc::test::file_bytes(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
+  return mapfkc::test::run_mapfkc("heatmap " + args, dir.path());
 }
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }

@@ -1,35 +1,18 @@
 // The `mapfkc render` and `mapfkc chart` subcommands, run as a user would.
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cstdlib>
 
 #include "render_test_support.hpp"
+#include "run_command.hpp"
 
 using mapfkc::test::ScratchDir;
 
 namespace {
 
-struct Run {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using Run = mapfkc::test::CommandResult;
 
-/// Runs mapfkc with `args` (already quoted), no display, output captured.
+/// Runs mapfkc with `args` (already quoted) in `dir`, no display, output captured.
 Run run(const ScratchDir& dir, const std::string& args) {
-  const std::string out = (dir / "stdout.txt").string();
-  const std::string err = (dir / "stderr.txt").string();
-  const std::string command =
-      "env -u DISPLAY '" MAPFKC_BINARY "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(command.c_str());
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = mapfkc::test::file_bytes(out);
-  r.err = mapfkc::test::file_bytes(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
+  return mapfkc::test::run_mapfkc(args, dir.path());
 }
 
 std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }

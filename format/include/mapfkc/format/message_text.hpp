@@ -19,4 +19,15 @@ std::string quoted_for_message(std::string_view text, std::size_t max_bytes = 12
 /// True when `text` is valid UTF-8 (JSON text must be).
 bool is_valid_utf8(std::string_view text);
 
+/// The length of the UTF-8 sequence at text[i], or 0 when the bytes there
+/// are not one (a stray continuation byte, an overlong or cut sequence).
+std::size_t utf8_length(std::string_view text, std::size_t i);
+
+/// `text` for HTML or XML content and double-quoted attributes: &, <, >, "
+/// and ' as entities; tab and newline kept; other control bytes, bytes that
+/// are not UTF-8 and the non-characters U+FFFE/U+FFFF (which XML excludes)
+/// shown visibly ("\x07", "\xFF", "\uFFFE"), so the result is always valid
+/// UTF-8 and no input can ring a bell or start an escape sequence.
+std::string markup_text(std::string_view text);
+
 }  // namespace mapfkc
