@@ -5,18 +5,15 @@
 //        [--chromium /usr/bin/chromium] [--time 60] [--follow 608] [--hover ID]
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import puppeteer from "puppeteer-core";
+import { parseArgs, withBrowser } from "./harness.mjs";
 
-const args = { chromium: "/usr/bin/chromium", time: "60", follow: "608" };
-const argv = process.argv.slice(2);
-for (let i = 0; i < argv.length; i += 2) args[argv[i].replace(/^--/, "")] = argv[i + 1];
+const args = {
+  time: "60",
+  follow: "608",
+  ...parseArgs(process.argv.slice(2), ["page", "out"], "--page DIR/index.html --out FILE.png"),
+};
 
-const browser = await puppeteer.launch({
-  executablePath: args.chromium,
-  headless: true,
-  args: ["--no-sandbox", "--disable-gpu", "--no-first-run", "--disable-background-networking"],
-});
-try {
+await withBrowser(args.chromium, async (browser) => {
   const page = await browser.newPage();
   await page.setViewport({ width: 1400, height: 860 });
   await page.goto(pathToFileURL(path.resolve(args.page)).href, { waitUntil: "load" });
@@ -60,6 +57,4 @@ try {
     clip: { x: 0, y: 0, width: 1400, height: 620 },
     captureBeyondViewport: false,
   });
-} finally {
-  await browser.close();
-}
+});

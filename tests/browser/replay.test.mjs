@@ -15,34 +15,9 @@
 // Exit 0 pass, 1 fail.
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
-import os from "node:os";
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import puppeteer from "puppeteer-core";
-
-function parseArgs(argv) {
-  const args = { chromium: "/usr/bin/chromium" };
-  for (let i = 0; i < argv.length; i += 2) args[argv[i].replace(/^--/, "")] = argv[i + 1];
-  if (!args.page || !args.plan || !args.positions)
-    throw new Error("usage: --page DIR/index.html --plan PLAN.json --positions BINARY");
-  return args;
-}
-
-const failures = [];
-function check(ok, what) {
-  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
-  if (!ok) failures.push(what);
-}
-
-const kChromiumFlags = [
-  "--no-sandbox",
-  "--disable-gpu",
-  "--disable-quic",
-  "--no-first-run",
-  "--disable-background-networking",
-  "--disable-component-update",
-  "--disable-sync",
-];
+import { check, finish, parseArgs, run, watch, withBrowser } from "./harness.mjs";
 
 // Thresholds. The issue asks for a load within 3 s and 30 frames per second
 // in headless chromium; the machine this runs on may be shared, so the load
@@ -512,7 +487,8 @@ async function checkSummary(page, width, shot) {
 }
 
 async function main() {
-  const args = parseArgs(process.argv.slice(2));
+  const args = parseArgs(process.argv.slice(2), ["page", "plan", "positions"],
+    "--page DIR/index.html --plan PLAN.json --positions BINARY");
   const planText = fs.readFileSync(args.plan, "utf8");
   const plan = JSON.parse(planText);
   const html = fs.readFileSync(args.page, "utf8");
@@ -526,24 +502,10 @@ async function main() {
     `report prints the true count ${report.summary.violations} (${report.violations.length} listed)`);
   check(!fs.existsSync(path.join(folder, "replay.mp4")) && !html.includes("<video"),
     `a ${plan.agents.length}-agent plan gets no video by default`);
-  const profile = fs.mkdtempSync(path.join(os.tmpdir(), "mapfkc-chromium-"));
-  const browser = await puppeteer.launch({
-    executablePath: args.chromium,
-    headless: true,
-    userDataDir: profile,
-    args: kChromiumFlags,
-  });
-  const errors = [];
-  const foreign = [];
-  try {
+  const seen = { errors: [], foreign: [] };
+  await withBrowser(args.chromium, async (browser) => {
     const page = await browser.newPage();
-    page.on("console", (m) => {
-      if (m.type() === "error") errors.push(`console: ${m.text()}`);
-    });
-    page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
-    page.on("request", (r) => {
-      if (!/^(file|data):/.test(r.url())) foreign.push(r.url().slice(0, 120));
-    });
+    watch(page, seen);
     await page.setViewport({ width: 1400, height: 900 });
     // Three loads: the first of a fresh browser (its renderer starting
     // too) and two more, as a user's open browser loads it; the best must
@@ -574,20 +536,8 @@ async function main() {
     if (args.shots) await page.screenshot({ path: path.join(args.shots, "viewer-1400.png") });
     await checkSummary(page, 1400, args.shots && path.join(args.shots, "summary-1400.png"));
     await checkSummary(page, 800, args.shots && path.join(args.shots, "summary-800.png"));
-  } finally {
-    await browser.close();
-    fs.rmSync(profile, { recursive: true, force: true });
-  }
-  check(errors.length === 0, `no console errors${errors.length ? ": " + errors.join("; ") : ""}`);
-  check(foreign.length === 0, `no network requests${foreign.length ? ": " + foreign.join(", ") : ""}`);
-  if (failures.length) {
-    console.log(`${failures.length} check(s) failed`);
-    process.exit(1);
-  }
-  console.log("all checks passed");
+  });
+  finish(seen);
 }
 
-main().catch((e) => {
-  console.error(`error: ${e.stack || e}`);
-  process.exit(1);
-});
+run(main);

@@ -7,46 +7,13 @@
 // page's replay seeked there, sorts and filters the table, and fails on any console error or any
 // request that is not a local file. Exit 0 pass, 1 fail.
 import fs from "node:fs";
-import os from "node:os";
 import path from "node:path";
 import { pathToFileURL } from "node:url";
-import puppeteer from "puppeteer-core";
-
-function parseArgs(argv) {
-  const args = { chromium: "/usr/bin/chromium" };
-  for (let i = 0; i < argv.length; i += 2) args[argv[i].replace(/^--/, "")] = argv[i + 1];
-  if (!args.page || !args.report) throw new Error("usage: --page DIR/index.html --report R.json");
-  return args;
-}
-
-const failures = [];
-function check(ok, what) {
-  console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
-  if (!ok) failures.push(what);
-}
-
-// The flags the closed network needs: nothing phones home, no QUIC probes.
-const kChromiumFlags = [
-  "--no-sandbox",
-  "--disable-gpu",
-  "--disable-quic",
-  "--no-first-run",
-  "--disable-background-networking",
-  "--disable-component-update",
-  "--disable-sync",
-];
+import { check, finish, parseArgs, run, watch, withBrowser } from "./harness.mjs";
 
 async function openPage(browser, url, seen) {
   const page = await browser.newPage();
-  page.on("console", (m) => {
-    if (m.type() === "error") seen.errors.push(`console: ${m.text()}`);
-  });
-  page.on("pageerror", (e) => seen.errors.push(`page error: ${e.message}`));
-  // Local files and data: URLs (the browser's own media-control icons) only.
-  page.on("request", (r) => {
-    if (!/^(file|data):/.test(r.url())) seen.foreign.push(r.url().slice(0, 120));
-  });
-  page.on("requestfailed", (r) => seen.errors.push(`failed: ${r.url()} ${r.failure()?.errorText}`));
+  watch(page, seen);
   await page.setViewport({ width: 1280, height: 900 });
   await page.goto(url, { waitUntil: "load" });
   return page;
@@ -180,17 +147,10 @@ async function checkSortAndFilter(page, report) {
 }
 
 async function main() {
-  const args = parseArgs(process.argv.slice(2));
+  const args = parseArgs(process.argv.slice(2), ["page", "report"], "--page DIR/index.html --report R.json");
   const report = JSON.parse(fs.readFileSync(args.report, "utf8"));
-  const profile = fs.mkdtempSync(path.join(os.tmpdir(), "mapfkc-chromium-"));
-  const browser = await puppeteer.launch({
-    executablePath: args.chromium,
-    headless: true,
-    userDataDir: profile,
-    args: kChromiumFlags,
-  });
   const seen = { errors: [], foreign: [] };
-  try {
+  await withBrowser(args.chromium, async (browser) => {
     const page = await openPage(browser, pathToFileURL(path.resolve(args.page)).href, seen);
     const verdict = await page.$eval(".verdict", (e) => e.textContent.trim());
     check(verdict === (report.valid ? "FEASIBLE" : "INFEASIBLE"), `verdict "${verdict}"`);
@@ -206,20 +166,8 @@ async function main() {
       await page.evaluate(() => window.scrollTo(0, 0));
       await page.screenshot({ path: args.screenshot, fullPage: args.full === "1" });
     }
-  } finally {
-    await browser.close();
-    fs.rmSync(profile, { recursive: true, force: true });
-  }
-  check(seen.errors.length === 0, `no console errors${seen.errors.length ? ": " + seen.errors.join("; ") : ""}`);
-  check(seen.foreign.length === 0, `no network requests${seen.foreign.length ? ": " + seen.foreign.join(", ") : ""}`);
-  if (failures.length) {
-    console.log(`${failures.length} check(s) failed`);
-    process.exit(1);
-  }
-  console.log("all checks passed");
+  });
+  finish(seen);
 }
 
-main().catch((e) => {
-  console.error(`error: ${e.stack || e}`);
-  process.exit(1);
-});
+run(main);
