@@ -26,7 +26,8 @@ mapfkc_test(test_cli
     "bad flag values exit 2 with one line naming the flag and the value, before any work"
     "fast start: --version, --help and validate load no drawing library, render does"
     "cli import: convert, render and chart take the same flags, model flags are recorded"
-    "mapfkc report --video off writes no video, the count said is the count found")
+    "mapfkc report --video off writes no video, the count said is the count found"
+    "mapfkc report stopped by SIGTERM leaves no hidden folder and the old page as it was")
 add_dependencies(test_cli mapfkc)
 # The JUnit schema check of test_ci_outputs.cpp: xmllint from Debian's
 # libxml2-utils (`make deps` installs it); without it those tests fail saying so.
