@@ -68,12 +68,12 @@ void check_fit(const Plan& plan, const std::vector<SourcePath>& paths, double ra
     for (std::size_t k = 0; k < cells.size(); ++k) {
       if (!space.rest_free(grid.index(cells[k])))
         throw InputError("plan", "/agents/" + std::to_string(a),
-                         agent + "a disk of radius " + number_text(radius) +
+                         agent + "a disk of radius " + message_number(radius) +
                              " m does not fit at cell " + cell_text(cells[k]));
       if (k == 0) continue;
       if (!space.move_free(grid.index(cells[k - 1]), direction(cells[k - 1], cells[k])))
         throw InputError("plan", "/agents/" + std::to_string(a),
-                         agent + "a disk of radius " + number_text(radius) +
+                         agent + "a disk of radius " + message_number(radius) +
                              " m cannot pass from " + cell_text(cells[k - 1]) + " to " +
                              cell_text(cells[k]));
     }

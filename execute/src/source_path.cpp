@@ -154,9 +154,9 @@ std::vector<SourcePath> read_source_paths(const Plan& plan) {
     if (paths.back().start_t != paths.front().start_t)
       throw InputError("plan", pointer(i, 0),
                        "agent " + std::to_string(plan.agents[i].id) + " starts at " +
-                           number_text(paths.back().start_t) + " s, agent " +
+                           message_number(paths.back().start_t) + " s, agent " +
                            std::to_string(plan.agents[0].id) + " at " +
-                           number_text(paths.front().start_t) +
+                           message_number(paths.front().start_t) +
                            " s: the executor needs every agent to start at once");
   }
   return paths;
@@ -220,7 +220,7 @@ void check_source_collisions(const Plan& plan, const std::vector<SourcePath>& pa
              " end in the same cell " + cell;
     } else {
       what = "agents " + std::to_string(id_a) + " and " + std::to_string(id_b) +
-             " are both at cell " + cell + " at source time " + number_text(b.t_begin) +
+             " are both at cell " + cell + " at source time " + message_number(b.t_begin) +
              " s: the source plan is in collision";
     }
     throw InputError("plan", pointer(b.agent), what);

@@ -76,6 +76,12 @@ std::string quoted_for_message(std::string_view text, std::size_t max_bytes) {
   return "'" + printable(text, max_bytes) + "'";
 }
 
+std::string message_number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
 bool is_valid_utf8(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {
     const std::size_t n = utf8_length(text, i);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <tuple>
 
 #include "mapfkc/format/common_fields.hpp"
@@ -10,6 +9,7 @@
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/json_cursor.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/plan_digest.hpp"
 
 namespace mapfkc {
@@ -20,13 +20,6 @@ bool operator<(const Violation& a, const Violation& b) {
 }
 
 namespace {
-
-// A number for a message: short whatever its magnitude ("1e+300", not 300 digits).
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
 
 Json optional_number(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
@@ -59,7 +52,7 @@ Json violation_json(const Violation& v) {
 double bounded_number(const JsonCursor& c) {
   const double value = c.number();
   if (std::abs(value) > limits::kMaxStateMagnitude)
-    c.fail("beyond the plan bound of 1e9 (found " + number_text(value) + ")");
+    c.fail("beyond the plan bound of 1e9 (found " + message_number(value) + ")");
   return value;
 }
 
@@ -128,7 +121,7 @@ std::optional<double> limit_or_null(const JsonCursor& c) {
 
 double non_negative(const JsonCursor& c) {
   const double value = c.number();
-  if (value < 0) c.fail("must not be negative (found " + number_text(value) + ")");
+  if (value < 0) c.fail("must not be negative (found " + message_number(value) + ")");
   return value;
 }
 
