@@ -16,16 +16,8 @@ positions=$2
 work=$3
 agents=${4:-1000}
 here=$(cd "$(dirname "$0")" && pwd)
-chromium=${MAPFKC_CHROMIUM:-/usr/bin/chromium}
 
-skip() {
-  echo "SKIPPED: $* (make deps installs it)"
-  exit 77
-}
-[ -x "$chromium" ] || skip "no chromium at $chromium"
-command -v node >/dev/null || skip "node is not installed"
-[ -f "$here/node_modules/puppeteer-core/package.json" ] ||
-  skip "puppeteer-core is not in tests/browser/node_modules: npm ci has not run"
+. "$here/require_browser.sh"
 
 cache="$work/cache"
 mkdir -p "$cache"

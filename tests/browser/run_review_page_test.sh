@@ -9,17 +9,9 @@ set -euo pipefail
 binary=$1
 work=$2
 here=$(cd "$(dirname "$0")" && pwd)
-chromium=${MAPFKC_CHROMIUM:-/usr/bin/chromium}
 plan="$here/../data/review/head_on_plan.json"
 
-skip() {
-  echo "SKIPPED: $* (make deps installs it)"
-  exit 77
-}
-[ -x "$chromium" ] || skip "no chromium at $chromium"
-command -v node >/dev/null || skip "node is not installed"
-[ -f "$here/node_modules/puppeteer-core/package.json" ] ||
-  skip "puppeteer-core is not in tests/browser/node_modules: npm ci has not run"
+. "$here/require_browser.sh"
 
 rm -rf "$work"
 mkdir -p "$work"
