@@ -73,7 +73,7 @@ void Sipp::open_first(const Successor& s, std::int32_t parent, Slot& slot) {
   SearchNode node = s.node;
   node.parent = parent;
   const auto index = static_cast<std::int32_t>(nodes_.size());
-  nodes_.push_back(Record{node, kOpen});
+  nodes_.push_back(node);
   open_.push(index, node.lo + weight_ * s.h, node.lo);
   slot.inline_windows[0] = Window{node.lo, node.hi, index};
   slot.count = 1;
@@ -113,8 +113,7 @@ std::pair<Sipp::WindowIt, Sipp::WindowIt> Sipp::near_range(std::span<const Windo
 // An open node whose window lies inside the new one is superseded (A*'s
 // decrease-key). Pieces thinner than kTimeEps count as reached.
 bool Sipp::superseded(const Window& w, const Near& n) const {
-  return n.lo <= w.lo + kTimeEps && w.hi <= n.hi + kTimeEps &&
-         nodes_[static_cast<std::size_t>(w.node)].status == kOpen;
+  return n.lo <= w.lo + kTimeEps && w.hi <= n.hi + kTimeEps && open_.contains(w.node);
 }
 
 // pieces_ = [lo, hi] minus the windows of [first, last) that are not
@@ -164,11 +163,11 @@ void Sipp::open_pieces(const Successor& s, std::int32_t parent, std::int32_t reu
     node.parent = parent;
     if (reused >= 0) {
       piece.node = reused;
-      nodes_[static_cast<std::size_t>(reused)].node = node;
+      nodes_[static_cast<std::size_t>(reused)] = node;
       open_.update(reused, node.lo + weight_ * s.h, node.lo);
     } else {
       piece.node = static_cast<std::int32_t>(nodes_.size());
-      nodes_.push_back(Record{node, kOpen});
+      nodes_.push_back(node);
       open_.push(piece.node, node.lo + weight_ * s.h, node.lo);
     }
   }
@@ -181,10 +180,7 @@ void Sipp::merge_windows(WindowIt first, WindowIt last, const Near& n, std::int3
   auto p = pieces_.begin();
   for (auto w = first; w != last; ++w) {
     if (superseded(*w, n)) {
-      if (reused < 0) {
-        nodes_[static_cast<std::size_t>(w->node)].status = kDead;
-        open_.remove(w->node);
-      }
+      if (reused < 0) open_.remove(w->node);
       continue;
     }
     for (; p != pieces_.end() && p->lo < w->lo; ++p) merged_.push_back(*p);
@@ -240,10 +236,7 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
     // Its record is rarely in cache: fetch it while the heap is restored.
     __builtin_prefetch(&nodes_[static_cast<std::size_t>(open_.top())]);
     const std::int32_t index = open_.pop();
-    Record& record = nodes_[static_cast<std::size_t>(index)];
-    assert(record.status == kOpen);
-    record.status = kClosed;
-    const SearchNode node = record.node;  // push() may reallocate nodes_
+    const SearchNode node = nodes_[static_cast<std::size_t>(index)];  // push() may reallocate nodes_
     if (domain.is_goal(node)) {
       result.status = SearchStatus::found;
       result.path = path_to(index);
@@ -268,7 +261,7 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
 
 std::vector<PathStep> Sipp::path_to(std::int32_t goal) const {
   std::vector<std::int32_t> chain;
-  for (std::int32_t n = goal; n >= 0; n = nodes_[static_cast<std::size_t>(n)].node.parent)
+  for (std::int32_t n = goal; n >= 0; n = nodes_[static_cast<std::size_t>(n)].parent)
     chain.push_back(n);
   std::reverse(chain.begin(), chain.end());
   std::vector<PathStep> path(chain.size());
@@ -276,7 +269,7 @@ std::vector<PathStep> Sipp::path_to(std::int32_t goal) const {
   // when it is reached; at rest the agent arrives at the node's lo and waits.
   double next_departure = 0.0;
   for (std::size_t k = chain.size(); k-- > 0;) {
-    const SearchNode& n = nodes_[static_cast<std::size_t>(chain[k])].node;
+    const SearchNode& n = nodes_[static_cast<std::size_t>(chain[k])];
     PathStep& step = path[k];
     step.state = n.state;
     step.action = n.action;

@@ -54,11 +54,6 @@ class Sipp {
   SearchResult search(SearchDomain& domain, const SearchSettings& settings = {});
 
  private:
-  enum Status : std::uint8_t { kOpen, kClosed, kDead };
-  struct Record {
-    SearchNode node;
-    Status status;
-  };
   struct Window {
     double lo, hi;
     std::int32_t node;  // the node that reached it
@@ -93,7 +88,7 @@ class Sipp {
   void splice(Slot& slot, std::span<const Window> list, std::size_t from, std::size_t to);
   std::vector<PathStep> path_to(std::int32_t goal) const;
 
-  std::vector<Record> nodes_;
+  std::vector<SearchNode> nodes_;  // open while OPEN holds them; then closed or superseded
   OpenList open_;
   std::vector<Successor> successors_;
   std::vector<std::uint32_t> likely_;  // the domain's hint of the next successors
