@@ -27,6 +27,15 @@ void Sipp::prefetch_slot(std::uint32_t state) const {
     __builtin_prefetch(&pages_[page][state & ((1U << kPageBits) - 1)]);
 }
 
+void Sipp::prefetch_windows(std::uint32_t state) const {
+  const std::size_t page = state >> kPageBits;
+  if (page >= pages_.size() || !pages_[page]) return;
+  const Slot& s = pages_[page][state & ((1U << kPageBits) - 1)];
+  if (s.stamp != search_ || s.overflow < 0) return;
+  const std::vector<Window>& list = lists_[static_cast<std::size_t>(s.overflow)];
+  __builtin_prefetch(&list.back());  // searched from its end (near_range)
+}
+
 void Sipp::reset(std::size_t state_count) {
   const std::size_t pages = (state_count >> kPageBits) + 1;
   if (pages_.size() < pages) pages_.resize(pages);
@@ -254,6 +263,9 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
     for (const std::uint32_t state : likely_) prefetch_slot(state);
     successors_.clear();
     domain.successors(node, successors_);
+    // By now their slots are in: fetch the window lists they point to,
+    // while the first successors are pushed.
+    for (const Successor& s : successors_) prefetch_windows(s.node.state);
     for (const Successor& s : successors_) push(s, index);
   }
   return result;

@@ -37,7 +37,11 @@ class ReservationTable {
   bool held(int cell) const { return sweep_[static_cast<std::size_t>(cell)].held > 0; }
 
   /// A hint that `cell` will be looked at soon (its entry is fetched early).
-  void prefetch(int cell) const { __builtin_prefetch(&sweep_[static_cast<std::size_t>(cell)]); }
+  void prefetch(int cell) const {
+    const char* at = reinterpret_cast<const char*>(&sweep_[static_cast<std::size_t>(cell)]);
+    __builtin_prefetch(at);
+    __builtin_prefetch(at + 64);
+  }
 
   /// The same for an agent at rest at `cell`: the union over its footprint.
   std::span<const TimeInterval> rest_reserved(int cell) const {
@@ -48,15 +52,16 @@ class ReservationTable {
   }
 
  private:
-  // A cell's reservations and its hold count in one cache line, the
-  // intervals inside it while they are few (most cells): the search reads
-  // a swept cell with one memory access, not two.
-  static constexpr std::uint32_t kInline = 2;
-  struct alignas(64) CellReservations {
-    TimeInterval few[kInline];
-    std::vector<TimeInterval> many;  // the intervals when count > kInline
+  // A cell's reservations and its hold count in one pair of cache lines
+  // (fetched together), the intervals inside it while they are few (most
+  // cells, even at a thousand agents): the search reads a swept cell with
+  // one memory access, not two.
+  static constexpr std::uint32_t kInline = 6;
+  struct alignas(128) CellReservations {
     std::uint32_t count = 0;
     int held = 0;
+    TimeInterval few[kInline];
+    std::vector<TimeInterval> many;  // the intervals when count > kInline
     std::span<const TimeInterval> intervals() const {
       return count <= kInline ? std::span<const TimeInterval>(few, count)
                               : std::span<const TimeInterval>(many);

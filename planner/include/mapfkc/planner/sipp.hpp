@@ -97,6 +97,7 @@ class Sipp {
   static constexpr unsigned kPageBits = 12;
   Slot& slot(std::uint32_t state);
   void prefetch_slot(std::uint32_t state) const;  // only where a page exists
+  void prefetch_windows(std::uint32_t state) const;  // a slot's list, if it has one
   std::vector<std::unique_ptr<Slot[]>> pages_;
   std::vector<std::vector<Window>> lists_;  // sorted, disjoint; reused
   std::size_t lists_used_ = 0;
