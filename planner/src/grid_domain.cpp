@@ -82,6 +82,8 @@ void GridDomain::successors(const SearchNode& node, std::vector<Successor>& out)
     return;
   }
   if (!free_.move_free(cell, dir)) return;
+  const Cell c = grid_.cell(cell);
+  reservations_.prefetch(grid_.index({c.x + kDirX[dir], c.y + kDirY[dir]}));
   for (const Transition& t : table_.from(level))
     expand_move(cell, dir, table_.index_of(t), node.lo, node.hi, out);
 }

@@ -33,7 +33,10 @@ void Sipp::prefetch_windows(std::uint32_t state) const {
   const Slot& s = pages_[page][state & ((1U << kPageBits) - 1)];
   if (s.stamp != search_ || s.overflow < 0) return;
   const std::vector<Window>& list = lists_[static_cast<std::size_t>(s.overflow)];
-  __builtin_prefetch(&list.back());  // searched from its end (near_range)
+  // Searched from its end (near_range), galloping back: its last lines.
+  const Window* last = &list.back();
+  __builtin_prefetch(last);
+  if (list.size() > 3) __builtin_prefetch(last - 3);
 }
 
 void Sipp::reset(std::size_t state_count) {
