@@ -2,7 +2,6 @@ add_library(mapfkc_planner STATIC
   src/free_space.cpp
   src/goal_heuristic.cpp
   src/grid_domain.cpp
-  src/open_list.cpp
   src/planner.cpp
   src/reservation_table.cpp
   src/run_bound.cpp

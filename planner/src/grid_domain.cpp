@@ -105,7 +105,9 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
   for (int d = 0; d < kDirs; ++d) add(d, 0);
 }
 
-void GridDomain::feasible_departures(int cell, int dir, int transition, double lo, double hi) {
+[[gnu::always_inline]] inline void GridDomain::feasible_departures(int cell, int dir,
+                                                                   int transition, double lo,
+                                                                   double hi) {
   pieces_.clear();
   pieces_.push_back({lo, hi});
   const int x0 = cell % grid_.width();
@@ -134,8 +136,8 @@ void GridDomain::feasible_departures(int cell, int dir, int transition, double l
 // forgives rounding. The allowed intervals are made as the intersection
 // (of two sorted lists; intervals that miss each other by less than
 // kTimeEps meet in a point) consumes them, not listed first.
-void GridDomain::keep_departures_between(std::span<const TimeInterval> reserved, double t_begin,
-                                         double t_end, std::uint32_t& hint) {
+[[gnu::always_inline]] inline void GridDomain::keep_departures_between(
+    std::span<const TimeInterval> reserved, double t_begin, double t_end, std::uint32_t& hint) {
   const double p_hi = pieces_.back().end;
   const std::size_t n = reserved.size();
   std::size_t k = first_not_before_from(

@@ -15,7 +15,7 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 
 }  // namespace
 
-Sipp::Slot& Sipp::slot(std::uint32_t state) {
+[[gnu::always_inline]] inline Sipp::Slot& Sipp::slot(std::uint32_t state) {
   std::unique_ptr<Slot[]>& page = pages_[state >> kPageBits];
   if (!page) page = std::make_unique<Slot[]>(std::size_t{1} << kPageBits);  // stamps 0: empty
   return page[state & ((1U << kPageBits) - 1)];
@@ -81,7 +81,8 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
 
 // What push() does for a state not reached yet, without its lists: one
 // node, one window.
-void Sipp::open_first(const Successor& s, std::int32_t parent, Slot& slot) {
+[[gnu::always_inline]] inline void Sipp::open_first(const Successor& s, std::int32_t parent,
+                                                    Slot& slot) {
   SearchNode node = s.node;
   node.parent = parent;
   const auto index = static_cast<std::int32_t>(nodes_.size());
@@ -91,7 +92,7 @@ void Sipp::open_first(const Successor& s, std::int32_t parent, Slot& slot) {
   slot.count = 1;
 }
 
-Sipp::Slot& Sipp::slot_for_search(std::uint32_t state) {
+[[gnu::always_inline]] inline Sipp::Slot& Sipp::slot_for_search(std::uint32_t state) {
   Slot& s = slot(state);
   if (s.stamp != search_) {
     s.stamp = search_;
@@ -101,15 +102,16 @@ Sipp::Slot& Sipp::slot_for_search(std::uint32_t state) {
   return s;
 }
 
-std::span<const Sipp::Window> Sipp::windows_of(const Slot& slot) const {
+[[gnu::always_inline]] inline std::span<const Sipp::Window> Sipp::windows_of(
+    const Slot& slot) const {
   return slot.overflow >= 0
              ? std::span<const Window>(lists_[static_cast<std::size_t>(slot.overflow)])
              : std::span<const Window>(slot.inline_windows, static_cast<std::size_t>(slot.count));
 }
 
 // The state's windows are disjoint and sorted; those near [lo, hi].
-std::pair<Sipp::WindowIt, Sipp::WindowIt> Sipp::near_range(std::span<const Window> list,
-                                                           const Near& n) const {
+[[gnu::always_inline]] inline std::pair<Sipp::WindowIt, Sipp::WindowIt> Sipp::near_range(
+    std::span<const Window> list, const Near& n) const {
   const double reach = n.gap + kTimeEps;
   // From the end: A* reaches later times later, so new windows come near
   // it and the probes stay in the list's last, recently written lines.
@@ -124,7 +126,7 @@ std::pair<Sipp::WindowIt, Sipp::WindowIt> Sipp::near_range(std::span<const Windo
 
 // An open node whose window lies inside the new one is superseded (A*'s
 // decrease-key). Pieces thinner than kTimeEps count as reached.
-bool Sipp::superseded(const Window& w, const Near& n) const {
+[[gnu::always_inline]] inline bool Sipp::superseded(const Window& w, const Near& n) const {
   return n.lo <= w.lo + kTimeEps && w.hi <= n.hi + kTimeEps && open_.contains(w.node);
 }
 
@@ -248,7 +250,8 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
     // Its record is rarely in cache: fetch it while the heap is restored.
     __builtin_prefetch(&nodes_[static_cast<std::size_t>(open_.top())]);
     const std::int32_t index = open_.pop();
-    const SearchNode node = nodes_[static_cast<std::size_t>(index)];  // push() may reallocate nodes_
+    const SearchNode node =
+        nodes_[static_cast<std::size_t>(index)];  // push() may reallocate nodes_
     if (domain.is_goal(node)) {
       result.status = SearchStatus::found;
       result.path = path_to(index);

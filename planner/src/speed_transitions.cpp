@@ -156,11 +156,4 @@ SpeedTransitions SpeedTransitions::fixed_speed(double speed) {
   return table;
 }
 
-std::span<const Transition> SpeedTransitions::from(int level) const {
-  assert(level >= 0 && level < level_count());
-  return std::span<const Transition>(transitions_)
-      .subspan(static_cast<std::size_t>(first_[level]),
-               static_cast<std::size_t>(first_[level + 1] - first_[level]));
-}
-
 }  // namespace mapfkc::planner

@@ -5,6 +5,7 @@
 // unlimited acceleration) is a table of the same shape.
 #pragma once
 
+#include <cassert>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -55,7 +56,14 @@ class SpeedTransitions {
   const std::vector<double>& speeds() const { return speeds_; }
   int level_count() const { return static_cast<int>(speeds_.size()); }
   /// The transitions leaving level `from`, in order of their target level.
-  std::span<const Transition> from(int level) const;
+  /// (Here, not in the .cpp: the search asks for every node it expands.)
+  std::span<const Transition> from(int level) const {
+    assert(level >= 0 && level < level_count());
+    return std::span<const Transition>(transitions_)
+        .subspan(static_cast<std::size_t>(first_[static_cast<std::size_t>(level)]),
+                 static_cast<std::size_t>(first_[static_cast<std::size_t>(level) + 1] -
+                                          first_[static_cast<std::size_t>(level)]));
+  }
   /// Every transition, grouped by `from`; from(i) is a part of it.
   std::span<const Transition> all() const { return transitions_; }
   int index_of(const Transition& t) const { return static_cast<int>(&t - transitions_.data()); }
