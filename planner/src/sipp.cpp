@@ -32,11 +32,10 @@ void Sipp::prefetch_windows(std::uint32_t state) const {
   if (page >= pages_.size() || !pages_[page]) return;
   const Slot& s = pages_[page][state & ((1U << kPageBits) - 1)];
   if (s.stamp != search_ || s.overflow < 0) return;
-  const std::vector<Window>& list = lists_[static_cast<std::size_t>(s.overflow)];
   // Searched from its end (near_range), galloping back: its last lines.
-  const Window* last = &list.back();
+  const Window* last = s.list.data + s.list.size - 1;
   __builtin_prefetch(last);
-  if (list.size() > 3) __builtin_prefetch(last - 3);
+  if (s.list.size > 3) __builtin_prefetch(last - 3);
 }
 
 void Sipp::reset(std::size_t state_count) {
@@ -105,7 +104,7 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
 [[gnu::always_inline]] inline std::span<const Sipp::Window> Sipp::windows_of(
     const Slot& slot) const {
   return slot.overflow >= 0
-             ? std::span<const Window>(lists_[static_cast<std::size_t>(slot.overflow)])
+             ? std::span<const Window>(slot.list.data, slot.list.size)
              : std::span<const Window>(slot.inline_windows, static_cast<std::size_t>(slot.count));
 }
 
@@ -235,6 +234,7 @@ void Sipp::splice(Slot& slot, std::span<const Window> list, std::size_t from, st
     target.erase(at + static_cast<std::ptrdiff_t>(merged_.size()),
                  at + static_cast<std::ptrdiff_t>(replaced));
   }
+  slot.list = ListView{target.data(), target.size()};
 }
 
 SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) {

@@ -26,7 +26,8 @@ struct Key {
 
 }  // namespace
 
-TEST_CASE("open list: pops in (f, larger g, smaller node) order through pushes, updates, removals") {
+TEST_CASE(
+    "open list: pops in (f, larger g, smaller node) order through pushes, updates, removals") {
   for (const unsigned seed : {1U, 2U, 3U, 4U}) {
     std::mt19937 rng(seed);
     // Few distinct values, so that ties on f and on g are common.

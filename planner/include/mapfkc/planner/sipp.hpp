@@ -59,13 +59,23 @@ class Sipp {
     std::int32_t node;  // the node that reached it
   };
   // Per state, one cache line: up to two windows inline (the usual case),
-  // else a list of them. Valid where stamp == search_, so nothing is
-  // cleared between searches.
+  // else a list of them, whose place the slot keeps where the inline
+  // windows were: reading it needs no second lookup in lists_ (at a
+  // thousand agents that lookup missed the cache more than any other
+  // load). Valid where stamp == search_, so nothing is cleared between
+  // searches.
   static constexpr int kInline = 2;
+  struct ListView {
+    const Window* data;
+    std::size_t size;
+  };
   struct alignas(64) Slot {
-    Window inline_windows[kInline];
+    union {
+      Window inline_windows[kInline];  // while overflow < 0: `count` in use
+      ListView list;                   // while overflow >= 0: lists_[overflow]'s
+    };
     std::uint32_t stamp;
-    std::int32_t count;     // inline windows in use
+    std::int32_t count;
     std::int32_t overflow;  // index into lists_, -1: the windows are inline
   };
 
@@ -96,7 +106,7 @@ class Sipp {
   // searches touch, not the size of the state space.
   static constexpr unsigned kPageBits = 12;
   Slot& slot(std::uint32_t state);
-  void prefetch_slot(std::uint32_t state) const;  // only where a page exists
+  void prefetch_slot(std::uint32_t state) const;     // only where a page exists
   void prefetch_windows(std::uint32_t state) const;  // a slot's list, if it has one
   std::vector<std::unique_ptr<Slot[]>> pages_;
   std::vector<std::vector<Window>> lists_;  // sorted, disjoint; reused
