@@ -15,6 +15,11 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 
 }  // namespace
 
+// The small steps of push() (slot, slot_for_search, windows_of,
+// near_range, superseded, open_first) are forced inline: each runs for
+// every successor, and as calls they cost more than their bodies (3.6 %
+// of the search's instructions under cachegrind on Map3, 100 agents).
+
 [[gnu::always_inline]] inline Sipp::Slot& Sipp::slot(std::uint32_t state) {
   std::unique_ptr<Slot[]>& page = pages_[state >> kPageBits];
   if (!page) page = std::make_unique<Slot[]>(std::size_t{1} << kPageBits);  // stamps 0: empty
