@@ -10,6 +10,7 @@
 
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/message_text.hpp"
 
 namespace mapfkc::cli {
 
@@ -35,13 +36,6 @@ std::string csv_field(const std::string& text) {
 /// fixed-speed plan run by the executor; both carry fixed_speed.
 bool is_baseline(const std::string& mode) { return mode == "fixed" || mode == "execute"; }
 
-std::string number_text(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
-
 }  // namespace
 
 std::string format_bench_csv(const std::vector<BenchRow>& rows) {
@@ -62,8 +56,8 @@ std::string format_bench_csv(const std::vector<BenchRow>& rows) {
 }
 
 std::string bench_run_label(const BenchRow& row) {
-  if (is_baseline(row.mode)) return row.mode + " speed " + number_text(row.fixed_speed);
-  return row.mode + " " + row.heuristic + " step " + number_text(row.speed_step);
+  if (is_baseline(row.mode)) return row.mode + " speed " + message_number(row.fixed_speed, 10);
+  return row.mode + " " + row.heuristic + " step " + message_number(row.speed_step, 10);
 }
 
 namespace {
@@ -320,7 +314,7 @@ void add_once(std::vector<T>& list, const T& value) {
 
 std::string list_text(const std::vector<double>& values) {
   std::string out;
-  for (const double v : values) out += (out.empty() ? "" : ",") + number_text(v);
+  for (const double v : values) out += (out.empty() ? "" : ",") + message_number(v, 10);
   return out.empty() ? "none" : out;
 }
 std::string list_text(const std::vector<std::string>& values) {
@@ -404,20 +398,20 @@ class GridCheck {
       for (const auto& [h, step] : part.kinematic) {
         if (std::find(whole_->kinematic.begin(), whole_->kinematic.end(), std::pair{h, step}) ==
             whole_->kinematic.end()) {
-          refuse_mix(part.file,
-                     h + " step " + number_text(step) + " in " + part.file + "; " + settings());
+          refuse_mix(part.file, h + " step " + message_number(step, 10) + " in " + part.file +
+                                    "; " + settings());
         }
       }
       for (const double v : part.fixed) {
         if (std::find(whole_->fixed.begin(), whole_->fixed.end(), v) == whole_->fixed.end()) {
-          refuse_mix(part.file,
-                     "fixed speed " + number_text(v) + " in " + part.file + "; " + settings());
+          refuse_mix(part.file, "fixed speed " + message_number(v, 10) + " in " + part.file + "; " +
+                                    settings());
         }
       }
       for (const double v : part.execute) {
         if (std::find(whole_->execute.begin(), whole_->execute.end(), v) == whole_->execute.end()) {
-          refuse_mix(part.file,
-                     "executed speed " + number_text(v) + " in " + part.file + "; " + settings());
+          refuse_mix(part.file, "executed speed " + message_number(v, 10) + " in " + part.file +
+                                    "; " + settings());
         }
       }
     }

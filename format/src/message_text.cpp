@@ -76,9 +76,9 @@ std::string quoted_for_message(std::string_view text, std::size_t max_bytes) {
   return "'" + printable(text, max_bytes) + "'";
 }
 
-std::string message_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
+std::string message_number(double value, int significant_digits) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*g", significant_digits, value);
   return text;
 }
 

@@ -5,13 +5,10 @@
 #include "mapfkc/format/common_fields.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/message_text.hpp"
 
 namespace mapfkc::detail {
-namespace {
-
-std::string number_text(double v) { return Json(v).dump(); }
-
-}  // namespace
+namespace {}  // namespace
 
 StreamReader::StreamReader(Mode mode, JsonBytes& bytes, const std::string& file)
     : mode_(mode), bytes_(bytes), file_(file) {}
@@ -246,8 +243,9 @@ void StreamReader::finish_state(Frame& frame) {
   }
   for (int j = 0; j < 5; ++j) {
     if (std::abs(state_values_[j]) > limits::kMaxStateMagnitude) {
-      fail_at(pointer_of_top() + "/" + std::to_string(j),
-              "beyond the bound of ±1e9 on state values, found " + number_text(state_values_[j]));
+      fail_at(
+          pointer_of_top() + "/" + std::to_string(j),
+          "beyond the bound of ±1e9 on state values, found " + message_number(state_values_[j]));
     }
   }
   if (++total_states_ > limits::kMaxPlanStates) {

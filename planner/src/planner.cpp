@@ -10,6 +10,7 @@
 #include <string>
 
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/random.hpp"
 #include "mapfkc/planner/bounded_cache.hpp"
 #include "mapfkc/planner/direction.hpp"
@@ -22,7 +23,6 @@
 #include "mapfkc/planner/straight_run_costs.hpp"
 #include "mapfkc/planner/sweep.hpp"
 #include "mapfkc/planner/trajectory.hpp"
-#include "number_text.hpp"
 
 namespace mapfkc::planner {
 namespace {
@@ -84,8 +84,8 @@ struct ModelContext {
 
 void check_range(double value, double lo, double hi, const std::string& name) {
   if (!(value >= lo && value <= hi)) {
-    bad_option(name, "must be in [" + number_text(lo) + ", " + number_text(hi) + "], found " +
-                         number_text(value));
+    bad_option(name, "must be in [" + message_number(lo, 10) + ", " + message_number(hi, 10) +
+                         "], found " + message_number(value, 10));
   }
 }
 
@@ -97,12 +97,13 @@ void check_rest_to_rest(const Model& m, const ModelLimits& limits) {
     const double length_m = p.s_end - p.s_begin;
     const double duration_s = p.t_end - p.t_begin;
     if (length_m < limits.phase_min || duration_s < limits.phase_min) {
-      bad_option("model/a_max", "with d_max " + number_text(*m.d_max) + " and v_max " +
-                                    number_text(m.v_max) + " a rest-to-rest move " +
+      bad_option("model/a_max", "with d_max " + message_number(*m.d_max, 10) + " and v_max " +
+                                    message_number(m.v_max, 10) + " a rest-to-rest move " +
                                     (p.v_end > p.v_begin ? "accelerates" : "decelerates") +
-                                    " over " + number_text(length_m) + " m in " +
-                                    number_text(duration_s) + " s, less than " +
-                                    number_text(limits.phase_min) + " (limits too far apart)");
+                                    " over " + message_number(length_m, 10) + " m in " +
+                                    message_number(duration_s, 10) + " s, less than " +
+                                    message_number(limits.phase_min, 10) +
+                                    " (limits too far apart)");
     }
   }
 }
@@ -112,8 +113,8 @@ void check_rest_to_rest(const Model& m, const ModelLimits& limits) {
 void check_model(const Model& m, const Grid& grid, const PlannerOptions& options) {
   const ModelLimits limits;
   if (!(m.radius_m > 0.0) || m.radius_m > limits.radius_max_m) {
-    bad_option("model/radius", "must be in (0, " + number_text(limits.radius_max_m) +
-                                   "] m, found " + number_text(m.radius_m));
+    bad_option("model/radius", "must be in (0, " + message_number(limits.radius_max_m, 10) +
+                                   "] m, found " + message_number(m.radius_m, 10));
   }
   check_range(m.v_max, limits.speed_min, limits.speed_max, "model/v_max");
   check_range(m.turn_time_s, 0.0, limits.turn_time_max_s, "model/turn_time");
@@ -134,9 +135,10 @@ void check_model(const Model& m, const Grid& grid, const PlannerOptions& options
   }
   const double states = double(grid.cell_count()) * 4.0 * levels;
   if (states > double(std::numeric_limits<std::int32_t>::max())) {
-    bad_option("speed_step", number_text(levels) + " speed levels on " +
+    bad_option("speed_step", message_number(levels, 10) + " speed levels on " +
                                  std::to_string(grid.cell_count()) + " cells give " +
-                                 number_text(states) + " search states, more than the bound of " +
+                                 message_number(states, 10) +
+                                 " search states, more than the bound of " +
                                  std::to_string(std::numeric_limits<std::int32_t>::max()));
   }
 }
@@ -349,8 +351,8 @@ PlanResult plan_instance(const Instance& instance, const PlannerOptions& options
     bad_option("arrival_resolution_s", "must be zero (exact) or positive");
   }
   if (!(options.suboptimality >= 1.0 && options.suboptimality <= kMaxSuboptimality)) {
-    bad_option("suboptimality", "must be in [1, " + number_text(kMaxSuboptimality) + "], found " +
-                                    number_text(options.suboptimality));
+    bad_option("suboptimality", "must be in [1, " + message_number(kMaxSuboptimality, 10) +
+                                    "], found " + message_number(options.suboptimality, 10));
   }
   check_instance_agents(instance, "instance");
   return PrioritizedRun(instance, options).run();

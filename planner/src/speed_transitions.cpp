@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/planner/time_interval.hpp"
-#include "number_text.hpp"
 
 namespace mapfkc::planner {
 namespace {
@@ -20,7 +20,7 @@ constexpr double kLimitSlack = 1e-12;
 void require_positive(double value, const char* name) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     throw InputError("planner options", name,
-                     "must be a positive number, found " + number_text(value));
+                     "must be a positive number, found " + message_number(value, 10));
   }
 }
 
@@ -90,23 +90,24 @@ void SpeedTransitions::check_kinematic(double v_max, double a_max, double d_max,
   require_positive(d_max, "d_max");
   require_positive(speed_step, "speed_step");
   if (speed_step > v_max * (1.0 + kLimitSlack)) {
-    throw InputError(
-        "planner options", "speed_step",
-        "must not exceed v_max (" + number_text(v_max) + "), found " + number_text(speed_step));
+    throw InputError("planner options", "speed_step",
+                     "must not exceed v_max (" + message_number(v_max, 10) + "), found " +
+                         message_number(speed_step, 10));
   }
   const double levels = std::floor(v_max / speed_step + 1e-9) + 1.0;
   if (!(levels <= kMaxSpeedLevels)) {
     throw InputError(
         "planner options", "speed_step",
-        "v_max " + number_text(v_max) + " / speed step " + number_text(speed_step) + " gives " +
-            number_text(levels) + " speed levels, more than the bound of " +
+        "v_max " + message_number(v_max, 10) + " / speed step " + message_number(speed_step, 10) +
+            " gives " + message_number(levels, 10) + " speed levels, more than the bound of " +
             std::to_string(kMaxSpeedLevels) + " (raise the speed step or lower v_max)");
   }
   const std::size_t transitions = transition_count(speed_levels(v_max, speed_step), a_max, d_max);
   if (transitions > kMaxTransitions) {
     throw InputError("planner options", "speed_step",
-                     "v_max " + number_text(v_max) + " / speed step " + number_text(speed_step) +
-                         " with a_max " + number_text(a_max) + ", d_max " + number_text(d_max) +
+                     "v_max " + message_number(v_max, 10) + " / speed step " +
+                         message_number(speed_step, 10) + " with a_max " +
+                         message_number(a_max, 10) + ", d_max " + message_number(d_max, 10) +
                          " gives " + std::to_string(transitions) +
                          " speed transitions, more than the bound of " +
                          std::to_string(kMaxTransitions) + " (raise the speed step)");
