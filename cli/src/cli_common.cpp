@@ -75,15 +75,6 @@ void ModelFlags::add_to(CLI::App& cmd) {
       ->group("Model");
 }
 
-Model ModelFlags::apply(Model base) const {
-  if (v_max) base.v_max = *v_max;
-  if (a_max) base.a_max = *a_max;
-  if (d_max) base.d_max = *d_max;
-  if (radius) base.radius_m = *radius;
-  if (turn_time) base.turn_time_s = *turn_time;
-  return base;
-}
-
 planner::Heuristic parse_heuristic(const std::string& name, const std::string& flag) {
   for (planner::Heuristic h :
        {planner::Heuristic::h1, planner::Heuristic::h2, planner::Heuristic::h3}) {

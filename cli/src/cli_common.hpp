@@ -16,11 +16,8 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& flag)
 
 /// The model flags --v-max --a-max --d-max --radius --turn-time, each
 /// optional; apply() overrides only what was given.
-struct ModelFlags {
-  std::optional<double> v_max, a_max, d_max, radius, turn_time;
+struct ModelFlags : ModelOverrides {
   void add_to(CLI::App& cmd);
-  Model apply(Model base) const;
-  bool any() const { return v_max || a_max || d_max || radius || turn_time; }
 };
 
 /// Checks for numeric flags, with one-line messages ("must be a positive

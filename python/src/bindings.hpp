@@ -38,11 +38,7 @@ std::optional<double> positive(const char* name, std::optional<double> value);
 std::optional<double> non_negative(const char* name, std::optional<double> value);
 
 /// The model keywords radius, v_max, a_max, d_max, turn_time, each optional.
-struct ModelOverrides {
-  std::optional<double> radius, v_max, a_max, d_max, turn_time;
-  /// `base` with the given ones replaced (the CLI's model flags).
-  Model apply(Model base) const;
-};
+/// The model keywords, checked as the CLI checks its model flags.
 ModelOverrides model_overrides(std::optional<double> radius, std::optional<double> v_max,
                                std::optional<double> a_max, std::optional<double> d_max,
                                std::optional<double> turn_time);

@@ -44,20 +44,16 @@ std::optional<double> non_negative(const char* name, std::optional<double> value
   return checked(name, value, true);
 }
 
-Model ModelOverrides::apply(Model base) const {
-  if (radius) base.radius_m = *radius;
-  if (v_max) base.v_max = *v_max;
-  if (a_max) base.a_max = *a_max;
-  if (d_max) base.d_max = *d_max;
-  if (turn_time) base.turn_time_s = *turn_time;
-  return base;
-}
-
 ModelOverrides model_overrides(std::optional<double> radius, std::optional<double> v_max,
                                std::optional<double> a_max, std::optional<double> d_max,
                                std::optional<double> turn_time) {
-  return {positive("radius", radius), positive("v_max", v_max), positive("a_max", a_max),
-          positive("d_max", d_max), non_negative("turn_time", turn_time)};
+  ModelOverrides model;
+  model.radius = positive("radius", radius);
+  model.v_max = positive("v_max", v_max);
+  model.a_max = positive("a_max", a_max);
+  model.d_max = positive("d_max", d_max);
+  model.turn_time = non_negative("turn_time", turn_time);
+  return model;
 }
 
 }  // namespace mapfkc::python

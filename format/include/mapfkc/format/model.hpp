@@ -15,6 +15,21 @@ struct Model {
   friend bool operator==(const Model&, const Model&) = default;
 };
 
+/// Limits given to replace a model's (the CLI's model flags, the Python
+/// module's keywords); those not given leave the model's as they are.
+struct ModelOverrides {
+  std::optional<double> v_max, a_max, d_max, radius, turn_time;
+  bool any() const { return v_max || a_max || d_max || radius || turn_time; }
+  Model apply(Model base) const {
+    if (v_max) base.v_max = *v_max;
+    if (a_max) base.a_max = *a_max;
+    if (d_max) base.d_max = *d_max;
+    if (radius) base.radius_m = *radius;
+    if (turn_time) base.turn_time_s = *turn_time;
+    return base;
+  }
+};
+
 /// Headings are degrees in [0, 360): 0 east (+x), 90 south (+y), 180 west, 270 north.
 inline constexpr int kHeadingEast = 0;
 inline constexpr int kHeadingSouth = 90;
