@@ -3,6 +3,7 @@
 #include <charconv>
 #include <chrono>
 #include <string_view>
+#include <utility>
 
 #include "mapfkc/execute/executor.hpp"
 #include "mapfkc/format/input_error.hpp"
@@ -101,19 +102,16 @@ std::vector<GridRun> grid_runs(const BenchConfig& c) {
       // the grid always has (the committed CSVs were made so).
       if (!c.heuristics.empty()) base.options.heuristic = c.heuristics.back();
       if (!c.speed_steps.empty()) base.options.speed_step = c.speed_steps.back();
-      for (double v : c.fixed_speeds) {
-        GridRun run = base;
-        run.row.mode = "fixed";
-        run.row.fixed_speed = v;
-        run.options.fixed_speed = v;
-        runs.push_back(std::move(run));
-      }
-      for (double v : c.execute_speeds) {
-        GridRun run = base;
-        run.row.mode = "execute";
-        run.row.fixed_speed = v;
-        run.options.fixed_speed = v;
-        runs.push_back(std::move(run));
+      // The baseline, then its plans executed: both plan at one speed.
+      for (const auto& [mode, speeds] :
+           {std::pair{"fixed", &c.fixed_speeds}, std::pair{"execute", &c.execute_speeds}}) {
+        for (double v : *speeds) {
+          GridRun run = base;
+          run.row.mode = mode;
+          run.row.fixed_speed = v;
+          run.options.fixed_speed = v;
+          runs.push_back(std::move(run));
+        }
       }
     }
   }
