@@ -104,22 +104,37 @@ TEST_CASE("a target name of 245 bytes still gets a temporary file within NAME_MA
   CHECK(out.path().extension() == ".json");
 }
 
+namespace {
+
+// Runs `body`, which raises `signal_number` while what it tests is alive,
+// in a child process where that signal has its default action (as in a
+// fresh process: the test runner has its own), and checks that the child
+// died of it.
+template <typename Body>
+void run_until_signal(int signal_number, Body body) {
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    ::signal(signal_number, SIG_DFL);
+    body();
+    ::_exit(0);  // not reached: the signal ends the process
+  }
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == signal_number);
+}
+
+}  // namespace
+
 TEST_CASE("SIGTERM or SIGINT while a temporary output exists removes it") {
   for (const int signal_number : {SIGTERM, SIGINT}) {
     ScratchDir dir;
-    const pid_t child = ::fork();
-    REQUIRE(child >= 0);
-    if (child == 0) {
-      ::signal(signal_number, SIG_DFL);  // as in a fresh process (the test runner has its own)
+    run_until_signal(signal_number, [&] {
       TemporaryOutput out(dir / "r.json");
       mapfkc::test::write_file(out.path(), "partial");
-      ::raise(signal_number);
-      ::_exit(0);  // not reached: the signal ends the process
-    }
-    int status = 0;
-    REQUIRE(::waitpid(child, &status, 0) == child);
-    CHECK(WIFSIGNALED(status));
-    CHECK(WTERMSIG(status) == signal_number);
+      ::raise(signal_number);  // while `out` lives
+    });
     CHECK(std::filesystem::is_empty(dir.path()));
   }
 }
@@ -129,10 +144,7 @@ TEST_CASE("SIGTERM or SIGINT removes a folder being filled, and only while it is
     ScratchDir dir;
     const std::filesystem::path folder = dir / ".page.tmp-1";
     const std::filesystem::path kept = dir / "kept";
-    const pid_t child = ::fork();
-    REQUIRE(child >= 0);
-    if (child == 0) {
-      ::signal(signal_number, SIG_DFL);  // as in a fresh process (the test runner has its own)
+    run_until_signal(signal_number, [&] {
       std::filesystem::create_directory(kept);
       { FolderRemovedOnSignal forgotten(kept); }  // gone before the signal: kept stays
       std::filesystem::create_directory(folder);
@@ -142,13 +154,8 @@ TEST_CASE("SIGTERM or SIGINT removes a folder being filled, and only while it is
         mapfkc::test::write_file(folder / ("file-with-a-long-name-" + std::to_string(i)), "x");
       TemporaryOutput out(folder / "index.html");  // a file being written inside it
       mapfkc::test::write_file(out.path(), "partial");
-      ::raise(signal_number);
-      ::_exit(0);  // not reached: the signal ends the process
-    }
-    int status = 0;
-    REQUIRE(::waitpid(child, &status, 0) == child);
-    CHECK(WIFSIGNALED(status));
-    CHECK(WTERMSIG(status) == signal_number);
+      ::raise(signal_number);  // while `watched` and `out` live
+    });
     CHECK_FALSE(std::filesystem::exists(folder));
     CHECK(std::filesystem::is_directory(kept));
   }
