@@ -16,9 +16,10 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 }  // namespace
 
 // The small steps of push() (slot, slot_for_search, windows_of,
-// near_range, superseded, open_first) are forced inline: each runs for
-// every successor, and as calls they cost more than their bodies (3.6 %
-// of the search's instructions under cachegrind on Map3, 100 agents).
+// near_range, superseded, open_first) and of the fetches (slot_if_paged)
+// are forced inline: each runs for every successor, and as calls they cost
+// more than their bodies (3.6 % of the search's instructions under
+// cachegrind on Map3, 100 agents).
 
 [[gnu::always_inline]] inline Sipp::Slot& Sipp::slot(std::uint32_t state) {
   std::unique_ptr<Slot[]>& page = pages_[state >> kPageBits];
@@ -26,21 +27,23 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
   return page[state & ((1U << kPageBits) - 1)];
 }
 
-void Sipp::prefetch_slot(std::uint32_t state) const {
+[[gnu::always_inline]] inline const Sipp::Slot* Sipp::slot_if_paged(std::uint32_t state) const {
   const std::size_t page = state >> kPageBits;
-  if (page < pages_.size() && pages_[page])
-    __builtin_prefetch(&pages_[page][state & ((1U << kPageBits) - 1)]);
+  if (page >= pages_.size() || !pages_[page]) return nullptr;
+  return &pages_[page][state & ((1U << kPageBits) - 1)];
+}
+
+void Sipp::prefetch_slot(std::uint32_t state) const {
+  if (const Slot* s = slot_if_paged(state)) __builtin_prefetch(s);
 }
 
 void Sipp::prefetch_windows(std::uint32_t state) const {
-  const std::size_t page = state >> kPageBits;
-  if (page >= pages_.size() || !pages_[page]) return;
-  const Slot& s = pages_[page][state & ((1U << kPageBits) - 1)];
-  if (s.stamp != search_ || s.overflow < 0) return;
+  const Slot* s = slot_if_paged(state);
+  if (s == nullptr || s->stamp != search_ || s->overflow < 0) return;
   // Searched from its end (near_range), galloping back: its last lines.
-  const Window* last = s.list.data + s.list.size - 1;
+  const Window* last = s->list.data + s->list.size - 1;
   __builtin_prefetch(last);
-  if (s.list.size > 3) __builtin_prefetch(last - 3);
+  if (s->list.size > 3) __builtin_prefetch(last - 3);
 }
 
 void Sipp::reset(std::size_t state_count) {
