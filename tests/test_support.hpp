@@ -47,6 +47,11 @@ inline void write_file(const std::filesystem::path& path, const std::string& tex
   std::ofstream(path, std::ios::binary) << text;
 }
 
+/// Whether `part` occurs in `text` (a message, a file's text).
+inline bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
 /// Runs `f`, which must throw InputError whose what() contains `expected`.
 inline void expect_input_error(const std::function<void()>& f, const std::string& expected) {
   try {

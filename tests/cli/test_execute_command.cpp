@@ -10,6 +10,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::has;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
 namespace fs = std::filesystem;
@@ -22,10 +23,6 @@ std::string data(const std::string& name) {
 
 const std::string kRobot = " --radius 0.5 --v-max 2 --a-max 1 --d-max 1 --turn-time 1";
 const std::string kOpen = " --map " + data("open4.map");
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 }  // namespace
 

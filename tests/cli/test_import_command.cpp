@@ -13,6 +13,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::has;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
 namespace fs = std::filesystem;
@@ -24,10 +25,6 @@ std::string data(const std::string& name) {
 }
 
 const std::string kMap = " --map " + data("lorr.map");
-
-bool has(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 }  // namespace
 
