@@ -119,13 +119,7 @@ void bind_plan(py::module_& m) {
           "planner", [](const Plan& plan) { return from_json_text(plan.planner.dump()); },
           "The free-form \"planner\" metadata, as Python objects")
       .def(
-          "ids",
-          [](const Plan& plan) {
-            py::array_t<std::int64_t> out(static_cast<py::ssize_t>(plan.agents.size()));
-            std::int64_t* id = out.mutable_data();
-            for (const PlanAgent& agent : plan.agents) *id++ = agent.id;
-            return out;
-          },
+          "ids", [](const Plan& plan) { return ids_array(plan.agents); },
           "The agents' ids in plan order (int64 array)")
       .def(
           "states", [](const Plan& plan, py::ssize_t i) { return states_array(agent_at(plan, i)); },

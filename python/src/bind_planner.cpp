@@ -119,13 +119,7 @@ void bind_planner(py::module_& m) {
       .def("__len__", [](const Instance& i) { return i.agents.size(); })
       .def_readwrite("model", &Instance::model)
       .def(
-          "ids",
-          [](const Instance& instance) {
-            py::array_t<std::int64_t> out(static_cast<py::ssize_t>(instance.agents.size()));
-            std::int64_t* id = out.mutable_data();
-            for (const InstanceAgent& a : instance.agents) *id++ = a.id;
-            return out;
-          },
+          "ids", [](const Instance& instance) { return ids_array(instance.agents); },
           "The agents' ids in priority order")
       .def(
           "starts", [](const Instance& i) { return cells(i, true); },

@@ -10,8 +10,10 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mapfkc/format/model.hpp"
 
@@ -30,6 +32,15 @@ void bind_execute(py::module_& m);
 std::string json_text(const py::handle& value);
 /// JSON text as Python objects (json.loads).
 py::object from_json_text(const std::string& text);
+
+/// The ids of a plan's or an instance's agents, in their order, as an int64 array.
+template <typename Agent>
+py::array_t<std::int64_t> ids_array(const std::vector<Agent>& agents) {
+  py::array_t<std::int64_t> out(static_cast<py::ssize_t>(agents.size()));
+  std::int64_t* id = out.mutable_data();
+  for (const Agent& agent : agents) *id++ = agent.id;
+  return out;
+}
 
 /// The checks the CLI makes on its model flags, with its messages (the
 /// keyword's name in place of the flag): InputError unless positive (or,
