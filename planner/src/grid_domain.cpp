@@ -17,6 +17,8 @@ GridDomain::GridDomain(const Grid& grid, const FreeSpace& free_space, const Spee
       reservations_(reservations),
       turn_s_(turn_time_s),
       levels_(table.level_count()),
+      per_level_(static_cast<std::uint32_t>(levels_)),
+      per_row_(static_cast<std::uint32_t>(std::max(grid.width(), 1))),
       found_(static_cast<std::size_t>(grid.cell_count()), 0) {
   const std::size_t count = table.all().size();
   sweeps_.resize(count * kDirs);
@@ -45,21 +47,28 @@ std::size_t GridDomain::state_count() const {
   return static_cast<std::size_t>(grid_.cell_count()) * kDirs * static_cast<std::size_t>(levels_);
 }
 
-bool GridDomain::start(Successor& out) const {
+bool GridDomain::start(SearchNode& out) const {
   const int cell = grid_.index(start_);
   if (!free_.rest_free(cell) || reservations_.rest_held(cell)) return false;
   const TimeInterval safe = safe_interval_at(reservations_.rest_reserved(cell), 0.0);
   if (safe.begin > safe.end) return false;
-  out.node = SearchNode{0.0, safe.end, safe.end, 0.0, -1, state_id(cell, start_dir_, 0), 0, true};
-  out.h = (*heuristic_)(start_, start_dir_, 0);
+  out = SearchNode{0.0, safe.end, safe.end, 0.0, -1, state_id(cell, start_dir_, 0), 0, true};
   return true;
+}
+
+double GridDomain::heuristic(const SearchNode& node) const {
+  const auto cell = static_cast<std::uint32_t>(cell_of(node.state));
+  const std::uint32_t y = per_row_(cell);
+  const Cell at{static_cast<int>(cell - y * static_cast<std::uint32_t>(grid_.width())),
+                static_cast<int>(y)};
+  return (*heuristic_)(at, dir_of(node.state), level_of(node.state));
 }
 
 bool GridDomain::is_goal(const SearchNode& node) const {
   return node.can_wait && node.limit == kInfinity && cell_of(node.state) == goal_cell_;
 }
 
-void GridDomain::successors(const SearchNode& node, std::vector<Successor>& out) {
+void GridDomain::successors(const SearchNode& node, std::vector<SearchNode>& out) {
   const int cell = cell_of(node.state);
   const int dir = dir_of(node.state);
   const int level = level_of(node.state);
@@ -180,7 +189,7 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
 }
 
 void GridDomain::expand_move(int cell, int dir, int transition, double lo, double hi,
-                             std::vector<Successor>& out) {
+                             std::vector<SearchNode>& out) {
   const Cell from = grid_.cell(cell);
   const Cell to{from.x + kDirX[dir], from.y + kDirY[dir]};
   const int target = grid_.index(to);
@@ -188,14 +197,13 @@ void GridDomain::expand_move(int cell, int dir, int transition, double lo, doubl
   if (t.to == 0 && (!free_.rest_free(target) || reservations_.rest_held(target))) return;
   feasible_departures(cell, dir, transition, lo, hi);
   if (pieces_.empty()) return;
-  const double h = (*heuristic_)(to, dir, t.to);
   const std::uint32_t state = state_id(target, dir, t.to);
   const auto action = static_cast<std::uint32_t>(transition);
   if (t.to != 0) {
     for (const TimeInterval& p : pieces_) {
       const double a = p.begin + t.duration_s;
       const double b = p.end + t.duration_s;
-      out.push_back(Successor{SearchNode{a, b, b, t.duration_s, -1, state, action, false}, h});
+      out.emplace_back(a, b, b, t.duration_s, -1, state, action, false);  // in place (see Sipp)
     }
     return;
   }
@@ -212,8 +220,7 @@ void GridDomain::expand_move(int cell, int dir, int transition, double lo, doubl
       if (gap_begin > b + kTimeEps || gap_begin == kInfinity) break;
       const double g = std::clamp(gap_begin, a, b);
       if (gap_end < g - kTimeEps) continue;
-      out.push_back(
-          Successor{SearchNode{g, gap_end, gap_end, t.duration_s, -1, state, action, true}, h});
+      out.emplace_back(g, gap_end, gap_end, t.duration_s, -1, state, action, true);
     }
   }
 }

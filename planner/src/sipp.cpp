@@ -63,24 +63,29 @@ void Sipp::reset(std::size_t state_count) {
 
 // Push, step by step: find the state's windows near the new one, cut away
 // what is already reached, open a node per remaining piece (or update the
-// one node it supersedes), and write the windows back in order.
-void Sipp::push(const Successor& s, std::int32_t parent) {
-  if (!std::isfinite(s.h) || !std::isfinite(s.node.lo)) return;
-  Slot& slot = slot_for_search(s.node.state);
+// one node it supersedes), and write the windows back in order. The
+// heuristic is asked only once something is to be opened. A successor it
+// rules out (kInfinity) changes nothing: cutting only reads the windows.
+void Sipp::push(const SearchNode& s, std::int32_t parent) {
+  if (!std::isfinite(s.lo)) return;
+  Slot& slot = slot_for_search(s.state);
   if (slot.overflow < 0 && slot.count == 0) {  // the state's first arrival: nothing to cut
-    open_first(s, parent, slot);
+    const double h = domain_->heuristic(s);
+    if (std::isfinite(h)) open_first(s, h, parent, slot);
     return;
   }
   // A moving state's arrivals within `gap` of one already reached count as
   // reached (see arrival_resolution_s). At rest the window only ever loses
   // its end, so there is no gap.
-  const Near near{s.node.lo, s.node.hi, s.node.can_wait ? 0.0 : resolution_s_};
+  const Near near{s.lo, s.hi, s.can_wait ? 0.0 : resolution_s_};
   const std::span<const Window> list = windows_of(slot);
   const auto [first, last] = near_range(list, near);
   cut_reached(first, last, near);
   if (pieces_.empty()) return;
+  const double h = domain_->heuristic(s);
+  if (!std::isfinite(h)) return;
   const std::int32_t reused = single_superseded(first, last, near);
-  open_pieces(s, parent, reused);
+  open_pieces(s, h, parent, reused);
   merge_windows(first, last, near, reused);
   splice(slot, list, static_cast<std::size_t>(first - list.begin()),
          static_cast<std::size_t>(last - list.begin()));
@@ -88,14 +93,13 @@ void Sipp::push(const Successor& s, std::int32_t parent) {
 
 // What push() does for a state not reached yet, without its lists: one
 // node, one window.
-[[gnu::always_inline]] inline void Sipp::open_first(const Successor& s, std::int32_t parent,
-                                                    Slot& slot) {
-  SearchNode node = s.node;
-  node.parent = parent;
+[[gnu::always_inline]] inline void Sipp::open_first(const SearchNode& s, double h,
+                                                    std::int32_t parent, Slot& slot) {
   const auto index = static_cast<std::int32_t>(nodes_.size());
-  nodes_.push_back(node);
-  open_.push(index, node.lo + weight_ * s.h, node.lo);
-  slot.inline_windows[0] = Window{node.lo, node.hi, index};
+  nodes_.push_back(s);  // written in place (see open_pieces)
+  nodes_.back().parent = parent;
+  open_.push(index, s.lo + weight_ * h, s.lo);
+  slot.inline_windows[0] = Window{s.lo, s.hi, index};
   slot.count = 1;
 }
 
@@ -172,24 +176,26 @@ std::int32_t Sipp::single_superseded(WindowIt first, WindowIt last, const Near& 
   return count == 1 && pieces_.size() == 1 ? node : -1;
 }
 
-// A node per piece, into OPEN; or the reused node updated in place.
-void Sipp::open_pieces(const Successor& s, std::int32_t parent, std::int32_t reused) {
+// A node per piece, into OPEN; or the reused node updated in place. The
+// record is written where it stays, not built aside and copied: a block
+// copy of fields just written waits for those stores (see Window).
+void Sipp::open_pieces(const SearchNode& s, double h, std::int32_t parent,
+                       std::int32_t reused) {
   for (Window& piece : pieces_) {
-    SearchNode node = s.node;
     // A node at rest only ever loses the end of its window: what was
     // reached before in the same safe interval runs to the interval's end.
-    assert(!node.can_wait || piece.lo == node.lo);
+    assert(!s.can_wait || piece.lo == s.lo);
+    piece.node = reused >= 0 ? reused : static_cast<std::int32_t>(nodes_.size());
+    SearchNode& node =
+        reused >= 0 ? nodes_[static_cast<std::size_t>(reused)] : nodes_.emplace_back();
+    node = s;
     node.lo = piece.lo;
     node.hi = piece.hi;
     node.parent = parent;
     if (reused >= 0) {
-      piece.node = reused;
-      nodes_[static_cast<std::size_t>(reused)] = node;
-      open_.update(reused, node.lo + weight_ * s.h, node.lo);
+      open_.update(reused, piece.lo + weight_ * h, piece.lo);
     } else {
-      piece.node = static_cast<std::int32_t>(nodes_.size());
-      nodes_.push_back(node);
-      open_.push(piece.node, node.lo + weight_ * s.h, node.lo);
+      open_.push(piece.node, piece.lo + weight_ * h, piece.lo);
     }
   }
 }
@@ -249,9 +255,10 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
   reset(domain.state_count());
   resolution_s_ = settings.arrival_resolution_s;
   weight_ = settings.weight;
+  domain_ = &domain;
   const std::optional<Clock::time_point>& deadline = settings.deadline;
   SearchResult result;
-  Successor start;
+  SearchNode start;
   if (!domain.start(start)) return result;
   push(start, -1);
   while (!open_.empty()) {
@@ -279,8 +286,8 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
     domain.successors(node, successors_);
     // By now their slots are in: fetch the window lists they point to,
     // while the first successors are pushed.
-    for (const Successor& s : successors_) prefetch_windows(s.node.state);
-    for (const Successor& s : successors_) push(s, index);
+    for (const SearchNode& s : successors_) prefetch_windows(s.state);
+    for (const SearchNode& s : successors_) push(s, index);
   }
   return result;
 }

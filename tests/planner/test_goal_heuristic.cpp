@@ -190,7 +190,7 @@ TEST_CASE("H1, H2, H3 and the bound that sees held cells are consistent along ev
           w.heuristic.set_goal(w.grid, w.free, goal, sees_held ? &w.reservations : nullptr);
           w.domain.set_agent(goal, 0, goal, w.heuristic);
           const int levels = w.table.level_count();
-          std::vector<planner::Successor> out;
+          std::vector<planner::SearchNode> out;
           for (int cell = 0; cell < w.grid.cell_count(); ++cell) {
             if (!w.grid.passable(w.grid.cell(cell))) continue;
             for (int dir = 0; dir < 4; ++dir) {
@@ -203,15 +203,15 @@ TEST_CASE("H1, H2, H3 and the bound that sees held cells are consistent along ev
                 if (!std::isfinite(h)) continue;
                 out.clear();
                 w.domain.successors(node, out);
-                for (const planner::Successor& next : out) {
+                for (const planner::SearchNode& next : out) {
                   CAPTURE(s.name);
                   CAPTURE(static_cast<int>(kind));
                   CAPTURE(sees_held);
                   CAPTURE(cell);
                   CAPTURE(dir);
                   CAPTURE(level);
-                  CAPTURE(next.node.state);
-                  CHECK(h <= next.node.lo + next.h + 1e-9);
+                  CAPTURE(next.state);
+                  CHECK(h <= next.lo + w.domain.heuristic(next) + 1e-9);
                 }
               }
             }

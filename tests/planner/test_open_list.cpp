@@ -1,7 +1,9 @@
 // OPEN against a reference: an ordered set of (f, -g, node) under random
 // pushes, key updates, removals and pops, with pushes both straight after
-// a pop (they fill the hole it left) and after other operations. Every pop
-// must return the reference's least, so a search sees the same order.
+// a pop (they fill the hole it left) and after other operations, keys in
+// the bucket being popped, in later ones, below it and beyond the last.
+// Every pop must return the reference's least, so a search sees the same
+// order.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -28,10 +30,17 @@ struct Key {
 
 TEST_CASE(
     "open list: pops in (f, larger g, smaller node) order through pushes, updates, removals") {
-  for (const unsigned seed : {1U, 2U, 3U, 4U}) {
+  for (const unsigned seed : {1U, 2U, 3U, 4U, 5U}) {
     std::mt19937 rng(seed);
     // Few distinct values, so that ties on f and on g are common.
     std::uniform_int_distribution<int> value(0, seed == 4 ? 3 : 40);
+    // Seed 5: f also far beyond the calendar's buckets (1e4 s and up).
+    const auto f_value = [&] {
+      const double f = value(rng) * 0.5;
+      if (seed != 5) return f;
+      const int far = value(rng) % 4;
+      return far == 0 ? 1e9 : far == 1 ? 1e4 + f : f;
+    };
     std::uniform_int_distribution<int> op(0, 9);
     OpenList open;
     std::set<Key> reference;
@@ -42,7 +51,7 @@ TEST_CASE(
       const int o = op(rng);
       if (o < 5 || reference.empty()) {  // push a new node
         const auto node = static_cast<std::int32_t>(key_of.size());
-        const Key k{value(rng) * 0.5, value(rng) * 0.25, node};
+        const Key k{f_value(), value(rng) * 0.25, node};
         key_of.push_back(k);
         open.push(node, k.f, k.g);
         reference.insert(k);
@@ -57,7 +66,7 @@ TEST_CASE(
       if (o == 5) {  // a new key for it
         reference.erase(it);
         Key& k = key_of[static_cast<std::size_t>(node)];
-        k.f = value(rng) * 0.5;
+        k.f = f_value();
         k.g = value(rng) * 0.25;
         open.update(node, k.f, k.g);
         reference.insert(k);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mapfkc/format/grid.hpp"
+#include "mapfkc/planner/divider.hpp"
 #include "mapfkc/planner/free_space.hpp"
 #include "mapfkc/planner/goal_heuristic.hpp"
 #include "mapfkc/planner/reservation_table.hpp"
@@ -34,17 +35,21 @@ class GridDomain final : public SearchDomain {
   void set_agent(Cell start, int start_dir, Cell goal, const GoalHeuristic& heuristic);
 
   std::size_t state_count() const override;
-  bool start(Successor& out) const override;
-  void successors(const SearchNode& node, std::vector<Successor>& out) override;
+  bool start(SearchNode& out) const override;
+  void successors(const SearchNode& node, std::vector<SearchNode>& out) override;
+  double heuristic(const SearchNode& node) const override;
   void likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const override;
   bool is_goal(const SearchNode& node) const override;
 
   std::uint32_t state_id(int cell, int dir, int level) const {
     return static_cast<std::uint32_t>((cell * kDirs + dir) * levels_ + level);
   }
-  int cell_of(std::uint32_t state) const { return static_cast<int>(state) / levels_ / kDirs; }
-  int dir_of(std::uint32_t state) const { return static_cast<int>(state) / levels_ % kDirs; }
-  int level_of(std::uint32_t state) const { return static_cast<int>(state) % levels_; }
+  // State ids stay below 2^31 (the planner checks the state count).
+  int cell_of(std::uint32_t state) const { return static_cast<int>(per_level_(state) / kDirs); }
+  int dir_of(std::uint32_t state) const { return static_cast<int>(per_level_(state) % kDirs); }
+  int level_of(std::uint32_t state) const {
+    return static_cast<int>(state - per_level_(state) * static_cast<std::uint32_t>(levels_));
+  }
 
   /// The motion of a path this domain's search found.
   Trajectory trajectory(const std::vector<PathStep>& path) const;
@@ -57,7 +62,7 @@ class GridDomain final : public SearchDomain {
   };
 
   void expand_move(int cell, int dir, int transition, double lo, double hi,
-                   std::vector<Successor>& out);
+                   std::vector<SearchNode>& out);
   /// Departure times in [lo, hi] at which the move's whole sweep fits the
   /// safe intervals, into pieces_.
   void feasible_departures(int cell, int dir, int transition, double lo, double hi);
@@ -70,6 +75,8 @@ class GridDomain final : public SearchDomain {
   const ReservationTable& reservations_;
   double turn_s_;
   int levels_;
+  Divider per_level_;  // by levels_
+  Divider per_row_;    // by the grid's width
   std::vector<std::vector<WorldSweep>> sweeps_;  // [transition * 4 + dir]
   // Per cell, where the last search of its reservations ended: the moves
   // tried from one node sweep the same cells at nearly the same times, so

@@ -1,11 +1,21 @@
-// The OPEN list of the SIPP loop (Algorithm 1): an indexed 4-ary min-heap
-// of node indices by f, with the keys of nodes changed in place (A*'s
-// "update x in OPEN") and nodes removed, so that nothing stale lingers.
+// The OPEN list of the SIPP loop (Algorithm 1): node indices by f, with the
+// keys of nodes changed in place (A*'s "update x in OPEN") and nodes
+// removed, so that nothing stale lingers.
+//
+// A calendar of buckets, each kBucketWidthS of f wide, in front of an
+// indexed 4-ary min-heap. Only the least bucket is a heap; later ones are
+// unsorted lists, made into the heap when the pops reach them. A search's
+// successors land seconds above the least f (waits, turns, a heuristic
+// that cannot see other agents), so most entries are pushed in O(1) and
+// the heap the pops sift is one bucket, not the whole frontier.
+//
 // pop() leaves the root empty and the next push fills it: A* with a
 // consistent heuristic keeps f along a straight run, so that push is often
 // the new least node, placed with one look at the root's children, not
 // the pop's sift of the last entry to the bottom and the push's back up.
-// The order is total, so the pops are those of a plain heap.
+//
+// The order is total ((f, larger g, smaller node), and a later bucket
+// holds only larger f), so the pops are those of a plain heap.
 // Defined here, not in a .cpp: the search calls it a few times for every
 // node it expands, and inlined into the loop it is a tenth faster.
 #pragma once
@@ -22,8 +32,8 @@ namespace mapfkc::planner {
 class OpenList {
  public:
   void clear();
-  bool empty() const { return heap_.size() == (hole_ ? 1 : 0); }
-  std::size_t size() const { return heap_.size() - (hole_ ? 1 : 0); }
+  bool empty() const { return size() == 0; }
+  std::size_t size() const { return heap_.size() - (hole_ ? 1 : 0) + later_; }
 
   /// Least f first; among equal f the larger g (deeper); then the smaller
   /// node index, so that the order is total and searches reproducible.
@@ -35,15 +45,25 @@ class OpenList {
   /// Whether the node is in the list (pushed, not popped or removed).
   bool contains(std::int32_t node) const {
     const auto i = static_cast<std::size_t>(node);
-    return i < position_.size() && position_[i] >= 0;
+    return i < place_.size() && place_[i].index >= 0;
   }
   /// The node pop() returns next.
   std::int32_t top() {
+    reach_least();
     fill_hole();
     return heap_.front().node;
   }
 
  private:
+  // The width of a bucket in f: a fraction of the shortest moves and turns
+  // (0.25 s and up), so that a bucket holds few entries; the last bucket
+  // takes every f beyond the calendar. Any width gives the same pops.
+  static constexpr double kBucketsPerS = 8.0;
+  static constexpr std::size_t kLastBucket = std::size_t{1} << 16;
+  static std::size_t bucket_of(double f) {
+    return static_cast<std::size_t>(std::clamp(f * kBucketsPerS, 0.0, double(kLastBucket)));
+  }
+
   // f and g as integers that order as the doubles do (g reversed: larger
   // first), so that a comparison is two integer compares, not four
   // floating-point ones with their unordered cases.
@@ -70,19 +90,41 @@ class OpenList {
     const bool by_g = (a.g < b.g) | ((a.g == b.g) & by_node);
     return (a.f < b.f) | ((a.f == b.f) & by_g);
   }
-  void fill_hole();  // what pop() left undone, when no push came to do it
+  // Where a node's entry is: in the heap (bucket kInHeap) or a later
+  // bucket, at `index`; index -1: not in the list.
+  static constexpr std::int32_t kInHeap = -1;
+  struct Place {
+    std::int32_t bucket = kInHeap;
+    std::int32_t index = -1;
+  };
+
+  void reach_least();  // the heap empty: the next bucket with entries becomes it
+  void fill_hole();    // what pop() left undone, when no push came to do it
   void place(std::size_t i, const Entry& e);
   void sift_up(std::size_t i, Entry e);
   void sift_down(std::size_t i, Entry e);
+  void heap_push(const Entry& e);
+  void heap_remove(std::size_t i);
+  void bucket_push(std::size_t bucket, const Entry& e);
+  void bucket_remove(const Place& at);
 
-  std::vector<Entry> heap_;
-  std::vector<std::int32_t> position_;  // per node; -1 when not in the heap
+  std::vector<Entry> heap_;             // the entries of buckets up to least_
+  std::vector<std::vector<Entry>> later_buckets_;  // unsorted; [least_ + 1, ...)
+  std::vector<Place> place_;            // per node
+  std::size_t least_ = 0;               // the heap's bucket
+  std::size_t later_ = 0;               // entries in later buckets
+  std::size_t last_used_ = 0;           // the highest bucket used since clear()
   bool hole_ = false;                   // heap_[0] is empty (popped)
 };
 
 inline void OpenList::clear() {
   heap_.clear();
-  position_.clear();
+  for (std::size_t b = least_ + 1; b <= last_used_ && b < later_buckets_.size(); ++b)
+    later_buckets_[b].clear();
+  place_.clear();
+  least_ = 0;
+  later_ = 0;
+  last_used_ = 0;
   hole_ = false;
 }
 
@@ -94,9 +136,27 @@ inline void OpenList::fill_hole() {
   sift_down(0, last);  // the hole held a place, so some entry is left
 }
 
+// Only when the heap is empty (pops advance through the buckets in order).
+inline void OpenList::reach_least() {
+  if (heap_.size() > (hole_ ? 1U : 0U) || later_ == 0) return;
+  heap_.clear();
+  hole_ = false;
+  do {
+    ++least_;
+  } while (later_buckets_[least_].empty());
+  heap_.swap(later_buckets_[least_]);  // the bucket keeps the heap's old buffer
+  later_ -= heap_.size();
+  for (std::size_t i = 0; i < heap_.size(); ++i) {
+    place_[static_cast<std::size_t>(heap_[i].node)] = Place{kInHeap, static_cast<std::int32_t>(i)};
+  }
+  for (std::size_t i = heap_.size() / 4 + 1; i-- > 0;) {  // Floyd: from the last parent up
+    if (i < heap_.size()) sift_down(i, heap_[i]);
+  }
+}
+
 [[gnu::always_inline]] inline void OpenList::place(std::size_t i, const Entry& e) {
   heap_[i] = e;
-  position_[static_cast<std::size_t>(e.node)] = static_cast<std::int32_t>(i);
+  place_[static_cast<std::size_t>(e.node)] = Place{kInHeap, static_cast<std::int32_t>(i)};
 }
 
 // The sifts are inlined: an Entry passed on the stack is written in halves
@@ -135,40 +195,22 @@ inline void OpenList::fill_hole() {
   place(i, e);
 }
 
-inline void OpenList::push(std::int32_t node, double f, double g) {
-  if (position_.size() <= static_cast<std::size_t>(node))  // nodes come numbered 0, 1, 2, ...
-    position_.resize(std::max(static_cast<std::size_t>(node) + 1, 2 * position_.size()), -1);
-  assert(position_[static_cast<std::size_t>(node)] < 0);
+// These two are inlined for the reason the sifts are.
+[[gnu::always_inline]] inline void OpenList::heap_push(const Entry& e) {
   if (hole_) {
     hole_ = false;
-    sift_down(0, entry(node, f, g));
+    sift_down(0, e);
     return;
   }
-  heap_.push_back(entry(node, f, g));
-  sift_up(heap_.size() - 1, entry(node, f, g));
+  heap_.push_back(e);
+  sift_up(heap_.size() - 1, e);
 }
 
-inline void OpenList::update(std::int32_t node, double f, double g) {
-  fill_hole();
-  const std::int32_t at = position_[static_cast<std::size_t>(node)];
-  assert(at >= 0);
-  const Entry e = entry(node, f, g);
-  const auto i = static_cast<std::size_t>(at);
-  if (i > 0 && before(e, heap_[(i - 1) / 4])) {
-    sift_up(i, e);
-  } else {
-    sift_down(i, e);
-  }
-}
-
-inline void OpenList::remove(std::int32_t node) {
-  fill_hole();
-  const std::int32_t at = position_[static_cast<std::size_t>(node)];
-  assert(at >= 0);
-  position_[static_cast<std::size_t>(node)] = -1;
+// The hole already filled, so that `i` is where the entry still is.
+inline void OpenList::heap_remove(std::size_t i) {
+  assert(!hole_);
   const Entry last = heap_.back();
   heap_.pop_back();
-  const auto i = static_cast<std::size_t>(at);
   if (i == heap_.size()) return;  // it was the last
   if (i > 0 && before(last, heap_[(i - 1) / 4])) {
     sift_up(i, last);
@@ -177,11 +219,82 @@ inline void OpenList::remove(std::int32_t node) {
   }
 }
 
+[[gnu::always_inline]] inline void OpenList::bucket_push(std::size_t bucket, const Entry& e) {
+  if (later_buckets_.size() <= bucket) later_buckets_.resize(bucket + 1);
+  std::vector<Entry>& list = later_buckets_[bucket];
+  place_[static_cast<std::size_t>(e.node)] =
+      Place{static_cast<std::int32_t>(bucket), static_cast<std::int32_t>(list.size())};
+  list.push_back(e);
+  ++later_;
+  last_used_ = std::max(last_used_, bucket);
+}
+
+inline void OpenList::bucket_remove(const Place& at) {
+  std::vector<Entry>& list = later_buckets_[static_cast<std::size_t>(at.bucket)];
+  const Entry last = list.back();
+  list.pop_back();
+  --later_;
+  if (static_cast<std::size_t>(at.index) == list.size()) return;  // it was the last
+  list[static_cast<std::size_t>(at.index)] = last;
+  place_[static_cast<std::size_t>(last.node)] = at;
+}
+
+inline void OpenList::push(std::int32_t node, double f, double g) {
+  if (place_.size() <= static_cast<std::size_t>(node))  // nodes come numbered 0, 1, 2, ...
+    place_.resize(std::max(static_cast<std::size_t>(node) + 1, 2 * place_.size()));
+  assert(place_[static_cast<std::size_t>(node)].index < 0);
+  const std::size_t bucket = bucket_of(f);
+  if (bucket > least_) {
+    bucket_push(bucket, entry(node, f, g));
+  } else {
+    heap_push(entry(node, f, g));
+  }
+}
+
+inline void OpenList::update(std::int32_t node, double f, double g) {
+  const Place at = place_[static_cast<std::size_t>(node)];
+  assert(at.index >= 0);
+  const Entry e = entry(node, f, g);
+  const std::size_t bucket = bucket_of(f);
+  if (at.bucket != kInHeap) {
+    bucket_remove(at);
+    if (bucket > least_) {
+      bucket_push(bucket, e);
+    } else {
+      heap_push(e);
+    }
+    return;
+  }
+  fill_hole();
+  const auto i = static_cast<std::size_t>(place_[static_cast<std::size_t>(node)].index);
+  if (bucket > least_) {  // a larger key, beyond the heap's bucket
+    heap_remove(i);
+    bucket_push(bucket, e);
+  } else if (i > 0 && before(e, heap_[(i - 1) / 4])) {
+    sift_up(i, e);
+  } else {
+    sift_down(i, e);
+  }
+}
+
+inline void OpenList::remove(std::int32_t node) {
+  const Place at = place_[static_cast<std::size_t>(node)];
+  assert(at.index >= 0);
+  if (at.bucket != kInHeap) {
+    bucket_remove(at);
+  } else {
+    fill_hole();  // may move the entry: its index is read after
+    heap_remove(static_cast<std::size_t>(place_[static_cast<std::size_t>(node)].index));
+  }
+  place_[static_cast<std::size_t>(node)].index = -1;
+}
+
 inline std::int32_t OpenList::pop() {
+  reach_least();
   fill_hole();
   assert(!heap_.empty());
   const std::int32_t top = heap_.front().node;
-  position_[static_cast<std::size_t>(top)] = -1;
+  place_[static_cast<std::size_t>(top)].index = -1;
   if (heap_.size() == 1) {
     heap_.pop_back();
   } else {

@@ -29,19 +29,20 @@ struct SearchNode {
   bool can_wait = false;
 };
 
-struct Successor {
-  SearchNode node;  // parent is filled in by the loop
-  double h = 0.0;   // s, admissible estimate of the time to the goal
-};
-
 class SearchDomain {
  public:
   virtual ~SearchDomain() = default;
   virtual std::size_t state_count() const = 0;
   /// The start node; false when the agent cannot even stay at its start.
-  virtual bool start(Successor& out) const = 0;
-  /// Appends the successors of `node` to `out`.
-  virtual void successors(const SearchNode& node, std::vector<Successor>& out) = 0;
+  virtual bool start(SearchNode& out) const = 0;
+  /// Appends the successors of `node` to `out` (their parent is filled in
+  /// by the loop).
+  virtual void successors(const SearchNode& node, std::vector<SearchNode>& out) = 0;
+  /// An admissible estimate of the time from the node's state to the goal
+  /// (s; kInfinity: the goal cannot be reached from there). Asked only for
+  /// the nodes the loop opens: most successors turn out to be reached
+  /// already, and an estimate per successor was a twelfth of the search.
+  virtual double heuristic(const SearchNode& node) const = 0;
   /// Appends states successors() is likely to return for `node`, cheaply
   /// and before it runs, so that the loop can fetch their search data while
   /// successors() works (a hint: any subset is correct, none included).

@@ -54,9 +54,23 @@ class Sipp {
   SearchResult search(SearchDomain& domain, const SearchSettings& settings = {});
 
  private:
+  // Copied field by field, not as a block: a window is mostly copied just
+  // after its fields were written one by one (cut_reached, open_pieces,
+  // merge_windows), and a block copy's wider loads wait for those stores
+  // to retire (store forwarding fails), a stall on every copy; as memmove
+  // in splice it was 7 % of the search.
   struct Window {
     double lo, hi;
     std::int32_t node;  // the node that reached it
+    Window(double l, double h, std::int32_t n) : lo(l), hi(h), node(n) {}
+    Window() = default;
+    Window(const Window& w) : lo(w.lo), hi(w.hi), node(w.node) {}
+    Window& operator=(const Window& w) {
+      lo = w.lo;
+      hi = w.hi;
+      node = w.node;
+      return *this;
+    }
   };
   // Per state, one cache line: up to two windows inline (the usual case),
   // else a list of them, whose place the slot keeps where the inline
@@ -85,22 +99,23 @@ class Sipp {
   };
 
   void reset(std::size_t state_count);
-  void push(const Successor& s, std::int32_t parent);
-  void open_first(const Successor& s, std::int32_t parent, Slot& slot);
+  void push(const SearchNode& s, std::int32_t parent);
+  void open_first(const SearchNode& s, double h, std::int32_t parent, Slot& slot);
   Slot& slot_for_search(std::uint32_t state);
   std::span<const Window> windows_of(const Slot& slot) const;
   std::pair<WindowIt, WindowIt> near_range(std::span<const Window> list, const Near& n) const;
   bool superseded(const Window& w, const Near& n) const;
   void cut_reached(WindowIt first, WindowIt last, const Near& n);
   std::int32_t single_superseded(WindowIt first, WindowIt last, const Near& n) const;
-  void open_pieces(const Successor& s, std::int32_t parent, std::int32_t reused);
+  void open_pieces(const SearchNode& s, double h, std::int32_t parent, std::int32_t reused);
   void merge_windows(WindowIt first, WindowIt last, const Near& n, std::int32_t reused);
   void splice(Slot& slot, std::span<const Window> list, std::size_t from, std::size_t to);
   std::vector<PathStep> path_to(std::int32_t goal) const;
 
   std::vector<SearchNode> nodes_;  // open while OPEN holds them; then closed or superseded
   OpenList open_;
-  std::vector<Successor> successors_;
+  SearchDomain* domain_ = nullptr;  // during search()
+  std::vector<SearchNode> successors_;
   std::vector<std::uint32_t> likely_;  // the domain's hint of the next successors
   // Slots in pages allocated on first use: memory follows what the
   // searches touch, not the size of the state space.
