@@ -208,12 +208,16 @@ void GridDomain::expand_move(int cell, int dir, int transition, double lo, doubl
     return;
   }
   // Arriving at rest: the earliest arrival in each safe interval at the target.
+  // The sweep just searched the target's reservations near the arrival (the
+  // same list for a footprint of one cell), so the search starts there.
   const auto rest = reservations_.rest_reserved(target);
+  const std::uint32_t near_arrival = found_[static_cast<std::size_t>(target)];
   for (const TimeInterval& p : pieces_) {
     const double a = p.begin + t.duration_s;
     const double b = p.end + t.duration_s;
-    std::size_t k = first_not_before(
-        rest, a - kTimeEps, [](const TimeInterval& r, double time) { return r.begin < time; });
+    std::size_t k = first_not_before_from(
+        rest, a - kTimeEps, [](const TimeInterval& r, double time) { return r.begin < time; },
+        near_arrival);
     for (; k <= rest.size(); ++k) {
       const double gap_begin = k == 0 ? -kInfinity : rest[k - 1].end;
       const double gap_end = k == rest.size() ? kInfinity : rest[k].begin;
