@@ -19,7 +19,11 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 // near_range, superseded, open_first) and of the fetches (slot_if_paged)
 // are forced inline: each runs for every successor, and as calls they cost
 // more than their bodies (3.6 % of the search's instructions under
-// cachegrind on Map3, 100 agents).
+// cachegrind on Map3, 100 agents). So are the steps that take a Near
+// (cut_reached, single_superseded, merge_windows): passed in memory, its
+// fields, just stored one by one, were loaded as a pair, which waits for
+// the stores (store forwarding fails): half of cut_reached's time at 600
+// agents.
 
 [[gnu::always_inline]] inline Sipp::Slot& Sipp::slot(std::uint32_t state) {
   std::unique_ptr<Slot[]>& page = pages_[state >> kPageBits];
@@ -143,7 +147,8 @@ void Sipp::push(const SearchNode& s, std::int32_t parent) {
 
 // pieces_ = [lo, hi] minus the windows of [first, last) that are not
 // superseded (each widened by the gap).
-void Sipp::cut_reached(WindowIt first, WindowIt last, const Near& n) {
+[[gnu::always_inline]] inline void Sipp::cut_reached(WindowIt first, WindowIt last,
+                                                     const Near& n) {
   const double reach = n.gap + kTimeEps;
   pieces_.clear();
   pieces_.push_back(Window{n.lo, n.hi, -1});
@@ -164,7 +169,8 @@ void Sipp::cut_reached(WindowIt first, WindowIt last, const Near& n) {
 
 // One superseded node and one piece (the usual decrease-key): that node,
 // to be reused; else -1.
-std::int32_t Sipp::single_superseded(WindowIt first, WindowIt last, const Near& n) const {
+[[gnu::always_inline]] inline std::int32_t Sipp::single_superseded(WindowIt first, WindowIt last,
+                                                                   const Near& n) const {
   int count = 0;
   std::int32_t node = -1;
   for (auto w = first; w != last; ++w) {
@@ -202,7 +208,8 @@ void Sipp::open_pieces(const SearchNode& s, double h, std::int32_t parent,
 
 // merged_ = the windows of [first, last) that stay, merged in order with
 // the pieces. A superseded node leaves OPEN (or, reused, was overwritten).
-void Sipp::merge_windows(WindowIt first, WindowIt last, const Near& n, std::int32_t reused) {
+[[gnu::always_inline]] inline void Sipp::merge_windows(WindowIt first, WindowIt last,
+                                                       const Near& n, std::int32_t reused) {
   merged_.clear();
   auto p = pieces_.begin();
   for (auto w = first; w != last; ++w) {

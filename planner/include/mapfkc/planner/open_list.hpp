@@ -2,7 +2,7 @@
 // keys of nodes changed in place (A*'s "update x in OPEN") and nodes
 // removed, so that nothing stale lingers.
 //
-// A calendar of buckets, each kBucketWidthS of f wide, in front of an
+// A calendar of buckets, each 1/kBucketsPerS of f wide, in front of an
 // indexed 4-ary min-heap. Only the least bucket is a heap; later ones are
 // unsorted lists, made into the heap when the pops reach them. A search's
 // successors land seconds above the least f (waits, turns, a heuristic
