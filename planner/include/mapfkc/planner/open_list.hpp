@@ -4,7 +4,8 @@
 //
 // A calendar of buckets, each 1/kBucketsPerS of f wide, in front of an
 // indexed 4-ary min-heap. Only the least bucket is a heap; later ones are
-// unsorted lists, made into the heap when the pops reach them. A search's
+// unsorted lists of fixed-size chunks from one pool, made into the heap
+// when the pops reach them. A search's
 // successors land seconds above the least f (waits, turns, a heuristic
 // that cannot see other agents), so most entries are pushed in O(1) and
 // the heap the pops sift is one bucket, not the whole frontier.
@@ -60,6 +61,11 @@ class OpenList {
   // takes every f beyond the calendar. Any width gives the same pops.
   static constexpr double kBucketsPerS = 8.0;
   static constexpr std::size_t kLastBucket = std::size_t{1} << 16;
+  // A later bucket's entries live in chunks of kChunk, the newest first:
+  // memory follows the entries held at once, not what each bucket ever
+  // held (a buffer per bucket, kept between searches, added 77 MB at a
+  // thousand agents; freed instead, regrowing them cost 13 %).
+  static constexpr std::uint32_t kChunk = 16;
   static std::size_t bucket_of(double f) {
     return static_cast<std::size_t>(std::clamp(f * kBucketsPerS, 0.0, double(kLastBucket)));
   }
@@ -107,9 +113,18 @@ class OpenList {
   void heap_remove(std::size_t i);
   void bucket_push(std::size_t bucket, const Entry& e);
   void bucket_remove(const Place& at);
+  std::int32_t new_chunk();
+  void free_chunk(std::int32_t chunk);
 
   std::vector<Entry> heap_;             // the entries of buckets up to least_
-  std::vector<std::vector<Entry>> later_buckets_;  // unsorted; [least_ + 1, ...)
+  struct Bucket {
+    std::int32_t newest = -1;  // chunk; the older ones are full
+    std::uint32_t fill = 0;    // entries in the newest
+  };
+  std::vector<Bucket> later_buckets_;   // [least_ + 1, ...)
+  std::vector<Entry> chunks_;           // chunk c: [c * kChunk, (c + 1) * kChunk)
+  std::vector<std::int32_t> older_;     // per chunk: its bucket's next older, or the next free
+  std::int32_t free_ = -1;              // the first free chunk
   std::vector<Place> place_;            // per node
   std::size_t least_ = 0;               // the heap's bucket
   std::size_t later_ = 0;               // entries in later buckets
@@ -120,7 +135,10 @@ class OpenList {
 inline void OpenList::clear() {
   heap_.clear();
   for (std::size_t b = least_ + 1; b <= last_used_ && b < later_buckets_.size(); ++b)
-    later_buckets_[b].clear();
+    later_buckets_[b] = Bucket{};
+  chunks_.clear();  // every chunk free again; the buffers stay
+  older_.clear();
+  free_ = -1;
   place_.clear();
   least_ = 0;
   later_ = 0;
@@ -143,12 +161,23 @@ inline void OpenList::reach_least() {
   hole_ = false;
   do {
     ++least_;
-  } while (later_buckets_[least_].empty());
-  heap_.swap(later_buckets_[least_]);  // the bucket keeps the heap's old buffer
-  later_ -= heap_.size();
-  for (std::size_t i = 0; i < heap_.size(); ++i) {
-    place_[static_cast<std::size_t>(heap_[i].node)] = Place{kInHeap, static_cast<std::int32_t>(i)};
+  } while (later_buckets_[least_].newest < 0);
+  Bucket& bucket = later_buckets_[least_];
+  std::uint32_t fill = bucket.fill;
+  for (std::int32_t c = bucket.newest; c >= 0;) {
+    const auto first = static_cast<std::size_t>(c) * kChunk;
+    for (std::size_t k = first; k < first + fill; ++k) {
+      place_[static_cast<std::size_t>(chunks_[k].node)] =
+          Place{kInHeap, static_cast<std::int32_t>(heap_.size())};
+      heap_.push_back(chunks_[k]);
+    }
+    const std::int32_t older = older_[static_cast<std::size_t>(c)];
+    free_chunk(c);
+    c = older;
+    fill = kChunk;
   }
+  bucket = Bucket{};
+  later_ -= heap_.size();
   for (std::size_t i = heap_.size() / 4 + 1; i-- > 0;) {  // Floyd: from the last parent up
     if (i < heap_.size()) sift_down(i, heap_[i]);
   }
@@ -219,24 +248,53 @@ inline void OpenList::heap_remove(std::size_t i) {
   }
 }
 
+inline std::int32_t OpenList::new_chunk() {
+  if (free_ >= 0) {
+    const std::int32_t c = free_;
+    free_ = older_[static_cast<std::size_t>(c)];
+    return c;
+  }
+  older_.push_back(-1);
+  chunks_.resize(chunks_.size() + kChunk, Entry{0, 0, -1});
+  return static_cast<std::int32_t>(older_.size() - 1);
+}
+
+inline void OpenList::free_chunk(std::int32_t chunk) {
+  older_[static_cast<std::size_t>(chunk)] = free_;
+  free_ = chunk;
+}
+
 [[gnu::always_inline]] inline void OpenList::bucket_push(std::size_t bucket, const Entry& e) {
   if (later_buckets_.size() <= bucket) later_buckets_.resize(bucket + 1);
-  std::vector<Entry>& list = later_buckets_[bucket];
+  Bucket& b = later_buckets_[bucket];
+  if (b.newest < 0 || b.fill == kChunk) {
+    const std::int32_t c = new_chunk();
+    older_[static_cast<std::size_t>(c)] = b.newest;
+    b = Bucket{c, 0};
+  }
+  const std::size_t at = static_cast<std::size_t>(b.newest) * kChunk + b.fill++;
+  chunks_[at] = e;
   place_[static_cast<std::size_t>(e.node)] =
-      Place{static_cast<std::int32_t>(bucket), static_cast<std::int32_t>(list.size())};
-  list.push_back(e);
+      Place{static_cast<std::int32_t>(bucket), static_cast<std::int32_t>(at)};
   ++later_;
   last_used_ = std::max(last_used_, bucket);
 }
 
+// The bucket's last entry (in its newest chunk) takes the removed one's place.
 inline void OpenList::bucket_remove(const Place& at) {
-  std::vector<Entry>& list = later_buckets_[static_cast<std::size_t>(at.bucket)];
-  const Entry last = list.back();
-  list.pop_back();
+  Bucket& b = later_buckets_[static_cast<std::size_t>(at.bucket)];
+  const std::size_t last = static_cast<std::size_t>(b.newest) * kChunk + b.fill - 1;
   --later_;
-  if (static_cast<std::size_t>(at.index) == list.size()) return;  // it was the last
-  list[static_cast<std::size_t>(at.index)] = last;
-  place_[static_cast<std::size_t>(last.node)] = at;
+  if (static_cast<std::size_t>(at.index) != last) {
+    chunks_[static_cast<std::size_t>(at.index)] = chunks_[last];
+    place_[static_cast<std::size_t>(chunks_[last].node)] = at;
+  }
+  if (--b.fill == 0) {
+    const std::int32_t emptied = b.newest;
+    b.newest = older_[static_cast<std::size_t>(emptied)];
+    b.fill = b.newest < 0 ? 0 : kChunk;
+    free_chunk(emptied);
+  }
 }
 
 inline void OpenList::push(std::int32_t node, double f, double g) {
