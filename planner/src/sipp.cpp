@@ -147,8 +147,7 @@ void Sipp::push(const SearchNode& s, std::int32_t parent) {
 
 // pieces_ = [lo, hi] minus the windows of [first, last) that are not
 // superseded (each widened by the gap).
-[[gnu::always_inline]] inline void Sipp::cut_reached(WindowIt first, WindowIt last,
-                                                     const Near& n) {
+[[gnu::always_inline]] inline void Sipp::cut_reached(WindowIt first, WindowIt last, const Near& n) {
   const double reach = n.gap + kTimeEps;
   pieces_.clear();
   pieces_.push_back(Window{n.lo, n.hi, -1});
@@ -185,8 +184,7 @@ void Sipp::push(const SearchNode& s, std::int32_t parent) {
 // A node per piece, into OPEN; or the reused node updated in place. The
 // record is written where it stays, not built aside and copied: a block
 // copy of fields just written waits for those stores (see Window).
-void Sipp::open_pieces(const SearchNode& s, double h, std::int32_t parent,
-                       std::int32_t reused) {
+void Sipp::open_pieces(const SearchNode& s, double h, std::int32_t parent, std::int32_t reused) {
   for (Window& piece : pieces_) {
     // A node at rest only ever loses the end of its window: what was
     // reached before in the same safe interval runs to the interval's end.
@@ -208,8 +206,8 @@ void Sipp::open_pieces(const SearchNode& s, double h, std::int32_t parent,
 
 // merged_ = the windows of [first, last) that stay, merged in order with
 // the pieces. A superseded node leaves OPEN (or, reused, was overwritten).
-[[gnu::always_inline]] inline void Sipp::merge_windows(WindowIt first, WindowIt last,
-                                                       const Near& n, std::int32_t reused) {
+[[gnu::always_inline]] inline void Sipp::merge_windows(WindowIt first, WindowIt last, const Near& n,
+                                                       std::int32_t reused) {
   merged_.clear();
   auto p = pieces_.begin();
   for (auto w = first; w != last; ++w) {

@@ -11,8 +11,8 @@ using mapfkc::planner::Divider;
 
 TEST_CASE("divider: n / d exactly for every n below 2^31") {
   constexpr std::uint32_t kTop = (std::uint32_t{1} << 31) - 1;
-  for (const std::uint32_t d : {1U, 2U, 3U, 4U, 5U, 7U, 21U, 84U, 333U, 1024U, 1025U, 8191U,
-                                65537U, 1000003U, kTop - 1, kTop}) {
+  for (const std::uint32_t d : {1U, 2U, 3U, 4U, 5U, 7U, 21U, 84U, 333U, 1024U, 1025U, 8191U, 65537U,
+                                1000003U, kTop - 1, kTop}) {
     CAPTURE(d);
     const Divider divide(d);
     for (std::uint32_t n = 0; n < 100000; ++n) REQUIRE(divide(n) == n / d);

@@ -75,8 +75,8 @@ class GridDomain final : public SearchDomain {
   const ReservationTable& reservations_;
   double turn_s_;
   int levels_;
-  Divider per_level_;  // by levels_
-  Divider per_row_;    // by the grid's width
+  Divider per_level_;                            // by levels_
+  Divider per_row_;                              // by the grid's width
   std::vector<std::vector<WorldSweep>> sweeps_;  // [transition * 4 + dir]
   // Per cell, where the last search of its reservations ended: the moves
   // tried from one node sweep the same cells at nearly the same times, so

@@ -58,7 +58,9 @@ class OpenList {
  private:
   // The width of a bucket in f: a fraction of the shortest moves and turns
   // (0.25 s and up), so that a bucket holds few entries; the last bucket
-  // takes every f beyond the calendar. Any width gives the same pops.
+  // takes every f beyond the calendar. Any width gives the same pops. On
+  // Map3 at 300 agents 2 to 8 buckets a second ran alike; 32 and 128 had
+  // fewer instructions but ran 5 and 12 % slower (more buffers, colder).
   static constexpr double kBucketsPerS = 8.0;
   static constexpr std::size_t kLastBucket = std::size_t{1} << 16;
   // A later bucket's entries live in chunks of kChunk, the newest first:
@@ -96,8 +98,9 @@ class OpenList {
     const bool by_g = (a.g < b.g) | ((a.g == b.g) & by_node);
     return (a.f < b.f) | ((a.f == b.f) & by_g);
   }
-  // Where a node's entry is: in the heap (bucket kInHeap) or a later
-  // bucket, at `index`; index -1: not in the list.
+  // Where a node's entry is: in the heap (bucket kInHeap, `index` into
+  // heap_) or a later bucket (`index` into chunks_); index -1: not in the
+  // list.
   static constexpr std::int32_t kInHeap = -1;
   struct Place {
     std::int32_t bucket = kInHeap;
@@ -116,20 +119,20 @@ class OpenList {
   std::int32_t new_chunk();
   void free_chunk(std::int32_t chunk);
 
-  std::vector<Entry> heap_;             // the entries of buckets up to least_
+  std::vector<Entry> heap_;  // the entries of buckets up to least_
   struct Bucket {
     std::int32_t newest = -1;  // chunk; the older ones are full
     std::uint32_t fill = 0;    // entries in the newest
   };
-  std::vector<Bucket> later_buckets_;   // [least_ + 1, ...)
-  std::vector<Entry> chunks_;           // chunk c: [c * kChunk, (c + 1) * kChunk)
-  std::vector<std::int32_t> older_;     // per chunk: its bucket's next older, or the next free
-  std::int32_t free_ = -1;              // the first free chunk
-  std::vector<Place> place_;            // per node
-  std::size_t least_ = 0;               // the heap's bucket
-  std::size_t later_ = 0;               // entries in later buckets
-  std::size_t last_used_ = 0;           // the highest bucket used since clear()
-  bool hole_ = false;                   // heap_[0] is empty (popped)
+  std::vector<Bucket> later_buckets_;  // [least_ + 1, ...)
+  std::vector<Entry> chunks_;          // chunk c: [c * kChunk, (c + 1) * kChunk)
+  std::vector<std::int32_t> older_;    // per chunk: its bucket's next older, or the next free
+  std::int32_t free_ = -1;             // the first free chunk
+  std::vector<Place> place_;           // per node
+  std::size_t least_ = 0;              // the heap's bucket
+  std::size_t later_ = 0;              // entries in later buckets
+  std::size_t last_used_ = 0;          // the highest bucket used since clear()
+  bool hole_ = false;                  // heap_[0] is empty (popped)
 };
 
 inline void OpenList::clear() {
