@@ -57,11 +57,7 @@ bool GridDomain::start(SearchNode& out) const {
 }
 
 double GridDomain::heuristic(const SearchNode& node) const {
-  const auto cell = static_cast<std::uint32_t>(cell_of(node.state));
-  const std::uint32_t y = per_row_(cell);
-  const Cell at{static_cast<int>(cell - y * static_cast<std::uint32_t>(grid_.width())),
-                static_cast<int>(y)};
-  return (*heuristic_)(at, dir_of(node.state), level_of(node.state));
+  return (*heuristic_)(cell_at(cell_of(node.state)), dir_of(node.state), level_of(node.state));
 }
 
 bool GridDomain::is_goal(const SearchNode& node) const {
@@ -73,7 +69,7 @@ void GridDomain::successors(const SearchNode& node, std::vector<SearchNode>& out
   const int dir = dir_of(node.state);
   const int level = level_of(node.state);
   if (node.can_wait) {
-    const Cell c = grid_.cell(cell);
+    const Cell c = cell_at(cell);
     for (int d = 0; d < kDirs; ++d) {
       if (free_.move_free(cell, d))
         reservations_.prefetch(grid_.index({c.x + kDirX[d], c.y + kDirY[d]}));
@@ -91,7 +87,7 @@ void GridDomain::successors(const SearchNode& node, std::vector<SearchNode>& out
     return;
   }
   if (!free_.move_free(cell, dir)) return;
-  const Cell c = grid_.cell(cell);
+  const Cell c = cell_at(cell);
   reservations_.prefetch(grid_.index({c.x + kDirX[dir], c.y + kDirY[dir]}));
   for (const Transition& t : table_.from(level))
     expand_move(cell, dir, table_.index_of(t), node.lo, node.hi, out);
@@ -101,7 +97,7 @@ void GridDomain::successors(const SearchNode& node, std::vector<SearchNode>& out
 // neighbours' states at the levels reachable from the node's.
 void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const {
   const int cell = cell_of(node.state);
-  const Cell c = grid_.cell(cell);
+  const Cell c = cell_at(cell);
   const auto add = [&](int d, int level) {
     if (!free_.move_free(cell, d)) return;
     const int target = grid_.index({c.x + kDirX[d], c.y + kDirY[d]});
@@ -190,7 +186,7 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
 
 void GridDomain::expand_move(int cell, int dir, int transition, double lo, double hi,
                              std::vector<SearchNode>& out) {
-  const Cell from = grid_.cell(cell);
+  const Cell from = cell_at(cell);
   const Cell to{from.x + kDirX[dir], from.y + kDirY[dir]};
   const int target = grid_.index(to);
   const Transition& t = table_.all()[static_cast<std::size_t>(transition)];
@@ -234,7 +230,7 @@ Trajectory GridDomain::trajectory(const std::vector<PathStep>& path) const {
   tr.start = start_;
   tr.start_dir = start_dir_;
   for (std::size_t k = 1; k < path.size(); ++k) {
-    tr.moves.push_back(TrajectoryMove{grid_.cell(cell_of(path[k - 1].state)), dir_of(path[k].state),
+    tr.moves.push_back(TrajectoryMove{cell_at(cell_of(path[k - 1].state)), dir_of(path[k].state),
                                       static_cast<int>(path[k].action), path[k - 1].departure_s});
   }
   normalize_times(tr, table_, turn_s_);

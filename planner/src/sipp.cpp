@@ -70,11 +70,11 @@ void Sipp::reset(std::size_t state_count) {
 // one node it supersedes), and write the windows back in order. The
 // heuristic is asked only once something is to be opened. A successor it
 // rules out (kInfinity) changes nothing: cutting only reads the windows.
-void Sipp::push(const SearchNode& s, std::int32_t parent) {
+void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t parent) {
   if (!std::isfinite(s.lo)) return;
   Slot& slot = slot_for_search(s.state);
   if (slot.overflow < 0 && slot.count == 0) {  // the state's first arrival: nothing to cut
-    const double h = domain_->heuristic(s);
+    const double h = domain.heuristic(s);
     if (std::isfinite(h)) open_first(s, h, parent, slot);
     return;
   }
@@ -86,7 +86,7 @@ void Sipp::push(const SearchNode& s, std::int32_t parent) {
   const auto [first, last] = near_range(list, near);
   cut_reached(first, last, near);
   if (pieces_.empty()) return;
-  const double h = domain_->heuristic(s);
+  const double h = domain.heuristic(s);
   if (!std::isfinite(h)) return;
   const std::int32_t reused = single_superseded(first, last, near);
   open_pieces(s, h, parent, reused);
@@ -260,12 +260,11 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
   reset(domain.state_count());
   resolution_s_ = settings.arrival_resolution_s;
   weight_ = settings.weight;
-  domain_ = &domain;
   const std::optional<Clock::time_point>& deadline = settings.deadline;
   SearchResult result;
   SearchNode start;
   if (!domain.start(start)) return result;
-  push(start, -1);
+  push(domain, start, -1);
   while (!open_.empty()) {
     // Its record is rarely in cache: fetch it while the heap is restored.
     __builtin_prefetch(&nodes_[static_cast<std::size_t>(open_.top())]);
@@ -292,7 +291,7 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
     // By now their slots are in: fetch the window lists they point to,
     // while the first successors are pushed.
     for (const SearchNode& s : successors_) prefetch_windows(s.state);
-    for (const SearchNode& s : successors_) push(s, index);
+    for (const SearchNode& s : successors_) push(domain, s, index);
   }
   return result;
 }

@@ -48,8 +48,8 @@ py::array_t<std::int64_t> ids_array(const std::vector<Agent>& agents) {
 std::optional<double> positive(const char* name, std::optional<double> value);
 std::optional<double> non_negative(const char* name, std::optional<double> value);
 
-/// The model keywords radius, v_max, a_max, d_max, turn_time, each optional.
-/// The model keywords, checked as the CLI checks its model flags.
+/// The model keywords radius, v_max, a_max, d_max, turn_time, each
+/// optional, checked as the CLI checks its model flags.
 ModelOverrides model_overrides(std::optional<double> radius, std::optional<double> v_max,
                                std::optional<double> a_max, std::optional<double> d_max,
                                std::optional<double> turn_time);

@@ -50,6 +50,13 @@ class GridDomain final : public SearchDomain {
   int level_of(std::uint32_t state) const {
     return static_cast<int>(state - per_level_(state) * static_cast<std::uint32_t>(levels_));
   }
+  /// Grid::cell without its division (a cell index, as cell_of gives).
+  Cell cell_at(int cell) const {
+    const std::uint32_t y = per_row_(static_cast<std::uint32_t>(cell));
+    return {static_cast<int>(static_cast<std::uint32_t>(cell) -
+                             y * static_cast<std::uint32_t>(grid_.width())),
+            static_cast<int>(y)};
+  }
 
   /// The motion of a path this domain's search found.
   Trajectory trajectory(const std::vector<PathStep>& path) const;

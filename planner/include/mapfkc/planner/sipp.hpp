@@ -99,7 +99,7 @@ class Sipp {
   };
 
   void reset(std::size_t state_count);
-  void push(const SearchNode& s, std::int32_t parent);
+  void push(const SearchDomain& domain, const SearchNode& s, std::int32_t parent);
   void open_first(const SearchNode& s, double h, std::int32_t parent, Slot& slot);
   Slot& slot_for_search(std::uint32_t state);
   std::span<const Window> windows_of(const Slot& slot) const;
@@ -114,7 +114,6 @@ class Sipp {
 
   std::vector<SearchNode> nodes_;  // open while OPEN holds them; then closed or superseded
   OpenList open_;
-  SearchDomain* domain_ = nullptr;  // during search()
   std::vector<SearchNode> successors_;
   std::vector<std::uint32_t> likely_;  // the domain's hint of the next successors
   // Slots in pages allocated on first use: memory follows what the
