@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdlib>
 
 #include "first_not_before.hpp"
 #include "mapfkc/planner/direction.hpp"
@@ -27,9 +28,11 @@ GridDomain::GridDomain(const Grid& grid, const FreeSpace& free_space, const Spee
       const int rx = -kDirY[d];  // right-hand side of the move
       const int ry = kDirX[d];
       for (const SweptCell& s : sweeps.of(static_cast<int>(t))) {
+        const int dx = s.cell.along * kDirX[d] + s.cell.side * rx;
+        const int dy = s.cell.along * kDirY[d] + s.cell.side * ry;
         sweeps_[t * kDirs + static_cast<std::size_t>(d)].push_back(
-            WorldSweep{s.cell.along * kDirX[d] + s.cell.side * rx,
-                       s.cell.along * kDirY[d] + s.cell.side * ry, s.t_begin, s.t_end});
+            WorldSweep{dx, dy, dy * grid.width() + dx, s.t_begin, s.t_end});
+        sweep_reach_ = std::max({sweep_reach_, std::abs(dx), std::abs(dy)});
       }
     }
   }
@@ -117,14 +120,16 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
                                                                    double hi) {
   pieces_.clear();
   pieces_.push_back({lo, hi});
-  const int x0 = cell % grid_.width();
-  const int y0 = cell / grid_.width();
+  // Away from the map's edge every swept cell is on the map: no bounds to
+  // check, and the cell index is an offset from the source's.
+  const Cell from = cell_at(cell);
+  const bool inside = from.x >= sweep_reach_ && from.y >= sweep_reach_ &&
+                      from.x < grid_.width() - sweep_reach_ &&
+                      from.y < grid_.height() - sweep_reach_;
   for (const WorldSweep& s :
        sweeps_[static_cast<std::size_t>(transition) * kDirs + static_cast<std::size_t>(dir)]) {
-    const int x = x0 + s.dx;
-    const int y = y0 + s.dy;
-    if (!grid_.in_bounds(x, y)) continue;  // nobody is ever there
-    const int c = y * grid_.width() + x;
+    if (!inside && !grid_.in_bounds(from.x + s.dx, from.y + s.dy)) continue;  // nobody is there
+    const int c = cell + s.offset;
     if (reservations_.held(c)) {
       pieces_.clear();
       return;
@@ -145,11 +150,24 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
 // kTimeEps meet in a point) consumes them, not listed first.
 [[gnu::always_inline]] inline void GridDomain::keep_departures_between(
     std::span<const TimeInterval> reserved, double t_begin, double t_end, std::uint32_t& hint) {
+  const double p_lo = pieces_.front().begin;
   const double p_hi = pieces_.back().end;
+  const double first_key = p_lo + t_end - kTimeEps;
+  // The cell reserved only before the earliest departure's sweep, or only
+  // after the latest's (a third of the swept cells with reservations on
+  // Map3 at 300 agents): the one allowed interval the loop below would
+  // find contains every piece, and the intersection gives pieces_ back,
+  // the same doubles. The tests are those the loop would make.
+  // One branch, not four: the four tests are as good as random to the
+  // predictor.
+  const bool all_before =
+      (reserved.back().begin < first_key) & (reserved.back().end - t_begin <= p_lo);
+  const bool all_after =
+      (reserved.front().begin >= first_key) & (reserved.front().begin - t_end > p_hi);
+  if (all_before | all_after) return;
   const std::size_t n = reserved.size();
   std::size_t k = first_not_before_from(
-      reserved, pieces_.front().begin + t_end - kTimeEps,
-      [](const TimeInterval& r, double t) { return r.begin < t; }, hint);
+      reserved, first_key, [](const TimeInterval& r, double t) { return r.begin < t; }, hint);
   hint = static_cast<std::uint32_t>(k);
   const auto next_allowed = [&](TimeInterval& out) {
     for (; k <= n; ++k) {

@@ -65,6 +65,7 @@ class GridDomain final : public SearchDomain {
   static constexpr int kDirs = 4;
   struct WorldSweep {
     int dx, dy;  // cell offset from the move's source
+    int offset;  // the same in cell indices: dy * width + dx
     double t_begin, t_end;
   };
 
@@ -85,6 +86,7 @@ class GridDomain final : public SearchDomain {
   Divider per_level_;                            // by levels_
   Divider per_row_;                              // by the grid's width
   std::vector<std::vector<WorldSweep>> sweeps_;  // [transition * 4 + dir]
+  int sweep_reach_ = 0;                          // the largest |dx| or |dy| in sweeps_
   // Per cell, where the last search of its reservations ended: the moves
   // tried from one node sweep the same cells at nearly the same times, so
   // the next search starts there (any start gives the same answer).
