@@ -59,12 +59,13 @@ void Sipp::reset(std::size_t state_count) {
 // Push, step by step: find the state's windows near the new one, cut away
 // what is already reached, open a node per remaining piece (or update the
 // one node it supersedes), and write the windows back in order. The
-// heuristic is asked only once something is to be opened. A successor it
-// rules out (kInfinity) changes nothing: cutting only reads the windows.
+// heuristic is asked only once something is to be opened, and only for a
+// state's first window (the slot keeps it). A successor it rules out
+// (kInfinity) changes nothing: cutting only reads the windows.
 void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t parent) {
   if (!std::isfinite(s.lo)) return;
   Slot& slot = slot_for_search(s.state);
-  if (slot.overflow < 0 && slot.count == 0) {  // the state's first arrival: nothing to cut
+  if (!slot.reached()) {  // the state's first arrival: nothing to cut
     const double h = domain.heuristic(s);
     if (std::isfinite(h)) open_first(s, h, parent, slot);
     return;
@@ -77,8 +78,7 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   const auto [first, last] = near_range(list, near);
   cut_reached(first, last, near);
   if (pieces_.empty()) return;
-  const double h = domain.heuristic(s);
-  if (!std::isfinite(h)) return;
+  const double h = slot.h;  // finite: the state has a window
   const std::int32_t reused = single_superseded(first, last, near);
   open_pieces(s, h, parent, reused);
   merge_windows(first, last, near, reused);
@@ -95,24 +95,23 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   nodes_.back().parent = parent;
   open_.push(index, s.lo + weight_ * h, s.lo);
   slot.inline_windows[0] = Window{s.lo, s.hi, index};
-  slot.count = 1;
+  slot.set_inline_count(1);
+  slot.h = h;
 }
 
 [[gnu::always_inline]] inline Sipp::Slot& Sipp::slot_for_search(std::uint32_t state) {
   Slot& s = slot(state);
   if (s.stamp != search_) {
     s.stamp = search_;
-    s.count = 0;
-    s.overflow = -1;
+    s.set_inline_count(0);
   }
   return s;
 }
 
 [[gnu::always_inline]] inline std::span<const Sipp::Window> Sipp::windows_of(
     const Slot& slot) const {
-  return slot.overflow >= 0
-             ? std::span<const Window>(slot.list.data, slot.list.size)
-             : std::span<const Window>(slot.inline_windows, static_cast<std::size_t>(slot.count));
+  return slot.listed() ? std::span<const Window>(slot.list.data, slot.list.size)
+                       : std::span<const Window>(slot.inline_windows, slot.inline_count());
 }
 
 // The state's windows are disjoint and sorted; those near [lo, hi].
@@ -218,21 +217,21 @@ void Sipp::open_pieces(const SearchNode& s, double h, std::int32_t parent, std::
 // is edited in place: only its tail moves, never the whole of it.
 void Sipp::splice(Slot& slot, std::span<const Window> list, std::size_t from, std::size_t to) {
   const std::size_t size = list.size() - (to - from) + merged_.size();
-  if (slot.overflow < 0 && size <= kInline) {
+  if (!slot.listed() && size <= kInline) {
     Window out[kInline];
     Window* end = std::copy(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(from), out);
     end = std::copy(merged_.begin(), merged_.end(), end);
     std::copy(list.begin() + static_cast<std::ptrdiff_t>(to), list.end(), end);
     std::copy(out, out + size, slot.inline_windows);
-    slot.count = static_cast<std::int32_t>(size);
+    slot.set_inline_count(size);
     return;
   }
-  if (slot.overflow < 0) {
+  if (!slot.listed()) {
     if (lists_used_ == lists_.size()) lists_.emplace_back();
-    slot.overflow = static_cast<std::int32_t>(lists_used_++);
-    lists_[static_cast<std::size_t>(slot.overflow)].assign(list.begin(), list.end());
+    slot.where = static_cast<std::int32_t>(lists_used_++);
+    lists_[static_cast<std::size_t>(slot.where)].assign(list.begin(), list.end());
   }
-  std::vector<Window>& target = lists_[static_cast<std::size_t>(slot.overflow)];
+  std::vector<Window>& target = lists_[static_cast<std::size_t>(slot.where)];
   const auto at = target.begin() + static_cast<std::ptrdiff_t>(from);
   const std::size_t replaced = to - from;
   if (merged_.size() >= replaced) {

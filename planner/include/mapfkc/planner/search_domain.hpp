@@ -39,9 +39,11 @@ class SearchDomain {
   /// by the loop).
   virtual void successors(const SearchNode& node, std::vector<SearchNode>& out) = 0;
   /// An admissible estimate of the time from the node's state to the goal
-  /// (s; kInfinity: the goal cannot be reached from there). Asked only for
-  /// the nodes the loop opens: most successors turn out to be reached
+  /// (s; kInfinity: the goal cannot be reached from there). Asked only
+  /// when the loop opens a node of a state it has not opened yet in this
+  /// search (it keeps the answer): most successors turn out to be reached
   /// already, and an estimate per successor was a twelfth of the search.
+  /// So it must depend on the state alone while a search runs.
   virtual double heuristic(const SearchNode& node) const = 0;
   /// Appends states successors() is likely to return for `node`, cheaply
   /// and before it runs, so that the loop can fetch their search data while

@@ -77,7 +77,9 @@ class Sipp {
   // windows were: reading it needs no second lookup in lists_ (at a
   // thousand agents that lookup missed the cache more than any other
   // load). Valid where stamp == search_, so nothing is cleared between
-  // searches.
+  // searches. It also keeps the state's heuristic, asked when the state
+  // got its first window: six in ten of the nodes opened are of a state
+  // opened before in the same search, and the slot is in cache by then.
   static constexpr int kInline = 2;
   struct ListView {
     const Window* data;
@@ -85,13 +87,18 @@ class Sipp {
   };
   struct alignas(64) Slot {
     union {
-      Window inline_windows[kInline];  // while overflow < 0: `count` in use
-      ListView list;                   // while overflow >= 0: lists_[overflow]'s
+      Window inline_windows[kInline];  // while not listed(): inline_count() in use
+      ListView list;                   // while listed(): lists_[where]'s
     };
     std::uint32_t stamp;
-    std::int32_t count;
-    std::int32_t overflow;  // index into lists_, -1: the windows are inline
+    std::int32_t where;  // >= 0: the windows are lists_[where]; else -1 - where are inline
+    double h;            // once the state has a window
+    bool listed() const { return where >= 0; }
+    bool reached() const { return where != -1; }
+    std::size_t inline_count() const { return static_cast<std::size_t>(-1 - where); }
+    void set_inline_count(std::size_t n) { where = -1 - static_cast<std::int32_t>(n); }
   };
+  static_assert(sizeof(Slot) == 64);
 
   using WindowIt = std::span<const Window>::iterator;
   struct Near {  // the window pushed, and how close counts as reached
