@@ -67,12 +67,22 @@ bool GridDomain::is_goal(const SearchNode& node) const {
   return node.can_wait && node.limit == kInfinity && cell_of(node.state) == goal_cell_;
 }
 
+GridDomain::Source GridDomain::source_of(int cell) const {
+  const Cell at = cell_at(cell);
+  // Away from the map's edge every swept cell is on the map: no bounds to
+  // check, and the cell index is an offset from the source's.
+  const bool inside = at.x >= sweep_reach_ && at.y >= sweep_reach_ &&
+                      at.x < grid_.width() - sweep_reach_ && at.y < grid_.height() - sweep_reach_;
+  return {cell, at, inside};
+}
+
 void GridDomain::successors(const SearchNode& node, std::vector<SearchNode>& out) {
   const int cell = cell_of(node.state);
   const int dir = dir_of(node.state);
   const int level = level_of(node.state);
+  const Source from = source_of(cell);
+  const Cell c = from.at;
   if (node.can_wait) {
-    const Cell c = cell_at(cell);
     for (int d = 0; d < kDirs; ++d) {
       if (free_.move_free(cell, d))
         reservations_.prefetch(grid_.index({c.x + kDirX[d], c.y + kDirY[d]}));
@@ -85,15 +95,14 @@ void GridDomain::successors(const SearchNode& node, std::vector<SearchNode>& out
       const double hi = std::min(node.hi + turn, node.limit);
       if (lo > hi) continue;
       for (const Transition& t : table_.from(0))
-        expand_move(cell, d, table_.index_of(t), lo, hi, out);
+        expand_move(from, d, table_.index_of(t), lo, hi, out);
     }
     return;
   }
   if (!free_.move_free(cell, dir)) return;
-  const Cell c = cell_at(cell);
   reservations_.prefetch(grid_.index({c.x + kDirX[dir], c.y + kDirY[dir]}));
   for (const Transition& t : table_.from(level))
-    expand_move(cell, dir, table_.index_of(t), node.lo, node.hi, out);
+    expand_move(from, dir, table_.index_of(t), node.lo, node.hi, out);
 }
 
 // The targets of the moves successors() tries, without their sweeps: the
@@ -115,21 +124,16 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
 
 // Inlined into expand_move, its one caller (and keep_departures_between
 // into it): 2 % fewer instructions and fewer mispredicted branches.
-[[gnu::always_inline]] inline void GridDomain::feasible_departures(int cell, int dir,
+[[gnu::always_inline]] inline void GridDomain::feasible_departures(const Source& from, int dir,
                                                                    int transition, double lo,
                                                                    double hi) {
   pieces_.clear();
   pieces_.push_back({lo, hi});
-  // Away from the map's edge every swept cell is on the map: no bounds to
-  // check, and the cell index is an offset from the source's.
-  const Cell from = cell_at(cell);
-  const bool inside = from.x >= sweep_reach_ && from.y >= sweep_reach_ &&
-                      from.x < grid_.width() - sweep_reach_ &&
-                      from.y < grid_.height() - sweep_reach_;
   for (const WorldSweep& s :
        sweeps_[static_cast<std::size_t>(transition) * kDirs + static_cast<std::size_t>(dir)]) {
-    if (!inside && !grid_.in_bounds(from.x + s.dx, from.y + s.dy)) continue;  // nobody is there
-    const int c = cell + s.offset;
+    if (!from.inside && !grid_.in_bounds(from.at.x + s.dx, from.at.y + s.dy))
+      continue;  // nobody is there
+    const int c = from.cell + s.offset;
     if (reservations_.held(c)) {
       pieces_.clear();
       return;
@@ -202,14 +206,13 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
   std::swap(pieces_, merged_);
 }
 
-void GridDomain::expand_move(int cell, int dir, int transition, double lo, double hi,
+void GridDomain::expand_move(const Source& from, int dir, int transition, double lo, double hi,
                              std::vector<SearchNode>& out) {
-  const Cell from = cell_at(cell);
-  const Cell to{from.x + kDirX[dir], from.y + kDirY[dir]};
+  const Cell to{from.at.x + kDirX[dir], from.at.y + kDirY[dir]};
   const int target = grid_.index(to);
   const Transition& t = table_.all()[static_cast<std::size_t>(transition)];
   if (t.to == 0 && (!free_.rest_free(target) || reservations_.rest_held(target))) return;
-  feasible_departures(cell, dir, transition, lo, hi);
+  feasible_departures(from, dir, transition, lo, hi);
   if (pieces_.empty()) return;
   const std::uint32_t state = state_id(target, dir, t.to);
   const auto action = static_cast<std::uint32_t>(transition);

@@ -69,11 +69,18 @@ class GridDomain final : public SearchDomain {
     double t_begin, t_end;
   };
 
-  void expand_move(int cell, int dir, int transition, double lo, double hi,
+  // The expanded node's cell, decoded once for all its moves.
+  struct Source {
+    int cell;
+    Cell at;
+    bool inside;  // every cell a move from it sweeps is on the map
+  };
+  Source source_of(int cell) const;
+  void expand_move(const Source& from, int dir, int transition, double lo, double hi,
                    std::vector<SearchNode>& out);
   /// Departure times in [lo, hi] at which the move's whole sweep fits the
   /// safe intervals, into pieces_.
-  void feasible_departures(int cell, int dir, int transition, double lo, double hi);
+  void feasible_departures(const Source& from, int dir, int transition, double lo, double hi);
   void keep_departures_between(std::span<const TimeInterval> reserved, double t_begin, double t_end,
                                std::uint32_t& hint);
 
