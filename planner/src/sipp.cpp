@@ -76,6 +76,7 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   const Near near{s.lo, s.hi, s.can_wait ? 0.0 : resolution_s_};
   const std::span<const Window> list = windows_of(slot);
   const auto [first, last] = near_range(list, near);
+  if (first != last && covered_by(*first, near)) return;  // four in ten pushes
   cut_reached(first, last, near);
   if (pieces_.empty()) return;
   const double h = slot.h;  // finite: the state has a window
@@ -133,6 +134,15 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
 // decrease-key). Pieces thinner than kTimeEps count as reached.
 [[gnu::always_inline]] inline bool Sipp::superseded(const Window& w, const Near& n) const {
   return n.lo <= w.lo + kTimeEps && w.hi <= n.hi + kTimeEps && open_.contains(w.node);
+}
+
+// The usual reached successor, without cutting: the first window near it
+// takes all of it. Then cut_reached would cut its one piece away whole,
+// with these same tests.
+[[gnu::always_inline]] inline bool Sipp::covered_by(const Window& w, const Near& n) const {
+  const double reach = n.gap + kTimeEps;
+  const bool disjoint = n.hi < w.lo - reach || n.lo > w.hi + reach;
+  return !superseded(w, n) && !disjoint && !(n.lo < w.lo - reach) && !(n.hi > w.hi + reach);
 }
 
 // pieces_ = [lo, hi] minus the windows of [first, last) that are not

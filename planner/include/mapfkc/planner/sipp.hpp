@@ -112,6 +112,7 @@ class Sipp {
   std::span<const Window> windows_of(const Slot& slot) const;
   std::pair<WindowIt, WindowIt> near_range(std::span<const Window> list, const Near& n) const;
   bool superseded(const Window& w, const Near& n) const;
+  bool covered_by(const Window& w, const Near& n) const;
   void cut_reached(WindowIt first, WindowIt last, const Near& n);
   std::int32_t single_superseded(WindowIt first, WindowIt last, const Near& n) const;
   void open_pieces(const SearchNode& s, double h, std::int32_t parent, std::int32_t reused);
