@@ -41,6 +41,15 @@ void Sipp::prefetch_slot(std::uint32_t state) const {
   if (const Slot* s = slot_if_paged(state)) __builtin_prefetch(s);
 }
 
+void Sipp::prefetch_windows(std::uint32_t state) const {
+  const Slot* s = slot_if_paged(state);
+  if (s == nullptr || s->stamp != search_ || !s->listed()) return;
+  // Searched from its end (near_range), galloping back: its last lines.
+  const Window* last = s->list.data + s->list.size - 1;
+  __builtin_prefetch(last);
+  if (s->list.size > 3) __builtin_prefetch(last - 3);
+}
+
 void Sipp::reset(std::size_t state_count) {
   const std::size_t pages = (state_count >> kPageBits) + 1;
   if (pages_.size() < pages) pages_.resize(pages);
@@ -288,6 +297,9 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
     for (const std::uint32_t state : likely_) prefetch_slot(state);
     successors_.clear();
     domain.successors(node, successors_);
+    // By now their slots are in: fetch the window lists they point to,
+    // while the first successors are pushed.
+    for (const SearchNode& s : successors_) prefetch_windows(s.state);
     for (const SearchNode& s : successors_) push(domain, s, index);
   }
   return result;

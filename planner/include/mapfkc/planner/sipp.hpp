@@ -130,6 +130,7 @@ class Sipp {
   Slot& slot(std::uint32_t state);
   const Slot* slot_if_paged(std::uint32_t state) const;  // nullptr: its page is not made yet
   void prefetch_slot(std::uint32_t state) const;         // only where a page exists
+  void prefetch_windows(std::uint32_t state) const;      // a slot's list, if it has one
   std::vector<std::unique_ptr<Slot[]>> pages_;
   std::vector<std::vector<Window>> lists_;  // sorted, disjoint; reused
   std::size_t lists_used_ = 0;
