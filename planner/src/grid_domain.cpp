@@ -161,8 +161,8 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
   // after the latest's (a third of the swept cells with reservations on
   // Map3 at 300 agents): the one allowed interval the loop below would
   // find contains every piece, and the intersection gives pieces_ back,
-  // the same doubles. The tests are those the loop would make.
-  // One branch, not four: the four tests are as good as random to the
+  // the same doubles. The tests are those the loop would make, combined
+  // into one branch: each of the four alone is as good as random to the
   // predictor.
   const bool all_before =
       (reserved.back().begin < first_key) & (reserved.back().end - t_begin <= p_lo);
