@@ -206,8 +206,12 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
   std::swap(pieces_, merged_);
 }
 
-void GridDomain::expand_move(const Source& from, int dir, int transition, double lo, double hi,
-                             std::vector<SearchNode>& out) {
+// Inlined into successors(), its one caller: as a call, each of the four
+// or so moves per expansion saved and restored six registers and passed
+// its arguments again (2 % of the search's instructions on Map3, 100 agents).
+[[gnu::always_inline]] inline void GridDomain::expand_move(const Source& from, int dir,
+                                                           int transition, double lo, double hi,
+                                                           std::vector<SearchNode>& out) {
   const Cell to{from.at.x + kDirX[dir], from.at.y + kDirY[dir]};
   const int target = grid_.index(to);
   const Transition& t = table_.all()[static_cast<std::size_t>(transition)];

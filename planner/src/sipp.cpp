@@ -16,8 +16,8 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 }  // namespace
 
 // The small steps of push() (slot, slot_for_search, windows_of,
-// near_range, superseded, open_first) and of the fetches (slot_if_paged)
-// are forced inline: each runs for every successor, and as calls they cost
+// near_range, superseded, open_first) and prefetch_windows are forced
+// inline: each runs for every successor, and as calls they cost
 // more than their bodies (3.6 % of the search's instructions under
 // cachegrind on Map3, 100 agents). So are the steps that take a Near
 // (cut_reached, single_superseded, merge_windows): passed in memory, its
@@ -25,25 +25,9 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 // the stores (store forwarding fails): half of cut_reached's time at 600
 // agents.
 
-[[gnu::always_inline]] inline Sipp::Slot& Sipp::slot(std::uint32_t state) {
-  std::unique_ptr<Slot[]>& page = pages_[state >> kPageBits];
-  if (!page) page = std::make_unique<Slot[]>(std::size_t{1} << kPageBits);  // stamps 0: empty
-  return page[state & ((1U << kPageBits) - 1)];
-}
-
-[[gnu::always_inline]] inline const Sipp::Slot* Sipp::slot_if_paged(std::uint32_t state) const {
-  const std::size_t page = state >> kPageBits;
-  if (page >= pages_.size() || !pages_[page]) return nullptr;
-  return &pages_[page][state & ((1U << kPageBits) - 1)];
-}
-
-void Sipp::prefetch_slot(std::uint32_t state) const {
-  if (const Slot* s = slot_if_paged(state)) __builtin_prefetch(s);
-}
-
-void Sipp::prefetch_windows(std::uint32_t state) const {
-  const Slot* s = slot_if_paged(state);
-  if (s == nullptr || s->stamp != search_ || !s->listed()) return;
+[[gnu::always_inline]] inline void Sipp::prefetch_windows(std::uint32_t state) const {
+  const Slot* s = &slots_[state];
+  if (s->stamp != search_ || !s->listed()) return;
   // Searched from its end (near_range), galloping back: its last lines.
   const Window* last = s->list.data + s->list.size - 1;
   __builtin_prefetch(last);
@@ -51,13 +35,10 @@ void Sipp::prefetch_windows(std::uint32_t state) const {
 }
 
 void Sipp::reset(std::size_t state_count) {
-  const std::size_t pages = (state_count >> kPageBits) + 1;
-  if (pages_.size() < pages) pages_.resize(pages);
-  if (++search_ == 0) {  // wrapped: clear the stamps once every 2^32 searches
-    for (auto& page : pages_) {
-      if (!page) continue;
-      for (std::size_t i = 0; i < (std::size_t{1} << kPageBits); ++i) page[i].stamp = 0;
-    }
+  if (slots_.size() < state_count || ++search_ == 0) {
+    // A larger space, or the stamps wrapped (once every 2^32 searches):
+    // all slots empty again.
+    slots_.reset(state_count);
     search_ = 1;
   }
   nodes_.clear();

@@ -2,6 +2,7 @@ mapfkc_test(test_planner
   SOURCES
     test_bounded_cache.cpp
     test_divider.cpp
+    test_zeroed_array.cpp
     test_open_list.cpp
     test_speed_transitions.cpp
     test_sweep.cpp

@@ -218,3 +218,48 @@ TEST_CASE("the deadline stops a search") {
       w.sipp.search(w.domain, {.deadline = Sipp::Clock::now() - std::chrono::seconds(1)});
   CHECK((r.status == SearchStatus::timed_out || r.expansions < 256));
 }
+
+TEST_CASE("one search object over domains of different sizes finds what a fresh one finds") {
+  // The search keeps its per-state data between searches and grows it for
+  // a larger domain: nothing of an earlier search may show in a later one.
+  const SpeedTransitions table = SpeedTransitions::kinematic(2, 1, 1, 0.5);
+  std::uint64_t rng = 5;
+  World small(test::random_rows(7, 5, 15, rng), table, 1.0);
+  World large(test::random_rows(40, 30, 20, rng), table, 1.0);
+  for (int x = 0; x < 40; x += 4)
+    large.reservations.reserve(large.grid.index({x, 3}), {x * 0.5, x * 0.5 + 3});
+  Sipp shared;
+  const auto search = [&](World& w, Sipp& sipp, Cell start, Cell goal) {
+    w.heuristic.set_goal(w.grid, w.free, goal);
+    w.domain.set_agent(start, 0, goal, w.heuristic);
+    return sipp.search(w.domain);
+  };
+  for (int round = 0; round < 3; ++round) {
+    for (World* w : {&small, &large, &small}) {
+      const int width = w->grid.width();
+      const int height = w->grid.height();
+      for (int trial = 0; trial < 4; ++trial) {
+        const Cell start{static_cast<int>(rng % width), static_cast<int>((rng >> 8) % height)};
+        const Cell goal{static_cast<int>((rng >> 16) % width),
+                        static_cast<int>((rng >> 24) % height)};
+        rng = rng * 31 + 17;
+        if (!w->grid.passable(start) || !w->grid.passable(goal)) continue;
+        CAPTURE(round);
+        CAPTURE(width);
+        CAPTURE(trial);
+        Sipp fresh;
+        const SearchResult expected = search(*w, fresh, start, goal);
+        const SearchResult got = search(*w, shared, start, goal);
+        REQUIRE(got.status == expected.status);
+        CHECK(got.expansions == expected.expansions);
+        REQUIRE(got.path.size() == expected.path.size());
+        for (std::size_t k = 0; k < got.path.size(); ++k) {
+          CHECK(got.path[k].state == expected.path[k].state);
+          CHECK(got.path[k].action == expected.path[k].action);
+          CHECK(got.path[k].arrival_s == expected.path[k].arrival_s);
+          CHECK(got.path[k].departure_s == expected.path[k].departure_s);
+        }
+      }
+    }
+  }
+}

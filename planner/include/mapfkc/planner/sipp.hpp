@@ -6,7 +6,6 @@
 
 #include <chrono>
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <span>
 #include <utility>
@@ -14,6 +13,7 @@
 
 #include "mapfkc/planner/open_list.hpp"
 #include "mapfkc/planner/search_domain.hpp"
+#include "mapfkc/planner/zeroed_array.hpp"
 
 namespace mapfkc::planner {
 
@@ -124,15 +124,14 @@ class Sipp {
   OpenList open_;
   std::vector<SearchNode> successors_;
   std::vector<std::uint32_t> likely_;  // the domain's hint of the next successors
-  // Slots in pages allocated on first use: memory follows what the
-  // searches touch, not the size of the state space.
-  static constexpr unsigned kPageBits = 12;
-  Slot& slot(std::uint32_t state);
-  const Slot* slot_if_paged(std::uint32_t state) const;  // nullptr: its page is not made yet
-  void prefetch_slot(std::uint32_t state) const;         // only where a page exists
-  void prefetch_windows(std::uint32_t state) const;      // a slot's list, if it has one
-  std::vector<std::unique_ptr<Slot[]>> pages_;
-  std::vector<std::vector<Window>> lists_;  // sorted, disjoint; reused
+  // A slot per state, found by its index alone (finding it in pages made
+  // on first use was 5 % of the search's instructions); the OS backs the
+  // slots with memory as the searches first write them.
+  Slot& slot(std::uint32_t state) { return slots_[state]; }
+  void prefetch_slot(std::uint32_t state) const { __builtin_prefetch(&slots_[state]); }
+  void prefetch_windows(std::uint32_t state) const;  // a slot's list, if it has one
+  ZeroedArray<Slot> slots_;                          // stamps 0: empty
+  std::vector<std::vector<Window>> lists_;           // sorted, disjoint; reused
   std::size_t lists_used_ = 0;
   std::uint32_t search_ = 0;
   double resolution_s_ = 0.0;
