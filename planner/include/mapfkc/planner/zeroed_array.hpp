@@ -3,7 +3,9 @@
 // anonymous mapping, reserved but not committed): a search can keep a
 // value for every state of a large space, found by index alone, while its
 // memory follows the states it touches. Pages only read stay the shared
-// zero page.
+// zero page. The whole size is reserved as address space, which an
+// address-space limit (ulimit -v) counts: past it, reset() throws
+// std::bad_alloc.
 #pragma once
 
 #include <sys/mman.h>
