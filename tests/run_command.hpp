@@ -24,13 +24,15 @@ inline std::string slurp(const std::filesystem::path& path) {
   return s.str();
 }
 
-/// Runs `mapfkc ARGS` (ARGS is shell syntax) in `dir`, with no display.
-inline CommandResult run_mapfkc(const std::string& args, const std::filesystem::path& dir) {
+/// Runs `PREFIX BINARY ARGS` through the shell in `dir`: PREFIX and ARGS
+/// are shell syntax (PREFIX such as "LD_DEBUG=libs" or "ulimit -v N &&").
+inline CommandResult run_raw(const std::string& prefix, const std::filesystem::path& binary,
+                             const std::string& args, const std::filesystem::path& dir) {
   const std::filesystem::path out = dir / ".stdout";
   const std::filesystem::path err = dir / ".stderr";
-  const std::string command = "cd '" + dir.string() + "' && env -u DISPLAY '" +
-                              std::string(MAPFKC_BINARY) + "' " + args + " >'" + out.string() +
-                              "' 2>'" + err.string() + "' </dev/null";
+  const std::string command = "cd '" + dir.string() + "' && " + prefix + " '" + binary.string() +
+                              "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
+                              "' </dev/null";
   const int status = std::system(command.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -39,6 +41,11 @@ inline CommandResult run_mapfkc(const std::string& args, const std::filesystem::
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+/// Runs `mapfkc ARGS` (ARGS is shell syntax) in `dir`, with no display.
+inline CommandResult run_mapfkc(const std::string& args, const std::filesystem::path& dir) {
+  return run_raw("env -u DISPLAY", MAPFKC_BINARY, args, dir);
 }
 
 }  // namespace mapfkc::test

@@ -26,8 +26,8 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 // agents.
 
 [[gnu::always_inline]] inline void Sipp::prefetch_windows(std::uint32_t state) const {
-  const Slot* s = &slots_[state];
-  if (s->stamp != search_ || !s->listed()) return;
+  const Slot* s = slots_.find(state);
+  if (s == nullptr || s->stamp != search_ || !s->listed()) return;
   // Searched from its end (near_range), galloping back: its last lines.
   const Window* last = s->list.data + s->list.size - 1;
   __builtin_prefetch(last);

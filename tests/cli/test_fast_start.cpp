@@ -1,10 +1,7 @@
 // The fast start: commands that do not draw never load the drawing module
 // (nor OpenCV and OSMesa behind it), validate works where it cannot be
 // loaded, `render` then says so in one line, and validate takes many plans.
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -12,6 +9,7 @@
 #include "test_support.hpp"
 
 using mapfkc::test::run_mapfkc;
+using mapfkc::test::run_raw;
 using mapfkc::test::ScratchDir;
 namespace fs = std::filesystem;
 
@@ -19,22 +17,6 @@ namespace {
 
 std::string validator_fixture(const std::string& name) {
   return "'" + (fs::path(MAPFKC_TEST_DATA) / "validator" / name).string() + "'";
-}
-
-/// Runs `PREFIX BINARY ARGS` through the shell in `dir`.
-mapfkc::test::CommandResult run_raw(const std::string& prefix, const fs::path& binary,
-                                    const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / ".stdout";
-  const fs::path err = dir / ".stderr";
-  const std::string command = "cd '" + dir.string() + "' && " + prefix + " '" + binary.string() +
-                              "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
-                              "' </dev/null";
-  const int status = std::system(command.c_str());
-  mapfkc::test::CommandResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = mapfkc::test::slurp(out);
-  r.err = mapfkc::test::slurp(err);
-  return r;
 }
 
 bool loads_render_libraries(const std::string& ld_debug_output) {

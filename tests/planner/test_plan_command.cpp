@@ -6,6 +6,7 @@
 #include "test_support.hpp"
 
 using mapfkc::test::run_mapfkc;
+using mapfkc::test::run_raw;
 using mapfkc::test::ScratchDir;
 
 namespace {
@@ -54,6 +55,35 @@ TEST_CASE("plan: exit 1 lists the unsolved agents, exit 2 for bad input and usag
   CHECK(run_mapfkc("plan --instance " + demo() + " --heuristic h9", dir.path()).exit_code == 2);
   CHECK(run_mapfkc("plan --instance " + demo() + " --fixed-speed 5", dir.path()).exit_code == 2);
   CHECK(run_mapfkc("plan", dir.path()).exit_code == 2);
+}
+
+TEST_CASE("plan: a search space beyond the address-space limit still plans (ulimit -v)") {
+  // 1000 x 1000 cells, 4 headings, 21 speed levels: 84 M search states, whose
+  // slots (64 bytes each, 5.4 GB) cannot be reserved under a 2 GB limit; the
+  // search keeps them in pages made on first write instead.
+  ScratchDir dir;
+  std::string map = "type octile\nheight 1000\nwidth 1000\nmap\n";
+  for (int y = 0; y < 1000; ++y) map += std::string(1000, '.') + "\n";
+  mapfkc::test::write_file(dir / "big.map", map);
+  mapfkc::test::write_file(dir / "big.json",
+                           R"({"format": "mapfkc.instance", "version": 1, "map": "big.map",
+          "model": {"radius": 0.5, "v_max": 2, "a_max": 1, "d_max": 1, "turn_time": 1},
+          "agents": [{"id": 0, "start": [1, 1], "goal": [60, 40]},
+                     {"id": 1, "start": [60, 1], "goal": [1, 40]}]})");
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer reserves terabytes of shadow address space, so no
+  // address-space limit can apply; the Release and Debug runs check it.
+  const char* const limit = "";
+#else
+  const char* const limit = "ulimit -v 2000000 &&";
+#endif
+  const auto r = run_raw(limit, MAPFKC_BINARY,
+                         "plan --instance big.json --speed-step 0.1 -o p.json", dir.path());
+  CHECK(r.err == "");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.rfind("solved 2/2 agents", 0) == 0);
+  const mapfkc::Plan plan = mapfkc::read_plan(dir / "p.json");
+  CHECK(mapfkc::validator::validate(plan).valid);
 }
 
 TEST_CASE("plan: a MovingAI .scen with the model from the flags") {

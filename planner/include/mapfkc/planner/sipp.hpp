@@ -128,7 +128,9 @@ class Sipp {
   // on first use was 5 % of the search's instructions); the OS backs the
   // slots with memory as the searches first write them.
   Slot& slot(std::uint32_t state) { return slots_[state]; }
-  void prefetch_slot(std::uint32_t state) const { __builtin_prefetch(&slots_[state]); }
+  void prefetch_slot(std::uint32_t state) const {
+    if (const Slot* s = slots_.find(state)) __builtin_prefetch(s);
+  }
   void prefetch_windows(std::uint32_t state) const;  // a slot's list, if it has one
   ZeroedArray<Slot> slots_;                          // stamps 0: empty
   std::vector<std::vector<Window>> lists_;           // sorted, disjoint; reused
