@@ -43,6 +43,19 @@ inline CommandResult run_raw(const std::string& prefix, const std::filesystem::p
   return r;
 }
 
+/// The run_raw prefix that limits the command's address space to `kib`
+/// KiB ("ulimit -v KIB &&"); empty under AddressSanitizer, which reserves
+/// terabytes of shadow address space, so that no such limit can apply
+/// there (the Release and Debug runs check it).
+inline std::string address_space_limit(long kib) {
+#if defined(__SANITIZE_ADDRESS__)
+  (void)kib;
+  return "";
+#else
+  return "ulimit -v " + std::to_string(kib) + " &&";
+#endif
+}
+
 /// Runs `mapfkc ARGS` (ARGS is shell syntax) in `dir`, with no display.
 inline CommandResult run_mapfkc(const std::string& args, const std::filesystem::path& dir) {
   return run_raw("env -u DISPLAY", MAPFKC_BINARY, args, dir);

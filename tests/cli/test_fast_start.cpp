@@ -129,14 +129,8 @@ TEST_CASE("fast start: a big plan is validated in bounded memory, an ignored fie
     text += "]}\n";
     mapfkc::test::write_file(dir / "big.json", text);
   }
-#if defined(__SANITIZE_ADDRESS__)
-  // AddressSanitizer reserves terabytes of shadow address space, so no
-  // address-space limit can apply; the Release and Debug runs check the bound.
-  const char* const limit = "";
-#else
-  const char* const limit = "ulimit -v 262144 &&";
-#endif
-  const auto r = run_raw(limit, MAPFKC_BINARY, "validate big.json", dir.path());
+  const auto r = run_raw(mapfkc::test::address_space_limit(262144), MAPFKC_BINARY,
+                         "validate big.json", dir.path());
   CHECK(r.err == "");
   CHECK(r.exit_code == 0);
   CHECK(r.out == "feasible: 1000 agents, 1000000 states, 0 violations\n");

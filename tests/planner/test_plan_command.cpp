@@ -70,14 +70,7 @@ TEST_CASE("plan: a search space beyond the address-space limit still plans (ulim
           "model": {"radius": 0.5, "v_max": 2, "a_max": 1, "d_max": 1, "turn_time": 1},
           "agents": [{"id": 0, "start": [1, 1], "goal": [60, 40]},
                      {"id": 1, "start": [60, 1], "goal": [1, 40]}]})");
-#if defined(__SANITIZE_ADDRESS__)
-  // AddressSanitizer reserves terabytes of shadow address space, so no
-  // address-space limit can apply; the Release and Debug runs check it.
-  const char* const limit = "";
-#else
-  const char* const limit = "ulimit -v 2000000 &&";
-#endif
-  const auto r = run_raw(limit, MAPFKC_BINARY,
+  const auto r = run_raw(mapfkc::test::address_space_limit(2000000), MAPFKC_BINARY,
                          "plan --instance big.json --speed-step 0.1 -o p.json", dir.path());
   CHECK(r.err == "");
   REQUIRE(r.exit_code == 0);

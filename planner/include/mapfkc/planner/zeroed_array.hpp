@@ -44,8 +44,8 @@ class ZeroedArray {
 
   /// The value at i, to read or write (in the fallback, its page is made).
   T& operator[](std::size_t i) { return mapped_ != nullptr ? mapped_[i] : paged(i); }
-  /// The value at i, or nullptr if it was never written (fallback only):
-  /// for looking without making pages.
+  /// The value at i, or nullptr where its page was never made (in the
+  /// fallback only): for looking without making pages.
   const T* find(std::size_t i) const {
     if (mapped_ != nullptr) return mapped_ + i;
     const std::unique_ptr<T[]>& page = pages_[i / kPageSize];
