@@ -1,7 +1,9 @@
 #include "mapfkc/format/json_cursor.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "mapfkc/format/input_error.hpp"
@@ -129,6 +131,58 @@ std::string echo_dump(const Json& v) {
   return v.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
+// Text dump() writes as it is: printable ASCII, no quote or backslash.
+bool plain(std::string_view s) {
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
+}
+
+template <typename Integer>
+void append_integer(Integer n, std::string& out) {
+  char digits[24];
+  out.append(digits, std::to_chars(digits, digits + sizeof digits, n).ptr);
+}
+
+void append_string(const std::string& s, std::string& out) {
+  if (!plain(s)) {
+    out += echo_dump(Json(s));
+    return;
+  }
+  out += '"';
+  out += s;
+  out += '"';
+}
+
+// The bytes echo_dump() gives a scalar, appended without a string of its
+// own: a plan's million numbers, each made and freed as a string, were most
+// of the time it took to write. Floating-point numbers with the shortest digits
+// nlohmann's own dump() uses (detail::to_chars, which it calls), so that
+// the text stays byte for byte what it was (a test compares the two).
+void append_scalar(const Json& v, std::string& out) {
+  switch (v.type()) {
+    case Json::value_t::number_float: {
+      const double x = v.get<double>();
+      if (!std::isfinite(x)) {
+        out += "null";
+        return;
+      }
+      append_json_double(x, out);
+      return;
+    }
+    case Json::value_t::number_integer:
+      append_integer(v.get<std::int64_t>(), out);
+      return;
+    case Json::value_t::number_unsigned:
+      append_integer(v.get<std::uint64_t>(), out);
+      return;
+    case Json::value_t::string:
+      append_string(v.get_ref<const std::string&>(), out);
+      return;
+    default:  // null, a boolean (and binary, which no mapfkc document holds)
+      out += echo_dump(v);
+  }
+}
+
 // Scalars, arrays of scalars, and objects of those.
 bool is_flat(const Json& v) {
   if (is_scalar(v)) return true;
@@ -139,52 +193,73 @@ bool is_flat(const Json& v) {
   return true;
 }
 
-std::string inline_text(const Json& v) {
-  if (is_scalar(v)) return echo_dump(v);
-  std::string out;
+void append_inline(const Json& v, std::string& out) {
+  if (is_scalar(v)) {
+    append_scalar(v, out);
+    return;
+  }
   const bool object = v.is_object();
-  out += object ? "{" : "[";
+  out += object ? '{' : '[';
   bool first = true;
   for (auto it = v.begin(); it != v.end(); ++it) {
     if (!first) out += ", ";
     first = false;
-    if (object) out += echo_dump(Json(it.key())) + ": ";
-    out += inline_text(*it);
+    if (object) {
+      append_string(it.key(), out);
+      out += ": ";
+    }
+    append_inline(*it, out);
   }
-  out += object ? "}" : "]";
-  return out;
+  out += object ? '}' : ']';
 }
 
 void append_value(const Json& v, int indent, std::string& out) {
   // A flat value (a state, a model, a violation) stays on one line; a list
   // of strings (map rows) only while it fits.
   if (is_flat(v) && indent > 0) {
-    std::string text = inline_text(v);
+    const std::size_t begin = out.size();
+    append_inline(v, out);
     const bool strings = v.is_array() && !v.empty() && v[0].is_string();
-    if (!strings || text.size() + static_cast<std::size_t>(indent) <= kInlineWidth) {
-      out += text;
-      return;
-    }
+    if (!strings || out.size() - begin + static_cast<std::size_t>(indent) <= kInlineWidth) return;
+    out.resize(begin);
   }
   const bool object = v.is_object();
   if (v.empty()) {
     out += object ? "{}" : "[]";
     return;
   }
-  const std::string pad(static_cast<std::size_t>(indent) + 2, ' ');
+  const auto pad = static_cast<std::size_t>(indent) + 2;
   out += object ? "{\n" : "[\n";
   bool first = true;
   for (auto it = v.begin(); it != v.end(); ++it) {
     if (!first) out += ",\n";
     first = false;
-    out += pad;
-    if (object) out += echo_dump(Json(it.key())) + ": ";
+    out.append(pad, ' ');
+    if (object) {
+      append_string(it.key(), out);
+      out += ": ";
+    }
     append_value(*it, indent + 2, out);
   }
-  out += "\n" + std::string(static_cast<std::size_t>(indent), ' ') + (object ? "}" : "]");
+  out += '\n';
+  out.append(static_cast<std::size_t>(indent), ' ');
+  out += object ? '}' : ']';
 }
 
 }  // namespace
+
+void append_json_double(double x, std::string& out) {
+  // Whole numbers (most coordinates, headings and speeds of a plan) below
+  // 10^15, where detail::to_chars writes every digit and ".0", without its
+  // digit generation (a test compares the two over the range).
+  if (x == std::trunc(x) && std::fabs(x) < 1e15 && !(x == 0.0 && std::signbit(x))) {
+    append_integer(static_cast<std::int64_t>(x), out);
+    out += ".0";
+    return;
+  }
+  char digits[64];  // as dump()'s buffer
+  out.append(digits, nlohmann::detail::to_chars(digits, digits + sizeof digits, x));
+}
 
 std::string format_json_document(const Json& document) {
   std::string out;

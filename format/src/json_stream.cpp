@@ -35,12 +35,10 @@ void JsonBytes::refill() {
   data_ = buffer_.data();
 }
 
-void JsonBytes::advance() {
-  if (data_[pos_] == '\0' && !nul_seen_) {
-    nul_seen_ = true;
-    nul_offset_ = consumed_ + pos_;
-  }
-  if (++pos_ == size_ && file_ != nullptr) refill();
+void JsonBytes::note_nul() {
+  if (nul_seen_) return;
+  nul_seen_ = true;
+  nul_offset_ = consumed_ + pos_;
 }
 
 std::string JsonBytes::location(std::size_t offset) {

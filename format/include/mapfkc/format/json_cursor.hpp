@@ -60,6 +60,10 @@ class JsonCursor {
 /// Checks `"format"` and `"version"` of a document.
 void expect_format(const JsonCursor& root, std::string_view format, int version);
 
+/// Appends a finite number as nlohmann's dump() writes it: the shortest
+/// digits that read back to the same double, ".0" on whole numbers.
+void append_json_double(double x, std::string& out);
+
 /// Deterministic text of a document: short values on one line, longer ones
 /// broken one member or element per line (a plan's states one per line).
 std::string format_json_document(const Json& document);

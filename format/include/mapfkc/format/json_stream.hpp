@@ -67,7 +67,15 @@ class JsonBytes {
     const char c = data_[pos_];
     return c == '\0' ? '\x01' : c;
   }
-  void advance();
+  // Here, not in the .cpp: the lexer calls it for every byte (as a call,
+  // 5 % of the time a plan took to read).
+  void advance() {
+    if (data_[pos_] == '\0') [[unlikely]]
+      note_nul();
+    if (++pos_ == size_ && file_ != nullptr) [[unlikely]]
+      refill();
+  }
+  void note_nul();
   bool at_end() const { return pos_ >= size_; }
   void refill();
 
