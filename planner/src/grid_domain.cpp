@@ -76,7 +76,8 @@ GridDomain::Source GridDomain::source_of(int cell) const {
   return {cell, at, inside};
 }
 
-void GridDomain::successors(const SearchNode& node, std::vector<SearchNode>& out) {
+void GridDomain::successors(const SearchNode& node, const Sipp& search,
+                            std::vector<SearchNode>& out) {
   const int cell = cell_of(node.state);
   const int dir = dir_of(node.state);
   const int level = level_of(node.state);
@@ -95,14 +96,14 @@ void GridDomain::successors(const SearchNode& node, std::vector<SearchNode>& out
       const double hi = std::min(node.hi + turn, node.limit);
       if (lo > hi) continue;
       for (const Transition& t : table_.from(0))
-        expand_move(from, d, table_.index_of(t), lo, hi, out);
+        expand_move(from, d, table_.index_of(t), lo, hi, search, out);
     }
     return;
   }
   if (!free_.move_free(cell, dir)) return;
   reservations_.prefetch(grid_.index({c.x + kDirX[dir], c.y + kDirY[dir]}));
   for (const Transition& t : table_.from(level))
-    expand_move(from, dir, table_.index_of(t), node.lo, node.hi, out);
+    expand_move(from, dir, table_.index_of(t), node.lo, node.hi, search, out);
 }
 
 // The targets of the moves successors() tries, without their sweeps: the
@@ -211,14 +212,22 @@ void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t
 // its arguments again (2 % of the search's instructions on Map3, 100 agents).
 [[gnu::always_inline]] inline void GridDomain::expand_move(const Source& from, int dir,
                                                            int transition, double lo, double hi,
+                                                           const Sipp& search,
                                                            std::vector<SearchNode>& out) {
   const Cell to{from.at.x + kDirX[dir], from.at.y + kDirY[dir]};
   const int target = grid_.index(to);
   const Transition& t = table_.all()[static_cast<std::size_t>(transition)];
   if (t.to == 0 && (!free_.rest_free(target) || reservations_.rest_held(target))) return;
+  // A stop whose every arrival (departing in [lo, hi]) is reached already:
+  // its sweep need not be searched (a fifth of the moves tried with
+  // --fixed-speed 2 at a thousand agents on Map3). Not asked of a move into
+  // a moving state: there the answer waits for the slot the loop has just
+  // begun to fetch, and that cost more than the sweeps saved (7 % slower
+  // at 300 agents), where the sweep hid the fetch before.
+  const std::uint32_t state = state_id(target, dir, t.to);
+  if (t.to == 0 && search.covers_rest(state, lo + t.duration_s, hi + t.duration_s)) return;
   feasible_departures(from, dir, transition, lo, hi);
   if (pieces_.empty()) return;
-  const std::uint32_t state = state_id(target, dir, t.to);
   const auto action = static_cast<std::uint32_t>(transition);
   if (t.to != 0) {
     for (const TimeInterval& p : pieces_) {

@@ -15,7 +15,7 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 
 }  // namespace
 
-// The small steps of push() (slot, slot_for_search, windows_of,
+// The small steps of push() (slot, slot_for_search, windows_of (in the header),
 // near_range, superseded, open_first) and prefetch_windows are forced
 // inline: each runs for every successor, and as calls they cost
 // more than their bodies (3.6 % of the search's instructions under
@@ -97,12 +97,6 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
     s.set_inline_count(0);
   }
   return s;
-}
-
-[[gnu::always_inline]] inline std::span<const Sipp::Window> Sipp::windows_of(
-    const Slot& slot) const {
-  return slot.listed() ? std::span<const Window>(slot.list.data, slot.list.size)
-                       : std::span<const Window>(slot.inline_windows, slot.inline_count());
 }
 
 // The state's windows are disjoint and sorted; those near [lo, hi].
@@ -277,7 +271,7 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
     domain.likely_states(node, likely_);
     for (const std::uint32_t state : likely_) prefetch_slot(state);
     successors_.clear();
-    domain.successors(node, successors_);
+    domain.successors(node, *this, successors_);
     // By now their slots are in: fetch the window lists they point to,
     // while the first successors are pushed.
     for (const SearchNode& s : successors_) prefetch_windows(s.state);

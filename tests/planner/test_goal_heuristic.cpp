@@ -191,6 +191,7 @@ TEST_CASE("H1, H2, H3 and the bound that sees held cells are consistent along ev
           w.domain.set_agent(goal, 0, goal, w.heuristic);
           const int levels = w.table.level_count();
           std::vector<planner::SearchNode> out;
+          const planner::Sipp no_search;  // every successor, none reached
           for (int cell = 0; cell < w.grid.cell_count(); ++cell) {
             if (!w.grid.passable(w.grid.cell(cell))) continue;
             for (int dir = 0; dir < 4; ++dir) {
@@ -202,7 +203,7 @@ TEST_CASE("H1, H2, H3 and the bound that sees held cells are consistent along ev
                 const double h = w.heuristic(w.grid.cell(cell), dir, level);
                 if (!std::isfinite(h)) continue;
                 out.clear();
-                w.domain.successors(node, out);
+                w.domain.successors(node, no_search, out);
                 for (const planner::SearchNode& next : out) {
                   CAPTURE(s.name);
                   CAPTURE(static_cast<int>(kind));

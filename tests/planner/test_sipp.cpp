@@ -50,6 +50,46 @@ void check_respects(const World& w, const Trajectory& tr) {
 // ticks finds it exactly.
 constexpr double kTick = 1.0 / 6.0;
 
+// The same search: the same expansions, path, actions and times.
+void check_same_search(const SearchResult& got, const SearchResult& expected) {
+  REQUIRE(got.status == expected.status);
+  CHECK(got.expansions == expected.expansions);
+  REQUIRE(got.path.size() == expected.path.size());
+  for (std::size_t k = 0; k < got.path.size(); ++k) {
+    CHECK(got.path[k].state == expected.path[k].state);
+    CHECK(got.path[k].action == expected.path[k].action);
+    CHECK(got.path[k].arrival_s == expected.path[k].arrival_s);
+    CHECK(got.path[k].departure_s == expected.path[k].departure_s);
+  }
+}
+
+// The grid domain, counting the successors it returns; with `all`, it is
+// told of no search, so that it leaves out nothing reached.
+class CountingDomain final : public SearchDomain {
+ public:
+  CountingDomain(GridDomain& domain, bool all) : domain_(domain), all_(all) {}
+  std::size_t state_count() const override { return domain_.state_count(); }
+  bool start(SearchNode& out) const override { return domain_.start(out); }
+  void successors(const SearchNode& node, const Sipp& search,
+                  std::vector<SearchNode>& out) override {
+    const std::size_t before = out.size();
+    domain_.successors(node, all_ ? no_search_ : search, out);
+    returned += out.size() - before;
+  }
+  double heuristic(const SearchNode& node) const override { return domain_.heuristic(node); }
+  void likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const override {
+    domain_.likely_states(node, out);
+  }
+  bool is_goal(const SearchNode& node) const override { return domain_.is_goal(node); }
+
+  std::size_t returned = 0;
+
+ private:
+  GridDomain& domain_;
+  bool all_;
+  const Sipp no_search_;
+};
+
 }  // namespace
 
 TEST_CASE("on static maps the search finds the optimal single-agent cost (exhaustive Dijkstra)") {
@@ -248,18 +288,53 @@ TEST_CASE("one search object over domains of different sizes finds what a fresh 
         CAPTURE(width);
         CAPTURE(trial);
         Sipp fresh;
-        const SearchResult expected = search(*w, fresh, start, goal);
-        const SearchResult got = search(*w, shared, start, goal);
-        REQUIRE(got.status == expected.status);
-        CHECK(got.expansions == expected.expansions);
-        REQUIRE(got.path.size() == expected.path.size());
-        for (std::size_t k = 0; k < got.path.size(); ++k) {
-          CHECK(got.path[k].state == expected.path[k].state);
-          CHECK(got.path[k].action == expected.path[k].action);
-          CHECK(got.path[k].arrival_s == expected.path[k].arrival_s);
-          CHECK(got.path[k].departure_s == expected.path[k].departure_s);
-        }
+        check_same_search(search(*w, shared, start, goal), search(*w, fresh, start, goal));
       }
     }
   }
+}
+
+TEST_CASE("stops the search has reached, left out of the successors, change nothing it finds") {
+  // The domain skips a stop whose every arrival the search already holds
+  // (Sipp::covers_rest); the same search with every successor returned
+  // must expand the same nodes and find the same path, on crowded maps,
+  // kinematic and at a fixed speed, exact and with an arrival resolution.
+  std::uint64_t rng = 29;
+  std::size_t left_out = 0;
+  int searches = 0;
+  for (const SpeedTransitions& table :
+       {SpeedTransitions::kinematic(2, 1, 1, 0.5), SpeedTransitions::fixed_speed(2)}) {
+    for (int trial = 0; trial < 40; ++trial) {
+      CAPTURE(trial);
+      World w(test::random_rows(14, 10, 15, rng), table, trial % 2 == 0 ? 1.0 : 0.5);
+      const auto next = [&rng](int n) {
+        rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<int>((rng >> 33) % static_cast<std::uint64_t>(n));
+      };
+      const Cell start{next(14), next(10)};
+      const Cell goal{next(14), next(10)};
+      if (!w.grid.passable(start) || !w.grid.passable(goal) || start == goal) continue;
+      for (int k = 0; k < 60; ++k) {
+        const Cell c{next(14), next(10)};
+        const double begin = next(400) * 0.1;
+        if (!w.grid.passable(c) || (c == start && begin <= 0)) continue;
+        w.reservations.reserve(w.grid.index(c), {begin, begin + 0.5 + next(50) * 0.1});
+      }
+      w.heuristic.set_goal(w.grid, w.free, goal);
+      w.domain.set_agent(start, next(4), goal, w.heuristic);
+      for (const double resolution : {0.0, 0.25}) {
+        CountingDomain skipping(w.domain, false);
+        CountingDomain all(w.domain, true);
+        Sipp a;
+        Sipp b;
+        check_same_search(a.search(skipping, {std::nullopt, resolution}),
+                          b.search(all, {std::nullopt, resolution}));
+        CHECK(skipping.returned <= all.returned);
+        left_out += all.returned - skipping.returned;
+        ++searches;
+      }
+    }
+  }
+  CHECK(searches > 100);
+  CHECK(left_out > 1000);  // the skip is taken, often
 }

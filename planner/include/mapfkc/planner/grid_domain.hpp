@@ -36,7 +36,8 @@ class GridDomain final : public SearchDomain {
 
   std::size_t state_count() const override;
   bool start(SearchNode& out) const override;
-  void successors(const SearchNode& node, std::vector<SearchNode>& out) override;
+  void successors(const SearchNode& node, const Sipp& search,
+                  std::vector<SearchNode>& out) override;
   double heuristic(const SearchNode& node) const override;
   void likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const override;
   bool is_goal(const SearchNode& node) const override;
@@ -77,7 +78,7 @@ class GridDomain final : public SearchDomain {
   };
   Source source_of(int cell) const;
   void expand_move(const Source& from, int dir, int transition, double lo, double hi,
-                   std::vector<SearchNode>& out);
+                   const Sipp& search, std::vector<SearchNode>& out);
   /// Departure times in [lo, hi] at which the move's whole sweep fits the
   /// safe intervals, into pieces_.
   void feasible_departures(const Source& from, int dir, int transition, double lo, double hi);

@@ -11,6 +11,8 @@
 
 namespace mapfkc::planner {
 
+class Sipp;
+
 /// A set of times at which the agent can be in one state. A state where the
 /// agent can wait (at rest) is reachable at every time in [lo, limit]; the
 /// node covers [lo, hi] of it and leaves later times to nodes that reached
@@ -36,8 +38,11 @@ class SearchDomain {
   /// The start node; false when the agent cannot even stay at its start.
   virtual bool start(SearchNode& out) const = 0;
   /// Appends the successors of `node` to `out` (their parent is filled in
-  /// by the loop).
-  virtual void successors(const SearchNode& node, std::vector<SearchNode>& out) = 0;
+  /// by the loop). `search` is the loop asking: successors it would drop
+  /// unchanged, already reached (Sipp::covers_rest), may be left out, and the
+  /// work of finding them saved.
+  virtual void successors(const SearchNode& node, const Sipp& search,
+                          std::vector<SearchNode>& out) = 0;
   /// An admissible estimate of the time from the node's state to the goal
   /// (s; kInfinity: the goal cannot be reached from there). Asked only
   /// when the loop opens a node of a state it has not opened yet in this

@@ -13,6 +13,7 @@
 
 #include "mapfkc/planner/open_list.hpp"
 #include "mapfkc/planner/search_domain.hpp"
+#include "mapfkc/planner/time_interval.hpp"
 #include "mapfkc/planner/zeroed_array.hpp"
 
 namespace mapfkc::planner {
@@ -52,6 +53,12 @@ class Sipp {
   /// Earliest arrival at a goal node; optimal for an admissible heuristic
   /// with arrival_resolution_s 0 and weight 1.
   SearchResult search(SearchDomain& domain, const SearchSettings& settings = {});
+
+  /// For the domain, during search(): whether every node at rest of
+  /// `state` it could return with lo in [earliest, latest], each running to
+  /// the end of the safe interval that holds its lo, would be dropped
+  /// unchanged, as reached already. False when in doubt.
+  bool covers_rest(std::uint32_t state, double earliest, double latest) const;
 
  private:
   // Copied field by field, not as a block: a window is mostly copied just
@@ -140,5 +147,28 @@ class Sipp {
   double weight_ = 1.0;
   std::vector<Window> pieces_, kept_, merged_;  // scratch of push() and splice()
 };
+
+[[gnu::always_inline]] inline std::span<const Sipp::Window> Sipp::windows_of(
+    const Slot& slot) const {
+  return slot.listed() ? std::span<const Window>(slot.list.data, slot.list.size)
+                       : std::span<const Window>(slot.inline_windows, slot.inline_count());
+}
+
+// Here, for the domain to inline: it asks for every stop it tries. Only the
+// state's last window is looked at (A* reaches later times later: that is
+// where a new node lands, when it is reached). At rest that window runs to
+// the end of its safe interval; a node starting inside it is in the same
+// interval and ends where it ends: push() drops it, taken whole, unless it
+// starts no later and so supersedes the window. kCoverMargin allows for
+// arrivals that pass `latest` by rounding (by a few kTimeEps where the
+// domain's intervals meet in a point).
+inline bool Sipp::covers_rest(std::uint32_t state, double earliest, double latest) const {
+  constexpr double kCoverMargin = 16 * kTimeEps;
+  if (search_ == 0 || state >= slots_.size()) return false;  // no search yet
+  const Slot* s = slots_.find(state);
+  if (s == nullptr || s->stamp != search_ || !s->reached()) return false;
+  const Window& last = windows_of(*s).back();
+  return last.lo + kTimeEps < earliest && latest + kCoverMargin <= last.hi;
+}
 
 }  // namespace mapfkc::planner
