@@ -154,10 +154,11 @@ void append_string(const std::string& s, std::string& out) {
 }
 
 // The bytes echo_dump() gives a scalar, appended without a string of its
-// own: a plan's million numbers, each made and freed as a string, were most
-// of the time it took to write. Floating-point numbers with the shortest digits
-// nlohmann's own dump() uses (detail::to_chars, which it calls), so that
-// the text stays byte for byte what it was (a test compares the two).
+// own: a plan's million numbers, each made and freed as a string, were
+// most of the time it took to write. Floating-point numbers with the
+// shortest digits nlohmann's own dump() uses (detail::to_chars, which it
+// calls), so that the text stays byte for byte what it was (a test
+// compares the two).
 void append_scalar(const Json& v, std::string& out) {
   switch (v.type()) {
     case Json::value_t::number_float: {

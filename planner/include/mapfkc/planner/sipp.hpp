@@ -160,10 +160,11 @@ class Sipp {
 // the end of its safe interval; a node starting inside it is in the same
 // interval and ends where it ends: push() drops it, taken whole, unless it
 // starts no later and so supersedes the window. kCoverMargin allows for
-// arrivals that pass `latest` by rounding (by a few kTimeEps where the
-// domain's intervals meet in a point).
+// arrivals that pass `latest` by rounding: where a domain's intervals meet
+// within kTimeEps they meet in a point, which may lie past the window it
+// was cut from by up to kTimeEps per swept cell.
 inline bool Sipp::covers_rest(std::uint32_t state, double earliest, double latest) const {
-  constexpr double kCoverMargin = 16 * kTimeEps;
+  constexpr double kCoverMargin = 1000 * kTimeEps;
   if (search_ == 0 || state >= slots_.size()) return false;  // no search yet
   const Slot* s = slots_.find(state);
   if (s == nullptr || s->stamp != search_ || !s->reached()) return false;
