@@ -298,7 +298,8 @@ TEST_CASE("stops the search has reached, left out of the successors, change noth
   // The domain skips a stop whose every arrival the search already holds
   // (Sipp::covers_rest); the same search with every successor returned
   // must expand the same nodes and find the same path, on crowded maps,
-  // kinematic and at a fixed speed, exact and with an arrival resolution.
+  // kinematic and at a fixed speed, exact and with an arrival resolution,
+  // for a disk of one cell and one that sweeps its neighbours at rest.
   std::uint64_t rng = 29;
   std::size_t left_out = 0;
   int searches = 0;
@@ -306,7 +307,9 @@ TEST_CASE("stops the search has reached, left out of the successors, change noth
        {SpeedTransitions::kinematic(2, 1, 1, 0.5), SpeedTransitions::fixed_speed(2)}) {
     for (int trial = 0; trial < 40; ++trial) {
       CAPTURE(trial);
-      World w(test::random_rows(14, 10, 15, rng), table, trial % 2 == 0 ? 1.0 : 0.5);
+      const double radius = trial % 3 == 2 ? 0.8 : 0.5;
+      World w(test::random_rows(14, 10, 15, rng), table, trial % 2 == 0 ? 1.0 : 0.5, Heuristic::h2,
+              radius);
       const auto next = [&rng](int n) {
         rng = rng * 6364136223846793005ULL + 1442695040888963407ULL;
         return static_cast<int>((rng >> 33) % static_cast<std::uint64_t>(n));
