@@ -330,8 +330,9 @@ TEST_CASE("stops the search has reached, left out of the successors, change noth
         CountingDomain all(w.domain, true);
         Sipp a;
         Sipp b;
-        check_same_search(a.search(skipping, {std::nullopt, resolution}),
-                          b.search(all, {std::nullopt, resolution}));
+        const SearchResult got = a.search(skipping, {std::nullopt, resolution});
+        check_same_search(got, b.search(all, {std::nullopt, resolution}));
+        if (got.status == SearchStatus::found) check_respects(w, w.domain.trajectory(got.path));
         CHECK(skipping.returned <= all.returned);
         left_out += all.returned - skipping.returned;
         ++searches;
