@@ -21,6 +21,7 @@ GridDomain::GridDomain(const Grid& grid, const FreeSpace& free_space, const Spee
       per_level_(static_cast<std::uint32_t>(levels_)),
       per_row_(static_cast<std::uint32_t>(std::max(grid.width(), 1))),
       found_(static_cast<std::size_t>(grid.cell_count()), 0) {
+  for (int d = 0; d < kDirs; ++d) step_[d] = kDirY[d] * grid.width() + kDirX[d];
   const std::size_t count = table.all().size();
   sweeps_.resize(count * kDirs);
   for (std::size_t t = 0; t < count; ++t) {
@@ -82,12 +83,7 @@ void GridDomain::successors(const SearchNode& node, const Sipp& search,
   const int dir = dir_of(node.state);
   const int level = level_of(node.state);
   const Source from = source_of(cell);
-  const Cell c = from.at;
   if (node.can_wait) {
-    for (int d = 0; d < kDirs; ++d) {
-      if (free_.move_free(cell, d))
-        reservations_.prefetch(grid_.index({c.x + kDirX[d], c.y + kDirY[d]}));
-    }
     // Turn first (at rest, in the same safe interval), then wait, then go.
     for (int d = 0; d < kDirs; ++d) {
       if (!free_.move_free(cell, d)) continue;
@@ -101,26 +97,39 @@ void GridDomain::successors(const SearchNode& node, const Sipp& search,
     return;
   }
   if (!free_.move_free(cell, dir)) return;
-  reservations_.prefetch(grid_.index({c.x + kDirX[dir], c.y + kDirY[dir]}));
   for (const Transition& t : table_.from(level))
     expand_move(from, dir, table_.index_of(t), node.lo, node.hi, search, out);
 }
 
 // The targets of the moves successors() tries, without their sweeps: the
-// neighbours' states at the levels reachable from the node's.
-void GridDomain::likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const {
-  const int cell = cell_of(node.state);
-  const Cell c = cell_at(cell);
-  const auto add = [&](int d, int level) {
+// neighbours' states at the levels reachable from the state's (level 0 is
+// at rest, so a node can wait there). The reservations the moves search
+// first, the source's and the neighbours', are fetched here too: this runs
+// while the node's record is still on its way, a memory access earlier
+// than successors() can.
+std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32_t> out) const {
+  const std::uint32_t cell_dir = per_level_(state);
+  const auto cell = static_cast<int>(cell_dir / kDirs);
+  const int level = static_cast<int>(state - cell_dir * static_cast<std::uint32_t>(levels_));
+  reservations_.prefetch(cell);  // every move sweeps its source
+  std::size_t n = 0;
+  const auto add = [&](int d, std::span<const Transition> moves) {
     if (!free_.move_free(cell, d)) return;
-    const int target = grid_.index({c.x + kDirX[d], c.y + kDirY[d]});
-    for (const Transition& t : table_.from(level)) out.push_back(state_id(target, d, t.to));
+    const int target = cell + step_[d];  // on the map: the move is free
+    reservations_.prefetch(target);
+    const std::uint32_t at_rest = state_id(target, d, 0);
+    for (const Transition& t : moves) {
+      if (n == out.size()) return;
+      out[n++] = at_rest + static_cast<std::uint32_t>(t.to);
+    }
   };
-  if (!node.can_wait) {
-    add(dir_of(node.state), level_of(node.state));
-    return;
+  if (level != 0) {  // moving: straight on
+    add(static_cast<int>(cell_dir % kDirs), table_.from(level));
+    return n;
   }
-  for (int d = 0; d < kDirs; ++d) add(d, 0);
+  const std::span<const Transition> starts = table_.from(0);
+  for (int d = 0; d < kDirs; ++d) add(d, starts);
+  return n;
 }
 
 // Inlined into expand_move, its one caller (and keep_departures_between

@@ -84,7 +84,7 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   const auto index = static_cast<std::int32_t>(nodes_.size());
   nodes_.push_back(s);  // written in place (see open_pieces)
   nodes_.back().parent = parent;
-  open_.push(index, s.lo + weight_ * h, s.lo);
+  open_.push(index, s.lo + weight_ * h, s.lo, s.state);
   slot.inline_windows[0] = Window{s.lo, s.hi, index};
   slot.set_inline_count(1);
   slot.h = h;
@@ -181,9 +181,9 @@ void Sipp::open_pieces(const SearchNode& s, double h, std::int32_t parent, std::
     node.hi = piece.hi;
     node.parent = parent;
     if (reused >= 0) {
-      open_.update(reused, piece.lo + weight_ * h, piece.lo);
+      open_.update(reused, piece.lo + weight_ * h, piece.lo, s.state);
     } else {
-      open_.push(piece.node, piece.lo + weight_ * h, piece.lo);
+      open_.push(piece.node, piece.lo + weight_ * h, piece.lo, s.state);
     }
   }
 }
@@ -251,7 +251,11 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
   push(domain, start, -1);
   while (!open_.empty()) {
     // Its record is rarely in cache: fetch it while the heap is restored.
+    // OPEN knows its state, so the successors' data is fetched meanwhile
+    // too, not only once the record has come.
     __builtin_prefetch(&nodes_[static_cast<std::size_t>(open_.top())]);
+    const std::size_t likely = domain.likely_states(open_.top_tag(), likely_);
+    for (std::size_t k = 0; k < likely; ++k) prefetch_slot(likely_[k]);
     const std::int32_t index = open_.pop();
     const SearchNode node =
         nodes_[static_cast<std::size_t>(index)];  // push() may reallocate nodes_
@@ -265,11 +269,6 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
       result.status = SearchStatus::timed_out;
       return result;
     }
-    // The successors' slots are scattered over memory: fetch them while
-    // the domain computes the successors.
-    likely_.clear();
-    domain.likely_states(node, likely_);
-    for (const std::uint32_t state : likely_) prefetch_slot(state);
     successors_.clear();
     domain.successors(node, *this, successors_);
     // By now their slots are in: fetch the window lists they point to,

@@ -77,8 +77,8 @@ class CountingDomain final : public SearchDomain {
     returned += out.size() - before;
   }
   double heuristic(const SearchNode& node) const override { return domain_.heuristic(node); }
-  void likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const override {
-    domain_.likely_states(node, out);
+  std::size_t likely_states(std::uint32_t state, std::span<std::uint32_t> out) const override {
+    return domain_.likely_states(state, out);
   }
   bool is_goal(const SearchNode& node) const override { return domain_.is_goal(node); }
 

@@ -39,7 +39,7 @@ class GridDomain final : public SearchDomain {
   void successors(const SearchNode& node, const Sipp& search,
                   std::vector<SearchNode>& out) override;
   double heuristic(const SearchNode& node) const override;
-  void likely_states(const SearchNode& node, std::vector<std::uint32_t>& out) const override;
+  std::size_t likely_states(std::uint32_t state, std::span<std::uint32_t> out) const override;
   bool is_goal(const SearchNode& node) const override;
 
   std::uint32_t state_id(int cell, int dir, int level) const {
@@ -95,6 +95,7 @@ class GridDomain final : public SearchDomain {
   Divider per_row_;                              // by the grid's width
   std::vector<std::vector<WorldSweep>> sweeps_;  // [transition * 4 + dir]
   int sweep_reach_ = 0;                          // the largest |dx| or |dy| in sweeps_
+  int step_[kDirs] = {};                         // a neighbour's cell index, from its own
   // Per cell, where the last search of its reservations ended: the moves
   // tried from one node sweep the same cells at nearly the same times, so
   // the next search starts there (any start gives the same answer).

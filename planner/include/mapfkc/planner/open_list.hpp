@@ -38,9 +38,10 @@ class OpenList {
 
   /// Least f first; among equal f the larger g (deeper); then the smaller
   /// node index, so that the order is total and searches reproducible.
-  void push(std::int32_t node, double f, double g);
-  /// Gives a node in the list a new key.
-  void update(std::int32_t node, double f, double g);
+  /// `tag` is the caller's, kept beside the node's key (see top_tag()).
+  void push(std::int32_t node, double f, double g, std::uint32_t tag = 0);
+  /// Gives a node in the list a new key (and tag).
+  void update(std::int32_t node, double f, double g, std::uint32_t tag = 0);
   void remove(std::int32_t node);
   std::int32_t pop();
   /// Whether the node is in the list (pushed, not popped or removed).
@@ -53,6 +54,13 @@ class OpenList {
     reach_least();
     fill_hole();
     return heap_.front().node;
+  }
+  /// The tag of the node pop() returns next: read from the heap's root,
+  /// which is in cache, where the node's own record may not be.
+  std::uint32_t top_tag() {
+    reach_least();
+    fill_hole();
+    return heap_.front().tag;
   }
 
  private:
@@ -78,6 +86,7 @@ class OpenList {
   struct Entry {
     std::uint64_t f, g;
     std::int32_t node;
+    std::uint32_t tag;  // in what was padding
   };
   // The bits of a double, flipped so that unsigned order is numeric order
   // (negatives reversed below the positives); -0 is first made +0, as the
@@ -87,8 +96,8 @@ class OpenList {
     const auto bits = std::bit_cast<std::uint64_t>(x + 0.0);
     return bits >> 63 ? ~bits : bits | (std::uint64_t{1} << 63);
   }
-  static Entry entry(std::int32_t node, double f, double g) {
-    return Entry{ordered(f), ~ordered(g), node};
+  static Entry entry(std::int32_t node, double f, double g, std::uint32_t tag) {
+    return Entry{ordered(f), ~ordered(g), node, tag};
   }
   // Without branches: which of two heap entries comes first is as good as
   // random to the branch predictor, and a mispredicted jump per compare
@@ -258,7 +267,7 @@ inline std::int32_t OpenList::new_chunk() {
     return c;
   }
   older_.push_back(-1);
-  chunks_.resize(chunks_.size() + kChunk, Entry{0, 0, -1});
+  chunks_.resize(chunks_.size() + kChunk, Entry{0, 0, -1, 0});
   return static_cast<std::int32_t>(older_.size() - 1);
 }
 
@@ -300,22 +309,22 @@ inline void OpenList::bucket_remove(const Place& at) {
   }
 }
 
-inline void OpenList::push(std::int32_t node, double f, double g) {
+inline void OpenList::push(std::int32_t node, double f, double g, std::uint32_t tag) {
   if (place_.size() <= static_cast<std::size_t>(node))  // nodes come numbered 0, 1, 2, ...
     place_.resize(std::max(static_cast<std::size_t>(node) + 1, 2 * place_.size()));
   assert(place_[static_cast<std::size_t>(node)].index < 0);
   const std::size_t bucket = bucket_of(f);
   if (bucket > least_) {
-    bucket_push(bucket, entry(node, f, g));
+    bucket_push(bucket, entry(node, f, g, tag));
   } else {
-    heap_push(entry(node, f, g));
+    heap_push(entry(node, f, g, tag));
   }
 }
 
-inline void OpenList::update(std::int32_t node, double f, double g) {
+inline void OpenList::update(std::int32_t node, double f, double g, std::uint32_t tag) {
   const Place at = place_[static_cast<std::size_t>(node)];
   assert(at.index >= 0);
-  const Entry e = entry(node, f, g);
+  const Entry e = entry(node, f, g, tag);
   const std::size_t bucket = bucket_of(f);
   if (at.bucket != kInHeap) {
     bucket_remove(at);

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace mapfkc::planner {
@@ -50,11 +51,16 @@ class SearchDomain {
   /// already, and an estimate per successor was a twelfth of the search.
   /// So it must depend on the state alone while a search runs.
   virtual double heuristic(const SearchNode& node) const = 0;
-  /// Appends states successors() is likely to return for `node`, cheaply
-  /// and before it runs, so that the loop can fetch their search data while
-  /// successors() works (a hint: any subset is correct, none included).
-  virtual void likely_states(const SearchNode& /*node*/,
-                             std::vector<std::uint32_t>& /*out*/) const {}
+  /// Writes up to out.size() states successors() is likely to return for a
+  /// node of `state`, and returns how many. Asked with the state alone
+  /// (OPEN keeps it), before the node's record is read, so that the loop
+  /// can fetch their search data (and the domain its own) while the record
+  /// comes and successors() works. A hint: any subset is correct, none
+  /// included.
+  virtual std::size_t likely_states(std::uint32_t /*state*/,
+                                    std::span<std::uint32_t> /*out*/) const {
+    return 0;
+  }
   virtual bool is_goal(const SearchNode& node) const = 0;
 };
 

@@ -4,6 +4,7 @@
 // than by exact times. Domain-agnostic; buffers are reused between agents.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -130,7 +131,7 @@ class Sipp {
   std::vector<SearchNode> nodes_;  // open while OPEN holds them; then closed or superseded
   OpenList open_;
   std::vector<SearchNode> successors_;
-  std::vector<std::uint32_t> likely_;  // the domain's hint of the next successors
+  std::array<std::uint32_t, 64> likely_{};  // the domain's hint of the next successors
   // A slot per state, found by its index alone (finding it in pages made
   // on first use was 5 % of the search's instructions); the OS backs the
   // slots with memory as the searches first write them.
