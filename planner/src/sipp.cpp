@@ -67,6 +67,19 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   const std::span<const Window> list = windows_of(slot);
   const auto [first, last] = near_range(list, near);
   if (first != last && covered_by(*first, near)) return;  // four in ten pushes
+  // The next two cases are what the steps below do when there is nothing
+  // to cut: the same nodes, windows and OPEN, without the piece lists (at a
+  // fixed speed all but a few of the pushes that change something; at 300
+  // agents of the kinematic table four in ten).
+  const auto at = static_cast<std::size_t>(first - list.begin());
+  if (first == last) {  // nothing reached near it: a node of its own
+    open_apart(s, parent, slot, at);
+    return;
+  }
+  if (last - first == 1 && superseded(*first, near)) {  // the usual decrease-key
+    take_over(s, parent, slot, at);
+    return;
+  }
   cut_reached(first, last, near);
   if (pieces_.empty()) return;
   const double h = slot.h;  // finite: the state has a window
@@ -88,6 +101,54 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   slot.inline_windows[0] = Window{s.lo, s.hi, index};
   slot.set_inline_count(1);
   slot.h = h;
+}
+
+// What push() does for a window apart from every other of its state: one
+// node and its window, put in order among them.
+[[gnu::always_inline]] inline void Sipp::open_apart(const SearchNode& s, std::int32_t parent,
+                                                    Slot& slot, std::size_t at) {
+  const auto index = static_cast<std::int32_t>(nodes_.size());
+  nodes_.push_back(s);  // written in place (see open_pieces)
+  nodes_.back().parent = parent;
+  open_.push(index, s.lo + weight_ * slot.h, s.lo, s.state);
+  const Window w{s.lo, s.hi, index};
+  if (!slot.listed() && slot.inline_count() < kInline) {
+    Window* windows = slot.inline_windows;
+    for (std::size_t k = slot.inline_count(); k > at; --k) windows[k] = windows[k - 1];
+    windows[at] = w;
+    slot.set_inline_count(slot.inline_count() + 1);
+    return;
+  }
+  std::vector<Window>& list = list_of(slot);
+  list.insert(list.begin() + static_cast<std::ptrdiff_t>(at), w);
+  slot.list = ListView{list.data(), list.size()};
+}
+
+// What push() does when the new window takes all of the one near it, an
+// open node's: that node gets the new times and parent, its window stays
+// where it is.
+[[gnu::always_inline]] inline void Sipp::take_over(const SearchNode& s, std::int32_t parent,
+                                                   Slot& slot, std::size_t at) {
+  Window* windows = slot.listed() ? lists_[static_cast<std::size_t>(slot.where)].data()
+                                  : slot.inline_windows;
+  const std::int32_t index = windows[at].node;
+  SearchNode& node = nodes_[static_cast<std::size_t>(index)];
+  node = s;  // in place (see open_pieces)
+  node.parent = parent;
+  open_.update(index, s.lo + weight_ * slot.h, s.lo, s.state);
+  windows[at] = Window{s.lo, s.hi, index};
+}
+
+// The slot's windows as a list of their own, moved there if they were inline.
+std::vector<Sipp::Window>& Sipp::list_of(Slot& slot) {
+  if (!slot.listed()) {
+    const std::span<const Window> inline_windows = windows_of(slot);
+    if (lists_used_ == lists_.size()) lists_.emplace_back();
+    slot.where = static_cast<std::int32_t>(lists_used_++);
+    lists_[static_cast<std::size_t>(slot.where)].assign(inline_windows.begin(),
+                                                        inline_windows.end());
+  }
+  return lists_[static_cast<std::size_t>(slot.where)];
 }
 
 [[gnu::always_inline]] inline Sipp::Slot& Sipp::slot_for_search(std::uint32_t state) {
@@ -220,12 +281,7 @@ void Sipp::splice(Slot& slot, std::span<const Window> list, std::size_t from, st
     slot.set_inline_count(size);
     return;
   }
-  if (!slot.listed()) {
-    if (lists_used_ == lists_.size()) lists_.emplace_back();
-    slot.where = static_cast<std::int32_t>(lists_used_++);
-    lists_[static_cast<std::size_t>(slot.where)].assign(list.begin(), list.end());
-  }
-  std::vector<Window>& target = lists_[static_cast<std::size_t>(slot.where)];
+  std::vector<Window>& target = list_of(slot);
   const auto at = target.begin() + static_cast<std::ptrdiff_t>(from);
   const std::size_t replaced = to - from;
   if (merged_.size() >= replaced) {
