@@ -223,8 +223,7 @@ std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32
                                                            int transition, double lo, double hi,
                                                            const Sipp& search,
                                                            std::vector<SearchNode>& out) {
-  const Cell to{from.at.x + kDirX[dir], from.at.y + kDirY[dir]};
-  const int target = grid_.index(to);
+  const int target = from.cell + step_[dir];  // on the map: successors() checked move_free
   const Transition& t = table_.all()[static_cast<std::size_t>(transition)];
   if (t.to == 0 && (!free_.rest_free(target) || reservations_.rest_held(target))) return;
   // A stop whose every arrival (departing in [lo, hi]) is reached already:

@@ -67,18 +67,31 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   const std::span<const Window> list = windows_of(slot);
   const auto [first, last] = near_range(list, near);
   if (first != last && covered_by(*first, near)) return;  // four in ten pushes
-  // The next two cases are what the steps below do when there is nothing
-  // to cut: the same nodes, windows and OPEN, without the piece lists (at a
-  // fixed speed all but a few of the pushes that change something; at 300
-  // agents of the kinematic table four in ten).
+  // The next three cases are what the steps below do when the new window
+  // meets at most one other: the same nodes, windows and OPEN, without the
+  // piece lists (at a fixed speed all but a few of the pushes that change
+  // something; at 300 agents of the kinematic table six in ten).
   const auto at = static_cast<std::size_t>(first - list.begin());
   if (first == last) {  // nothing reached near it: a node of its own
-    open_apart(s, parent, slot, at);
+    open_apart(s, s.lo, s.hi, parent, slot, at);
     return;
   }
-  if (last - first == 1 && superseded(*first, near)) {  // the usual decrease-key
-    take_over(s, parent, slot, at);
-    return;
+  if (last - first == 1) {
+    const double reach = near.gap + kTimeEps;
+    const bool before = s.lo < first->lo - reach;  // a piece is left before it
+    const bool after = s.hi > first->hi + reach;   // or after it
+    if (superseded(*first, near)) {  // the usual decrease-key
+      take_over(s, parent, slot, at);
+      return;
+    }
+    if (before != after) {  // not covered (see covered_by): one piece left
+      if (before) {
+        open_apart(s, s.lo, first->lo - near.gap, parent, slot, at);
+      } else {
+        open_apart(s, first->hi + near.gap, s.hi, parent, slot, at + 1);
+      }
+      return;
+    }
   }
   cut_reached(first, last, near);
   if (pieces_.empty()) return;
@@ -103,15 +116,19 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   slot.h = h;
 }
 
-// What push() does for a window apart from every other of its state: one
-// node and its window, put in order among them.
-[[gnu::always_inline]] inline void Sipp::open_apart(const SearchNode& s, std::int32_t parent,
-                                                    Slot& slot, std::size_t at) {
+// What push() does for a piece [lo, hi] of the new window that meets no
+// other of its state: one node and its window, put in order among them.
+[[gnu::always_inline]] inline void Sipp::open_apart(const SearchNode& s, double lo, double hi,
+                                                    std::int32_t parent, Slot& slot,
+                                                    std::size_t at) {
   const auto index = static_cast<std::int32_t>(nodes_.size());
-  nodes_.push_back(s);  // written in place (see open_pieces)
-  nodes_.back().parent = parent;
-  open_.push(index, s.lo + weight_ * slot.h, s.lo, s.state);
-  const Window w{s.lo, s.hi, index};
+  SearchNode& node = nodes_.emplace_back();
+  node = s;  // in place (see open_pieces)
+  node.lo = lo;
+  node.hi = hi;
+  node.parent = parent;
+  open_.push(index, lo + weight_ * slot.h, lo, s.state);
+  const Window w{lo, hi, index};
   if (!slot.listed() && slot.inline_count() < kInline) {
     Window* windows = slot.inline_windows;
     for (std::size_t k = slot.inline_count(); k > at; --k) windows[k] = windows[k - 1];

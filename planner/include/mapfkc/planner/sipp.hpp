@@ -116,7 +116,8 @@ class Sipp {
   void reset(std::size_t state_count);
   void push(const SearchDomain& domain, const SearchNode& s, std::int32_t parent);
   void open_first(const SearchNode& s, double h, std::int32_t parent, Slot& slot);
-  void open_apart(const SearchNode& s, std::int32_t parent, Slot& slot, std::size_t at);
+  void open_apart(const SearchNode& s, double lo, double hi, std::int32_t parent, Slot& slot,
+                  std::size_t at);
   void take_over(const SearchNode& s, std::int32_t parent, Slot& slot, std::size_t at);
   std::vector<Window>& list_of(Slot& slot);
   Slot& slot_for_search(std::uint32_t state);
