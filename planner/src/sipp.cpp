@@ -67,32 +67,7 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   const std::span<const Window> list = windows_of(slot);
   const auto [first, last] = near_range(list, near);
   if (first != last && covered_by(*first, near)) return;  // four in ten pushes
-  // The next three cases are what the steps below do when the new window
-  // meets at most one other: the same nodes, windows and OPEN, without the
-  // piece lists (at a fixed speed all but a few of the pushes that change
-  // something; at 300 agents of the kinematic table six in ten).
-  const auto at = static_cast<std::size_t>(first - list.begin());
-  if (first == last) {  // nothing reached near it: a node of its own
-    open_apart(s, s.lo, s.hi, parent, slot, at);
-    return;
-  }
-  if (last - first == 1) {
-    const double reach = near.gap + kTimeEps;
-    const bool before = s.lo < first->lo - reach;  // a piece is left before it
-    const bool after = s.hi > first->hi + reach;   // or after it
-    if (superseded(*first, near)) {  // the usual decrease-key
-      take_over(s, parent, slot, at);
-      return;
-    }
-    if (before != after) {  // not covered (see covered_by): one piece left
-      if (before) {
-        open_apart(s, s.lo, first->lo - near.gap, parent, slot, at);
-      } else {
-        open_apart(s, first->hi + near.gap, s.hi, parent, slot, at + 1);
-      }
-      return;
-    }
-  }
+  if (last - first <= 2 && push_few(s, parent, slot, list, first, last, near)) return;
   cut_reached(first, last, near);
   if (pieces_.empty()) return;
   const double h = slot.h;  // finite: the state has a window
@@ -116,8 +91,75 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
   slot.h = h;
 }
 
-// What push() does for a piece [lo, hi] of the new window that meets no
-// other of its state: one node and its window, put in order among them.
+// What the steps of push() do when the new window meets at most two others
+// and is left in at most one piece, superseding at most one node (at a
+// fixed speed all but a few of the pushes that change something; at 300
+// agents of the kinematic table three in four): the same nodes, windows
+// and OPEN, without the piece lists. False, having changed nothing, when
+// the steps are needed.
+[[gnu::always_inline]] inline bool Sipp::push_few(const SearchNode& s, std::int32_t parent,
+                                                  Slot& slot, std::span<const Window> list,
+                                                  WindowIt first, WindowIt last, const Near& n) {
+  // cut_reached and single_superseded, for one piece [lo, hi].
+  const double reach = n.gap + kTimeEps;
+  double lo = n.lo;
+  double hi = n.hi;
+  WindowIt reused = last;
+  for (auto w = first; w != last; ++w) {
+    if (superseded(*w, n)) {
+      if (reused != last) return false;  // two superseded
+      reused = w;
+      continue;
+    }
+    if (hi < w->lo - reach || lo > w->hi + reach) continue;  // disjoint
+    const bool below = lo < w->lo - reach;
+    const bool above = hi > w->hi + reach;
+    if (below && above) return false;  // cut in two
+    if (!below && !above) return true;  // reached whole
+    if (below) {
+      hi = w->lo - n.gap;
+    } else {
+      lo = w->hi + n.gap;
+    }
+  }
+  // merge_windows and splice: the piece goes before the first window that
+  // stays and starts after it.
+  const auto at = static_cast<std::size_t>(first - list.begin());
+  const double h = slot.h;  // finite: the state has a window
+  if (reused == last) {
+    std::size_t place = at;
+    for (auto w = first; w != last && !(lo < w->lo); ++w) ++place;
+    open_apart(s, lo, hi, parent, slot, place);
+    return true;
+  }
+  // open_pieces reusing the superseded node, whose window is replaced.
+  const std::int32_t index = reused->node;
+  SearchNode& node = nodes_[static_cast<std::size_t>(index)];
+  node = s;  // in place (see open_pieces)
+  node.lo = lo;
+  node.hi = hi;
+  node.parent = parent;
+  open_.update(index, lo + weight_ * h, lo, s.state);
+  Window merged[2];
+  std::size_t count = 0;
+  bool placed = false;
+  for (auto w = first; w != last; ++w) {
+    if (w == reused) continue;
+    if (!placed && lo < w->lo) {
+      merged[count++] = Window{lo, hi, index};
+      placed = true;
+    }
+    merged[count++] = *w;
+  }
+  if (!placed) merged[count++] = Window{lo, hi, index};
+  Window* windows = slot.listed() ? lists_[static_cast<std::size_t>(slot.where)].data()
+                                  : slot.inline_windows;
+  std::copy(merged, merged + count, windows + at);
+  return true;
+}
+
+// A piece [lo, hi] of the new window that meets no other of its state: one
+// node and its window, put in order among them at `at`.
 [[gnu::always_inline]] inline void Sipp::open_apart(const SearchNode& s, double lo, double hi,
                                                     std::int32_t parent, Slot& slot,
                                                     std::size_t at) {
@@ -136,24 +178,9 @@ void Sipp::push(const SearchDomain& domain, const SearchNode& s, std::int32_t pa
     slot.set_inline_count(slot.inline_count() + 1);
     return;
   }
-  std::vector<Window>& list = list_of(slot);
-  list.insert(list.begin() + static_cast<std::ptrdiff_t>(at), w);
-  slot.list = ListView{list.data(), list.size()};
-}
-
-// What push() does when the new window takes all of the one near it, an
-// open node's: that node gets the new times and parent, its window stays
-// where it is.
-[[gnu::always_inline]] inline void Sipp::take_over(const SearchNode& s, std::int32_t parent,
-                                                   Slot& slot, std::size_t at) {
-  Window* windows = slot.listed() ? lists_[static_cast<std::size_t>(slot.where)].data()
-                                  : slot.inline_windows;
-  const std::int32_t index = windows[at].node;
-  SearchNode& node = nodes_[static_cast<std::size_t>(index)];
-  node = s;  // in place (see open_pieces)
-  node.parent = parent;
-  open_.update(index, s.lo + weight_ * slot.h, s.lo, s.state);
-  windows[at] = Window{s.lo, s.hi, index};
+  std::vector<Window>& target = list_of(slot);
+  target.insert(target.begin() + static_cast<std::ptrdiff_t>(at), w);
+  slot.list = ListView{target.data(), target.size()};
 }
 
 // The slot's windows as a list of their own, moved there if they were inline.
