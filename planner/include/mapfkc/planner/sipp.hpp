@@ -118,6 +118,8 @@ class Sipp {
   void open_first(const SearchNode& s, double h, std::int32_t parent, Slot& slot);
   void open_apart(const SearchNode& s, double lo, double hi, std::int32_t parent, Slot& slot,
                   std::size_t at);
+  void push_cut(const SearchNode& s, std::int32_t parent, Slot& slot, std::span<const Window> list,
+                WindowIt first, WindowIt last, const Near& n);
   bool push_few(const SearchNode& s, std::int32_t parent, Slot& slot, std::span<const Window> list,
                 WindowIt first, WindowIt last, const Near& n);
   std::vector<Window>& list_of(Slot& slot);
