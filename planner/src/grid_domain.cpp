@@ -108,9 +108,8 @@ void GridDomain::successors(const SearchNode& node, const Sipp& search,
 // while the node's record is still on its way, a memory access earlier
 // than successors() can.
 std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32_t> out) const {
-  const std::uint32_t cell_dir = per_level_(state);
-  const auto cell = static_cast<int>(cell_dir / kDirs);
-  const int level = static_cast<int>(state - cell_dir * static_cast<std::uint32_t>(levels_));
+  const int cell = cell_of(state);
+  const int level = level_of(state);
   reservations_.prefetch(cell);  // every move sweeps its source
   std::size_t n = 0;
   const auto add = [&](int d, std::span<const Transition> moves) {
@@ -124,7 +123,7 @@ std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32
     }
   };
   if (level != 0) {  // moving: straight on
-    add(static_cast<int>(cell_dir % kDirs), table_.from(level));
+    add(dir_of(state), table_.from(level));
     return n;
   }
   const std::span<const Transition> starts = table_.from(0);

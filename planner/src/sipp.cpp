@@ -13,6 +13,17 @@ namespace {
 
 constexpr std::uint64_t kDeadlineCheckEvery = 256;
 
+// A node's record, written where it stays, not built aside and copied: a
+// block copy of fields just written waits for those stores (see
+// Sipp::Window).
+[[gnu::always_inline]] inline void write_node(SearchNode& node, const SearchNode& s, double lo,
+                                              double hi, std::int32_t parent) {
+  node = s;
+  node.lo = lo;
+  node.hi = hi;
+  node.parent = parent;
+}
+
 }  // namespace
 
 // The small steps of push() (slot, slot_for_search, windows_of (in the header),
@@ -87,12 +98,13 @@ void Sipp::reset(std::size_t state_count) {
          static_cast<std::size_t>(last - list.begin()));
 }
 
-// What push() does for a state not reached yet, without its lists: one
-// node, one window.
+// What push() does for a state not reached yet: open_apart() without the
+// tests of where its window goes (a quarter of the pushes; 1 % more
+// instructions through open_apart()).
 [[gnu::always_inline]] inline void Sipp::open_first(const SearchNode& s, double h,
                                                     std::int32_t parent, Slot& slot) {
   const auto index = static_cast<std::int32_t>(nodes_.size());
-  nodes_.push_back(s);  // written in place (see open_pieces)
+  nodes_.push_back(s);
   nodes_.back().parent = parent;
   open_.push(index, s.lo + weight_ * h, s.lo, s.state);
   slot.inline_windows[0] = Window{s.lo, s.hi, index};
@@ -143,11 +155,7 @@ void Sipp::reset(std::size_t state_count) {
   }
   // open_pieces reusing the superseded node, whose window is replaced.
   const std::int32_t index = reused->node;
-  SearchNode& node = nodes_[static_cast<std::size_t>(index)];
-  node = s;  // in place (see open_pieces)
-  node.lo = lo;
-  node.hi = hi;
-  node.parent = parent;
+  write_node(nodes_[static_cast<std::size_t>(index)], s, lo, hi, parent);
   open_.update(index, lo + weight_ * h, lo, s.state);
   Window merged[2];
   std::size_t count = 0;
@@ -173,11 +181,7 @@ void Sipp::reset(std::size_t state_count) {
                                                     std::int32_t parent, Slot& slot,
                                                     std::size_t at) {
   const auto index = static_cast<std::int32_t>(nodes_.size());
-  SearchNode& node = nodes_.emplace_back();
-  node = s;  // in place (see open_pieces)
-  node.lo = lo;
-  node.hi = hi;
-  node.parent = parent;
+  write_node(nodes_.emplace_back(), s, lo, hi, parent);
   open_.push(index, lo + weight_ * slot.h, lo, s.state);
   const Window w{lo, hi, index};
   if (!slot.listed() && slot.inline_count() < kInline) {
@@ -279,21 +283,15 @@ std::vector<Sipp::Window>& Sipp::list_of(Slot& slot) {
   return count == 1 && pieces_.size() == 1 ? node : -1;
 }
 
-// A node per piece, into OPEN; or the reused node updated in place. The
-// record is written where it stays, not built aside and copied: a block
-// copy of fields just written waits for those stores (see Window).
+// A node per piece, into OPEN; or the reused node updated in place.
 void Sipp::open_pieces(const SearchNode& s, double h, std::int32_t parent, std::int32_t reused) {
   for (Window& piece : pieces_) {
     // A node at rest only ever loses the end of its window: what was
     // reached before in the same safe interval runs to the interval's end.
     assert(!s.can_wait || piece.lo == s.lo);
     piece.node = reused >= 0 ? reused : static_cast<std::int32_t>(nodes_.size());
-    SearchNode& node =
-        reused >= 0 ? nodes_[static_cast<std::size_t>(reused)] : nodes_.emplace_back();
-    node = s;
-    node.lo = piece.lo;
-    node.hi = piece.hi;
-    node.parent = parent;
+    write_node(reused >= 0 ? nodes_[static_cast<std::size_t>(reused)] : nodes_.emplace_back(), s,
+               piece.lo, piece.hi, parent);
     if (reused >= 0) {
       open_.update(reused, piece.lo + weight_ * h, piece.lo, s.state);
     } else {
