@@ -83,6 +83,13 @@ void GridDomain::successors(const SearchNode& node, const Sipp& search,
   const int dir = dir_of(node.state);
   const int level = level_of(node.state);
   const Source from = source_of(cell);
+  // The moves' transitions by index, the range taken once: read through
+  // the table in the loop, it was loaded again after every successor
+  // written (the compiler cannot tell that `out` is not the table).
+  const std::span<const Transition> moves = table_.from(node.can_wait ? 0 : level);
+  if (moves.empty()) return;
+  const int first = table_.index_of(moves.front());
+  const int end = first + static_cast<int>(moves.size());
   if (node.can_wait) {
     // Turn first (at rest, in the same safe interval), then wait, then go.
     for (int d = 0; d < kDirs; ++d) {
@@ -91,14 +98,12 @@ void GridDomain::successors(const SearchNode& node, const Sipp& search,
       const double lo = node.lo + turn;
       const double hi = std::min(node.hi + turn, node.limit);
       if (lo > hi) continue;
-      for (const Transition& t : table_.from(0))
-        expand_move(from, d, table_.index_of(t), lo, hi, search, out);
+      for (int t = first; t < end; ++t) expand_move(from, d, t, lo, hi, search, out);
     }
     return;
   }
   if (!free_.move_free(cell, dir)) return;
-  for (const Transition& t : table_.from(level))
-    expand_move(from, dir, table_.index_of(t), node.lo, node.hi, search, out);
+  for (int t = first; t < end; ++t) expand_move(from, dir, t, node.lo, node.hi, search, out);
 }
 
 // The targets of the moves successors() tries, without their sweeps: the

@@ -169,8 +169,7 @@ void Sipp::reset(std::size_t state_count) {
     merged[count++] = *w;
   }
   if (!placed) merged[count++] = Window{lo, hi, index};
-  Window* windows = slot.listed() ? lists_[static_cast<std::size_t>(slot.where)].data()
-                                  : slot.inline_windows;
+  Window* windows = slot.listed() ? slot.list.data : slot.inline_windows;
   std::copy(merged, merged + count, windows + at);
   return true;
 }
@@ -184,28 +183,59 @@ void Sipp::reset(std::size_t state_count) {
   write_node(nodes_.emplace_back(), s, lo, hi, parent);
   open_.push(index, lo + weight_ * slot.h, lo, s.state);
   const Window w{lo, hi, index};
-  if (!slot.listed() && slot.inline_count() < kInline) {
-    Window* windows = slot.inline_windows;
-    for (std::size_t k = slot.inline_count(); k > at; --k) windows[k] = windows[k - 1];
-    windows[at] = w;
-    slot.set_inline_count(slot.inline_count() + 1);
-    return;
+  if (!slot.listed()) {
+    if (slot.inline_count() < kInline) {
+      Window* windows = slot.inline_windows;
+      for (std::size_t k = slot.inline_count(); k > at; --k) windows[k] = windows[k - 1];
+      windows[at] = w;
+      slot.set_inline_count(slot.inline_count() + 1);
+      return;
+    }
+    list_windows(slot);
   }
-  std::vector<Window>& target = list_of(slot);
-  target.insert(target.begin() + static_cast<std::ptrdiff_t>(at), w);
-  slot.list = ListView{target.data(), target.size()};
+  *open_room(slot, at, 1) = w;
 }
 
-// The slot's windows as a list of their own, moved there if they were inline.
-std::vector<Sipp::Window>& Sipp::list_of(Slot& slot) {
-  if (!slot.listed()) {
-    const std::span<const Window> inline_windows = windows_of(slot);
-    if (lists_used_ == lists_.size()) lists_.emplace_back();
-    slot.where = static_cast<std::int32_t>(lists_used_++);
-    lists_[static_cast<std::size_t>(slot.where)].assign(inline_windows.begin(),
-                                                        inline_windows.end());
+// The slot's inline windows moved to a list of their own, in storage kept
+// from earlier searches where there is some, with room for eight windows
+// at first (a state gets its third window mostly when it is reached again
+// and again, and will get more).
+void Sipp::list_windows(Slot& slot) {
+  constexpr std::size_t kFirstCapacity = 8;
+  Window windows[kInline];  // the slot's, before the list view takes their place
+  const std::size_t count = slot.inline_count();
+  std::copy(slot.inline_windows, slot.inline_windows + count, windows);
+  if (lists_used_ == lists_.size()) lists_.emplace_back();
+  std::vector<Window>& storage = lists_[lists_used_];
+  if (storage.size() < kFirstCapacity) storage.resize(kFirstCapacity);
+  std::copy(windows, windows + count, storage.begin());
+  slot.where = static_cast<std::int32_t>(lists_used_++);
+  slot.list = ListView{storage.data(), static_cast<std::uint32_t>(count),
+                       static_cast<std::uint32_t>(storage.size())};
+}
+
+// Room for `count` windows at `at` in a listed slot, the windows from
+// there on moved up (the storage doubled if it is full); where they go.
+Sipp::Window* Sipp::open_room(Slot& slot, std::size_t at, std::size_t count) {
+  ListView& list = slot.list;
+  const std::size_t size = list.size + count;
+  if (size > list.capacity) {
+    std::vector<Window>& storage = lists_[static_cast<std::size_t>(slot.where)];
+    storage.resize(std::max(size, 2 * storage.size()));  // keeps the windows
+    list.data = storage.data();
+    list.capacity = static_cast<std::uint32_t>(storage.size());
   }
-  return lists_[static_cast<std::size_t>(slot.where)];
+  for (std::size_t k = list.size; k-- > at;) list.data[k + count] = list.data[k];
+  list.size = static_cast<std::uint32_t>(size);
+  return list.data + at;
+}
+
+// The `count` windows at `at` of a listed slot taken out, the later ones
+// moved down.
+void Sipp::close_room(Slot& slot, std::size_t at, std::size_t count) {
+  ListView& list = slot.list;
+  for (std::size_t k = at + count; k < list.size; ++k) list.data[k - count] = list.data[k];
+  list.size -= static_cast<std::uint32_t>(count);
 }
 
 [[gnu::always_inline]] inline Sipp::Slot& Sipp::slot_for_search(std::uint32_t state) {
@@ -332,19 +362,14 @@ void Sipp::splice(Slot& slot, std::span<const Window> list, std::size_t from, st
     slot.set_inline_count(size);
     return;
   }
-  std::vector<Window>& target = list_of(slot);
-  const auto at = target.begin() + static_cast<std::ptrdiff_t>(from);
+  if (!slot.listed()) list_windows(slot);
   const std::size_t replaced = to - from;
-  if (merged_.size() >= replaced) {
-    const auto split = merged_.begin() + static_cast<std::ptrdiff_t>(replaced);
-    std::copy(merged_.begin(), split, at);
-    target.insert(at + static_cast<std::ptrdiff_t>(replaced), split, merged_.end());
-  } else {
-    std::copy(merged_.begin(), merged_.end(), at);
-    target.erase(at + static_cast<std::ptrdiff_t>(merged_.size()),
-                 at + static_cast<std::ptrdiff_t>(replaced));
+  if (merged_.size() > replaced) {
+    open_room(slot, to, merged_.size() - replaced);
+  } else if (merged_.size() < replaced) {
+    close_room(slot, from + merged_.size(), replaced - merged_.size());
   }
-  slot.list = ListView{target.data(), target.size()};
+  std::copy(merged_.begin(), merged_.end(), slot.list.data + from);
 }
 
 SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) {
@@ -360,8 +385,9 @@ SearchResult Sipp::search(SearchDomain& domain, const SearchSettings& settings) 
     // Its record is rarely in cache: fetch it while the heap is restored.
     // OPEN knows its state, so the successors' data is fetched meanwhile
     // too, not only once the record has come.
-    __builtin_prefetch(&nodes_[static_cast<std::size_t>(open_.top())]);
-    const std::size_t likely = domain.likely_states(open_.top_tag(), likely_);
+    const OpenList::Top next = open_.top();
+    __builtin_prefetch(&nodes_[static_cast<std::size_t>(next.node)]);
+    const std::size_t likely = domain.likely_states(next.tag, likely_);
     for (std::size_t k = 0; k < likely; ++k) prefetch_slot(likely_[k]);
     const std::int32_t index = open_.pop();
     const SearchNode node =

@@ -3,7 +3,7 @@
 // a pop (they fill the hole it left) and after other operations, keys in
 // the bucket being popped, in later ones, below it and beyond the last.
 // Every pop must return the reference's least, so a search sees the same
-// order.
+// order, and top() the tag last given with the least's key.
 #include <doctest/doctest.h>
 
 #include <cstdint>
@@ -21,6 +21,7 @@ namespace {
 struct Key {
   double f, g;
   std::int32_t node;
+  std::uint32_t tag;  // not part of the order
   bool operator<(const Key& o) const {
     return std::tuple(f, -g, node) < std::tuple(o.f, -o.g, o.node);
   }
@@ -51,9 +52,9 @@ TEST_CASE(
       const int o = op(rng);
       if (o < 5 || reference.empty()) {  // push a new node
         const auto node = static_cast<std::int32_t>(key_of.size());
-        const Key k{f_value(), value(rng) * 0.25, node};
+        const Key k{f_value(), value(rng) * 0.25, node, static_cast<std::uint32_t>(rng())};
         key_of.push_back(k);
-        open.push(node, k.f, k.g);
+        open.push(node, k.f, k.g, k.tag);
         reference.insert(k);
         if (just_popped) ++popped_then_pushed;
         just_popped = false;
@@ -68,14 +69,17 @@ TEST_CASE(
         Key& k = key_of[static_cast<std::size_t>(node)];
         k.f = f_value();
         k.g = value(rng) * 0.25;
-        open.update(node, k.f, k.g);
+        k.tag = static_cast<std::uint32_t>(rng());
+        open.update(node, k.f, k.g, k.tag);
         reference.insert(k);
       } else if (o == 6) {
         reference.erase(it);
         open.remove(node);
         CHECK_FALSE(open.contains(node));
       } else {
-        REQUIRE(open.top() == reference.begin()->node);
+        const OpenList::Top next = open.top();
+        REQUIRE(next.node == reference.begin()->node);
+        CHECK(next.tag == reference.begin()->tag);
         const std::int32_t top = open.pop();
         CHECK(top == reference.begin()->node);
         CHECK_FALSE(open.contains(top));

@@ -38,7 +38,7 @@ class OpenList {
 
   /// Least f first; among equal f the larger g (deeper); then the smaller
   /// node index, so that the order is total and searches reproducible.
-  /// `tag` is the caller's, kept beside the node's key (see top_tag()).
+  /// `tag` is the caller's, kept beside the node's key (see top()).
   void push(std::int32_t node, double f, double g, std::uint32_t tag = 0);
   /// Gives a node in the list a new key (and tag).
   void update(std::int32_t node, double f, double g, std::uint32_t tag = 0);
@@ -49,18 +49,16 @@ class OpenList {
     const auto i = static_cast<std::size_t>(node);
     return i < place_.size() && place_[i].index >= 0;
   }
-  /// The node pop() returns next.
-  std::int32_t top() {
-    reach_least();
-    fill_hole();
-    return heap_.front().node;
-  }
-  /// The tag of the node pop() returns next: read from the heap's root,
+  /// The node pop() returns next, and its tag: read from the heap's root,
   /// which is in cache, where the node's own record may not be.
-  std::uint32_t top_tag() {
+  struct Top {
+    std::int32_t node;
+    std::uint32_t tag;
+  };
+  Top top() {
     reach_least();
     fill_hole();
-    return heap_.front().tag;
+    return {heap_.front().node, heap_.front().tag};
   }
 
  private:

@@ -89,9 +89,14 @@ class Sipp {
   // got its first window: six in ten of the nodes opened are of a state
   // opened before in the same search, and the slot is in cache by then.
   static constexpr int kInline = 2;
+  // A listed slot's windows: the first `size` of lists_[where], whose
+  // length is the list's capacity. Kept in the slot, so that adding a
+  // window reads no vector header in lists_ (a cache miss per push into a
+  // listed state at a thousand agents) unless the list must grow.
   struct ListView {
-    const Window* data;
-    std::size_t size;
+    Window* data;
+    std::uint32_t size;
+    std::uint32_t capacity;
   };
   struct alignas(64) Slot {
     union {
@@ -122,7 +127,9 @@ class Sipp {
                 WindowIt first, WindowIt last, const Near& n);
   bool push_few(const SearchNode& s, std::int32_t parent, Slot& slot, std::span<const Window> list,
                 WindowIt first, WindowIt last, const Near& n);
-  std::vector<Window>& list_of(Slot& slot);
+  void list_windows(Slot& slot);
+  Window* open_room(Slot& slot, std::size_t at, std::size_t count);
+  void close_room(Slot& slot, std::size_t at, std::size_t count);
   Slot& slot_for_search(std::uint32_t state);
   std::span<const Window> windows_of(const Slot& slot) const;
   std::pair<WindowIt, WindowIt> near_range(std::span<const Window> list, const Near& n) const;
@@ -148,7 +155,7 @@ class Sipp {
   }
   void prefetch_windows(std::uint32_t state) const;  // a slot's list, if it has one
   ZeroedArray<Slot> slots_;                          // stamps 0: empty
-  std::vector<std::vector<Window>> lists_;           // sorted, disjoint; reused
+  std::vector<std::vector<Window>> lists_;           // listed slots' storage; reused
   std::size_t lists_used_ = 0;
   std::uint32_t search_ = 0;
   double resolution_s_ = 0.0;
