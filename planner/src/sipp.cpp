@@ -198,8 +198,7 @@ void Sipp::reset(std::size_t state_count) {
 
 // The slot's inline windows moved to a list of their own, in storage kept
 // from earlier searches where there is some, with room for eight windows
-// at first (a state gets its third window mostly when it is reached again
-// and again, and will get more).
+// at first, so that a new list does not grow again at once.
 void Sipp::list_windows(Slot& slot) {
   constexpr std::size_t kFirstCapacity = 8;
   Window windows[kInline];  // the slot's, before the list view takes their place
