@@ -201,13 +201,12 @@ void Sipp::reset(std::size_t state_count) {
 // at first, so that a new list does not grow again at once.
 void Sipp::list_windows(Slot& slot) {
   constexpr std::size_t kFirstCapacity = 8;
-  Window windows[kInline];  // the slot's, before the list view takes their place
   const std::size_t count = slot.inline_count();
-  std::copy(slot.inline_windows, slot.inline_windows + count, windows);
   if (lists_used_ == lists_.size()) lists_.emplace_back();
   std::vector<Window>& storage = lists_[lists_used_];
   if (storage.size() < kFirstCapacity) storage.resize(kFirstCapacity);
-  std::copy(windows, windows + count, storage.begin());
+  // Copied before the list view takes the inline windows' place.
+  std::copy(slot.inline_windows, slot.inline_windows + count, storage.begin());
   slot.where = static_cast<std::int32_t>(lists_used_++);
   slot.list = ListView{storage.data(), static_cast<std::uint32_t>(count),
                        static_cast<std::uint32_t>(storage.size())};
