@@ -2,6 +2,7 @@ add_library(mapfkc_planner STATIC
   src/free_space.cpp
   src/goal_heuristic.cpp
   src/grid_domain.cpp
+  src/interval_lists.cpp
   src/planner.cpp
   src/reservation_table.cpp
   src/run_bound.cpp

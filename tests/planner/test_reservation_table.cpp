@@ -67,11 +67,9 @@ TEST_CASE("endpoints are held until released, a wider footprint holds its neighb
   CHECK(wide.reserved(12).empty());
 }
 
-TEST_CASE(
-    "a cell's reservations read the same inline and past the inline few, growing and merging") {
-  // The first intervals of a cell live inside its entry, more in a list:
-  // random reservations against a plain sorted merge, through both
-  // directions of that boundary (many small gaps, then wide merges).
+TEST_CASE("a cell's reservations read as a plain sorted merge, growing and merging") {
+  // Random reservations against a plain sorted merge: many small gaps,
+  // then wide merges (test_interval_lists.cpp covers the storage's moves).
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> at(0.0, 100.0);
   for (int round = 0; round < 50; ++round) {

@@ -4,10 +4,11 @@
 // agents not planned yet. Safe intervals are the gaps between reservations.
 #pragma once
 
-#include <cstdint>
+#include <cstddef>
 #include <span>
 #include <vector>
 
+#include "mapfkc/planner/interval_lists.hpp"
 #include "mapfkc/planner/sweep.hpp"
 #include "mapfkc/planner/time_interval.hpp"
 
@@ -30,53 +31,31 @@ class ReservationTable {
   void hold_endpoint(int cell, int delta);
 
   /// Swept intervals of planned agents at this cell, sorted and disjoint.
-  std::span<const TimeInterval> reserved(int cell) const {
-    return sweep_[static_cast<std::size_t>(cell)].intervals();
-  }
+  std::span<const TimeInterval> reserved(int cell) const { return sweep_.of(index(cell)); }
   /// Reserved for all time (an unplanned agent's endpoint sweeps it).
-  bool held(int cell) const { return sweep_[static_cast<std::size_t>(cell)].held > 0; }
+  bool held(int cell) const { return sweep_.held(index(cell)); }
 
-  /// A hint that `cell` will be looked at soon (its entry is fetched early).
-  void prefetch(int cell) const {
-    const char* at = reinterpret_cast<const char*>(&sweep_[static_cast<std::size_t>(cell)]);
-    __builtin_prefetch(at);
-    __builtin_prefetch(at + 64);
-  }
+  /// A hint that `cell` will be looked at soon (its intervals are fetched early).
+  void prefetch(int cell) const { sweep_.prefetch(index(cell)); }
 
   /// The same for an agent at rest at `cell`: the union over its footprint.
   std::span<const TimeInterval> rest_reserved(int cell) const {
-    return trivial_footprint_ ? reserved(cell) : rest_[static_cast<std::size_t>(cell)].intervals();
+    return trivial_footprint_ ? reserved(cell) : rest_.of(index(cell));
   }
   bool rest_held(int cell) const {
-    return trivial_footprint_ ? held(cell) : rest_[static_cast<std::size_t>(cell)].held > 0;
+    return trivial_footprint_ ? held(cell) : rest_.held(index(cell));
   }
 
  private:
-  // A cell's reservations and its hold count in one pair of cache lines
-  // (fetched together), the intervals inside it while they are few (most
-  // cells, even at a thousand agents): the search reads a swept cell with
-  // one memory access, not two.
-  static constexpr std::uint32_t kInline = 6;
-  struct alignas(128) CellReservations {
-    std::uint32_t count = 0;
-    int held = 0;
-    TimeInterval few[kInline];
-    std::vector<TimeInterval> many;  // the intervals when count > kInline
-    std::span<const TimeInterval> intervals() const {
-      return count <= kInline ? std::span<const TimeInterval>(few, count)
-                              : std::span<const TimeInterval>(many);
-    }
-  };
-  static void insert(CellReservations& cell, TimeInterval interval);
-  static void insert(std::vector<TimeInterval>& list, TimeInterval interval);
+  static std::size_t index(int cell) { return static_cast<std::size_t>(cell); }
   bool in_map(int x, int y) const { return x >= 0 && y >= 0 && x < width_ && y < height_; }
 
   int width_;
   int height_;
   std::vector<CellOffset> footprint_;
   bool trivial_footprint_;
-  std::vector<CellReservations> sweep_;
-  std::vector<CellReservations> rest_;  // only with a wider footprint
+  IntervalLists sweep_;
+  IntervalLists rest_;  // only with a wider footprint
 };
 
 /// The safe interval of a sorted reservation list that contains time t

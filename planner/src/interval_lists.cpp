@@ -1,0 +1,107 @@
+#include "mapfkc/planner/interval_lists.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <limits>
+#include <stdexcept>
+
+namespace mapfkc::planner {
+
+namespace {
+
+// How many lists make_room looks past for one with room to spare before it
+// gives every list room again: a list filling up borrows from a neighbour,
+// which moves the lists between by one place.
+constexpr std::size_t kReach = 64;
+
+std::uint32_t checked_index(std::size_t index) {
+  if (index > std::numeric_limits<std::uint32_t>::max())
+    throw std::length_error("the reservation table holds more than 2^32 intervals");
+  return static_cast<std::uint32_t>(index);
+}
+
+}  // namespace
+
+IntervalLists::IntervalLists(std::size_t cells)
+    : entries_(cells + 1, Entry{0, 0}), holds_(cells, 0) {}
+
+void IntervalLists::insert(std::size_t cell, TimeInterval interval) {
+  const std::size_t n = count(cell);
+  TimeInterval* list = data_.data() + entries_[cell].start;
+  // First interval that ends at or after the new one begins (touching merges).
+  TimeInterval* first = std::lower_bound(list, list + n, interval.begin - kTimeEps,
+                                         [](const TimeInterval& r, double t) { return r.end < t; });
+  TimeInterval* last = first;
+  while (last != list + n && last->begin <= interval.end + kTimeEps) {
+    interval.begin = std::min(interval.begin, last->begin);
+    interval.end = std::max(interval.end, last->end);
+    ++last;
+  }
+  if (first != last) {  // merged into one: the list keeps its length or shrinks
+    *first = interval;
+    std::copy(last, list + n, first + 1);
+    entries_[cell].count -= static_cast<std::uint32_t>(last - first - 1);
+    return;
+  }
+  const std::size_t at = static_cast<std::size_t>(first - list);
+  if (!has_room(cell)) {
+    make_room(cell);
+    list = data_.data() + entries_[cell].start;
+  }
+  std::copy_backward(list + at, list + n, list + n + 1);
+  list[at] = interval;
+  ++entries_[cell].count;
+}
+
+void IntervalLists::hold(std::size_t cell, int delta) {
+  int& holds = holds_[cell];
+  holds += delta;
+  assert(holds >= 0);
+  entries_[cell].count = (entries_[cell].count & kCountMask) | (holds > 0 ? kHeldBit : 0);
+}
+
+// One free place after the cell's list: taken from the nearest list after
+// it with room, the lists between moved up by one; past the last list the
+// array grows. None near: every list gets room again.
+void IntervalLists::make_room(std::size_t cell) {
+  const std::size_t cells = this->cells();
+  const std::size_t stop = std::min(cells, cell + 1 + kReach);
+  std::size_t lender = cell + 1;
+  while (lender < stop && !has_room(lender)) ++lender;
+  if (lender == cells) {
+    data_.emplace_back();
+    entries_[cells].start = checked_index(data_.size());
+    lender = cells - 1;
+    if (lender == cell) return;
+  } else if (lender == stop) {
+    respread();
+    return;
+  }
+  const auto from = data_.begin() + entries_[cell + 1].start;
+  const auto to =
+      data_.begin() + entries_[lender].start + static_cast<std::ptrdiff_t>(count(lender));
+  std::copy_backward(from, to, to + 1);
+  for (std::size_t k = cell + 1; k <= lender; ++k) ++entries_[k].start;
+}
+
+// Each list gets room for half its length again, and one more (so an empty
+// cell's first interval needs no move).
+void IntervalLists::respread() {
+  const std::size_t cells = this->cells();
+  std::size_t total = 0;
+  for (std::size_t c = 0; c < cells; ++c) total += count(c) + count(c) / 2 + 1;
+  std::vector<TimeInterval> spread(total);
+  std::size_t at = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    const std::size_t n = count(c);
+    const auto first = data_.begin() + entries_[c].start;
+    std::copy(first, first + static_cast<std::ptrdiff_t>(n),
+              spread.begin() + static_cast<std::ptrdiff_t>(at));
+    entries_[c].start = checked_index(at);
+    at += n + n / 2 + 1;
+  }
+  entries_[cells].start = checked_index(at);
+  data_.swap(spread);
+}
+
+}  // namespace mapfkc::planner
