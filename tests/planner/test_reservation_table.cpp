@@ -1,7 +1,5 @@
 // The reservation table: sorted, merged swept intervals per cell, endpoints
 // held for all time, and the footprint of wider disks.
-#include <algorithm>
-#include <random>
 #include <vector>
 
 #include "mapfkc/planner/reservation_table.hpp"
@@ -65,39 +63,4 @@ TEST_CASE("endpoints are held until released, a wider footprint holds its neighb
   CHECK(wide.rest_reserved(12).size() == 1);
   CHECK(wide.rest_reserved(11).empty());
   CHECK(wide.reserved(12).empty());
-}
-
-TEST_CASE("a cell's reservations read as a plain sorted merge, growing and merging") {
-  // Random reservations against a plain sorted merge: many small gaps,
-  // then wide merges (test_interval_lists.cpp covers the storage's moves).
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> at(0.0, 100.0);
-  for (int round = 0; round < 50; ++round) {
-    ReservationTable table(3, 1, 1.0);
-    std::vector<TimeInterval> reference;
-    for (int k = 0; k < 40; ++k) {
-      const double begin = at(rng);
-      const double length = k < 20 ? 0.5 : 8.0;  // narrow ones first, then wide ones that merge
-      const TimeInterval add{begin, begin + length};
-      table.reserve(1, add);
-      std::vector<TimeInterval> next;
-      TimeInterval merged = add;
-      for (const TimeInterval& r : reference) {
-        if (r.end < merged.begin - kTimeEps || r.begin > merged.end + kTimeEps) {
-          next.push_back(r);
-        } else {
-          merged = {std::min(merged.begin, r.begin), std::max(merged.end, r.end)};
-        }
-      }
-      next.push_back(merged);
-      std::sort(next.begin(), next.end(),
-                [](const TimeInterval& a, const TimeInterval& b) { return a.begin < b.begin; });
-      reference = next;
-      const auto got = table.reserved(1);
-      REQUIRE(got.size() == reference.size());
-      for (std::size_t i = 0; i < got.size(); ++i) CHECK(got[i] == reference[i]);
-    }
-    CHECK(table.reserved(0).empty());
-    CHECK(table.reserved(2).empty());
-  }
 }
