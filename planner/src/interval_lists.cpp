@@ -13,6 +13,9 @@ namespace {
 // gives every list room again: a list filling up borrows from a neighbour,
 // which moves the lists between by one place.
 constexpr std::size_t kReach = 64;
+// A block of lists shares its room out again while that room is a
+// kSlackShare-th of its lists and intervals; a respread gives half of them.
+constexpr std::size_t kSlackShare = 4;
 
 std::uint32_t checked_index(std::size_t index) {
   if (index > std::numeric_limits<std::uint32_t>::max())
@@ -46,6 +49,7 @@ void IntervalLists::insert(std::size_t cell, TimeInterval interval) {
   const std::size_t at = static_cast<std::size_t>(first - list);
   if (!has_room(cell)) {
     make_room(cell);
+    assert(has_room(cell));
     list = data_.data() + entries_[cell].start;
   }
   std::copy_backward(list + at, list + n, list + n + 1);
@@ -62,7 +66,7 @@ void IntervalLists::hold(std::size_t cell, int delta) {
 
 // One free place after the cell's list: taken from the nearest list after
 // it with room, the lists between moved up by one; past the last list the
-// array grows. None near: every list gets room again.
+// array grows. None near: the lists around share their room out again.
 void IntervalLists::make_room(std::size_t cell) {
   const std::size_t cells = this->cells();
   const std::size_t stop = std::min(cells, cell + 1 + kReach);
@@ -74,7 +78,7 @@ void IntervalLists::make_room(std::size_t cell) {
     lender = cells - 1;
     if (lender == cell) return;
   } else if (lender == stop) {
-    respread();
+    spread_around(cell);
     return;
   }
   const auto from = data_.begin() + entries_[cell + 1].start;
@@ -82,6 +86,52 @@ void IntervalLists::make_room(std::size_t cell) {
       data_.begin() + entries_[lender].start + static_cast<std::ptrdiff_t>(count(lender));
   std::copy_backward(from, to, to + 1);
   for (std::size_t k = cell + 1; k <= lender; ++k) ++entries_[k].start;
+}
+
+// The lists of the smallest aligned block around the cell with room
+// enough share it out again, by their lengths (and one place more for the
+// cell). Only the whole array short of room is spread anew: spreading it
+// all whenever one busy stretch filled cost the time of the whole map per
+// stretch (a second on a 1000x1000 map for 300 000 inserts).
+void IntervalLists::spread_around(std::size_t cell) {
+  const std::size_t cells = this->cells();
+  for (std::size_t block = 2 * kReach;; block *= 2) {
+    const std::size_t first = block >= cells ? 0 : cell / block * block;
+    const std::size_t last = std::min(cells, first + block);
+    std::size_t used = 0;
+    for (std::size_t c = first; c < last; ++c) used += count(c);
+    const std::size_t room = entries_[last].start - entries_[first].start - used;
+    if (room > 0 && room * kSlackShare >= (last - first) + used) {
+      share_room(first, last, cell, used, room);
+      return;
+    }
+    if (block >= cells) break;
+  }
+  respread();
+}
+
+// The block [first, last)'s room, one place to `cell` and the rest by
+// each list's length and one.
+void IntervalLists::share_room(std::size_t first, std::size_t last, std::size_t cell,
+                               std::size_t used, std::size_t room) {
+  const std::size_t base = entries_[first].start;
+  scratch_.assign(data_.begin() + static_cast<std::ptrdiff_t>(base),
+                  data_.begin() + entries_[last].start);
+  const std::size_t shared = room - 1;
+  const std::size_t weight = (last - first) + used;
+  std::size_t at = base;
+  std::size_t seen = 0;
+  for (std::size_t c = first; c < last; ++c) {
+    const std::size_t n = count(c);
+    const auto from = scratch_.begin() + static_cast<std::ptrdiff_t>(entries_[c].start - base);
+    std::copy(from, from + static_cast<std::ptrdiff_t>(n),
+              data_.begin() + static_cast<std::ptrdiff_t>(at));
+    entries_[c].start = static_cast<std::uint32_t>(at);
+    seen += n;
+    const std::size_t weight_seen = seen + (c - first + 1);
+    at = base + seen + (c >= cell ? 1 : 0) + shared * weight_seen / weight;
+  }
+  assert(at == entries_[last].start);
 }
 
 // Each list gets room for half its length again, and one more (so an empty

@@ -49,7 +49,7 @@ TEST_CASE("interval lists: each cell reads as its own sorted merge, through ever
   // Cells of three kinds: a busy run (its lists fill and borrow from each
   // other until none near has room), the last cell (it grows the array),
   // and the rest, touched now and then; wide intervals merge lists down.
-  for (const std::size_t cells : {1u, 2u, 5u, 300u}) {
+  for (const std::size_t cells : {1u, 2u, 5u, 300u, 2000u}) {
     IntervalLists lists(cells);
     CHECK(lists.cells() == cells);
     std::vector<std::vector<TimeInterval>> reference(cells);
