@@ -9,9 +9,10 @@ namespace mapfkc::planner {
 
 namespace {
 
-// How many lists make_room looks past for one with room to spare before it
-// gives every list room again: a list filling up borrows from a neighbour,
-// which moves the lists between by one place.
+// How many lists make_room looks past for one with room to spare before
+// the block around shares its room out again (spread_around): a list
+// filling up borrows from a neighbour, which moves the lists between by
+// one place.
 constexpr std::size_t kReach = 64;
 // A block of lists shares its room out again while that room is a
 // kSlackShare-th of its lists and intervals; a respread gives half of them.
