@@ -15,7 +15,8 @@ namespace {
 // one place.
 constexpr std::size_t kReach = 64;
 // A block of lists shares its room out again while that room is a
-// kSlackShare-th of its lists and intervals; a respread gives half of them.
+// kSlackShare-th of its lists and intervals; the array grows by half its
+// intervals and a place per list.
 constexpr std::size_t kSlackShare = 4;
 
 std::uint32_t checked_index(std::size_t index) {
@@ -91,15 +92,16 @@ void IntervalLists::make_room(std::size_t cell) {
 
 // The lists of the smallest aligned block around the cell with room
 // enough share it out again, by their lengths (and one place more for the
-// cell). Only the whole array short of room is spread anew: spreading it
-// all whenever one busy stretch filled cost the time of the whole map per
-// stretch (a second on a 1000x1000 map for 300 000 inserts).
+// cell). Only when the whole array is short of room does it grow: sharing
+// the whole array whenever one busy stretch filled cost the time of the
+// whole map per stretch (a second on a 1000x1000 map for 300 000 inserts).
 void IntervalLists::spread_around(std::size_t cell) {
   const std::size_t cells = this->cells();
+  std::size_t used = 0;
   for (std::size_t block = 2 * kReach;; block *= 2) {
     const std::size_t first = block >= cells ? 0 : cell / block * block;
     const std::size_t last = std::min(cells, first + block);
-    std::size_t used = 0;
+    used = 0;
     for (std::size_t c = first; c < last; ++c) used += count(c);
     const std::size_t room = entries_[last].start - entries_[first].start - used;
     if (room > 0 && room * kSlackShare >= (last - first) + used) {
@@ -108,7 +110,15 @@ void IntervalLists::spread_around(std::size_t cell) {
     }
     if (block >= cells) break;
   }
-  respread();
+  // The array grows by room for half of each list's length again, and one
+  // place more per list (so an empty cell's first interval needs no move).
+  std::size_t room = 0;
+  for (std::size_t c = 0; c < cells; ++c) room += count(c) / 2 + 1;
+  const std::uint32_t size = checked_index(used + room);
+  data_.reserve(size);  // exactly: no doubling on top of the growth
+  data_.resize(size);
+  entries_[cells].start = size;
+  share_room(0, cells, cell, used, room);
 }
 
 // The block [first, last)'s room, one place to `cell` and the rest by
@@ -116,15 +126,18 @@ void IntervalLists::spread_around(std::size_t cell) {
 void IntervalLists::share_room(std::size_t first, std::size_t last, std::size_t cell,
                                std::size_t used, std::size_t room) {
   const std::size_t base = entries_[first].start;
-  scratch_.assign(data_.begin() + static_cast<std::ptrdiff_t>(base),
-                  data_.begin() + entries_[last].start);
+  // A copy of the block's lists, freed on return: a share of the whole
+  // array would otherwise keep an array's worth allocated.
+  const std::vector<TimeInterval> lists(
+      data_.begin() + static_cast<std::ptrdiff_t>(base),
+      data_.begin() + static_cast<std::ptrdiff_t>(entries_[last - 1].start + count(last - 1)));
   const std::size_t shared = room - 1;
   const std::size_t weight = (last - first) + used;
   std::size_t at = base;
   std::size_t seen = 0;
   for (std::size_t c = first; c < last; ++c) {
     const std::size_t n = count(c);
-    const auto from = scratch_.begin() + static_cast<std::ptrdiff_t>(entries_[c].start - base);
+    const auto from = lists.begin() + static_cast<std::ptrdiff_t>(entries_[c].start - base);
     std::copy(from, from + static_cast<std::ptrdiff_t>(n),
               data_.begin() + static_cast<std::ptrdiff_t>(at));
     entries_[c].start = static_cast<std::uint32_t>(at);
@@ -133,26 +146,6 @@ void IntervalLists::share_room(std::size_t first, std::size_t last, std::size_t 
     at = base + seen + (c >= cell ? 1 : 0) + shared * weight_seen / weight;
   }
   assert(at == entries_[last].start);
-}
-
-// Each list gets room for half its length again, and one more (so an empty
-// cell's first interval needs no move).
-void IntervalLists::respread() {
-  const std::size_t cells = this->cells();
-  std::size_t total = 0;
-  for (std::size_t c = 0; c < cells; ++c) total += count(c) + count(c) / 2 + 1;
-  std::vector<TimeInterval> spread(total);
-  std::size_t at = 0;
-  for (std::size_t c = 0; c < cells; ++c) {
-    const std::size_t n = count(c);
-    const auto first = data_.begin() + entries_[c].start;
-    std::copy(first, first + static_cast<std::ptrdiff_t>(n),
-              spread.begin() + static_cast<std::ptrdiff_t>(at));
-    entries_[c].start = checked_index(at);
-    at += n + n / 2 + 1;
-  }
-  entries_[cells].start = checked_index(at);
-  data_.swap(spread);
 }
 
 }  // namespace mapfkc::planner

@@ -97,3 +97,28 @@ TEST_CASE("interval lists: touching intervals merge, a hold does not change the 
   lists.prefetch(0);  // empty lists may be hinted too
   lists.prefetch(1);
 }
+
+TEST_CASE("interval lists: a share whose room lies at the far end of the block still gives the "
+          "growing cell its place") {
+  // 128 lists of one interval each, all full but the last, which keeps 100
+  // places free after its intervals merged into one. The first cell's
+  // second interval finds no room among its 64 neighbours, so the block
+  // shares its room out; by length the first cell's part of it is less than
+  // a place, and only the place a share owes the growing cell holds it.
+  const std::size_t cells = 128;
+  IntervalLists lists(cells);
+  std::vector<std::vector<TimeInterval>> reference(cells);
+  const auto add = [&](std::size_t cell, TimeInterval interval) {
+    lists.insert(cell, interval);
+    reference_insert(reference[cell], interval);
+  };
+  for (std::size_t c = 0; c < cells; ++c) add(c, {0, 1});
+  for (int k = 1; k <= 100; ++k) add(cells - 1, {2.0 * k, 2.0 * k + 1});
+  add(cells - 1, {0, 500});  // the last list merges into one
+  const std::vector<int> no_holds(cells, 0);
+  check_all(lists, reference, no_holds);
+  add(0, {5, 6});
+  check_all(lists, reference, no_holds);
+  for (int k = 0; k < 200; ++k) add(k % 3 == 0 ? 0 : 1 + k % 64, {10.0 + 2 * k, 11.0 + 2 * k});
+  check_all(lists, reference, no_holds);
+}

@@ -62,12 +62,10 @@ class IntervalLists {
   void spread_around(std::size_t cell);
   void share_room(std::size_t first, std::size_t last, std::size_t cell, std::size_t used,
                   std::size_t room);
-  void respread();
 
   std::vector<Entry> entries_;  // one per cell, then one whose start is data_.size()
   std::vector<TimeInterval> data_;
   std::vector<int> holds_;
-  std::vector<TimeInterval> scratch_;  // share_room's copy of a block's lists
 };
 
 }  // namespace mapfkc::planner
