@@ -1,13 +1,19 @@
-// Runs the mapfkc binary from tests and captures its exit code and output.
+// Runs the mapfkc binary from tests and captures its exit code and output,
+// and checks a command's refusal of bad input.
 #pragma once
 
+#include <doctest/doctest.h>
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
+#include <source_location>
 #include <sstream>
 #include <string>
+
+#include "test_support.hpp"
 
 namespace mapfkc::test {
 
@@ -59,6 +65,22 @@ inline std::string address_space_limit(long kib) {
 /// Runs `mapfkc ARGS` (ARGS is shell syntax) in `dir`, with no display.
 inline CommandResult run_mapfkc(const std::string& args, const std::filesystem::path& dir) {
   return run_raw("env -u DISPLAY", MAPFKC_BINARY, args, dir);
+}
+
+/// Checks that `r` is a refusal of bad input: exit code 2, stderr containing
+/// `message` (the offending thing), and none of `not_written` on disk. The
+/// failing CHECK's line is this function's, so a failure also names the
+/// caller's line (`where`), what was printed, and the file that exists.
+inline void check_refused(const CommandResult& r, const std::string& message,
+                          std::initializer_list<std::filesystem::path> not_written = {},
+                          const std::source_location where = std::source_location::current()) {
+  INFO("refusal checked at " << std::string(where.file_name()) << ":" << where.line());
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == 2);
+  CHECK_MESSAGE(has(r.err, message), "stderr does not contain: " << message);
+  for (const std::filesystem::path& path : not_written) {
+    CHECK_MESSAGE(!std::filesystem::exists(path), "written though refused: " << path.string());
+  }
 }
 
 }  // namespace mapfkc::test

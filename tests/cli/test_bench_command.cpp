@@ -9,6 +9,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
 using mapfkc::test::slurp;
@@ -114,9 +115,7 @@ TEST_CASE("--merge refuses a malformed CSV with its file and line, and writes no
     CAPTURE(c.text);
     mapfkc::test::write_file(dir.path() / "bad.csv", c.text);
     const auto r = run_mapfkc("bench --merge good.csv bad.csv --csv all.csv", dir.path());
-    CHECK(r.exit_code == 2);
-    CHECK(r.err.find("bad.csv: " + c.where) != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(dir.path() / "all.csv"));
+    check_refused(r, "bad.csv: " + c.where, {dir.path() / "all.csv"});
   }
 }
 
@@ -124,8 +123,7 @@ TEST_CASE("--merge and --map exclude each other, and bench without --map says so
   ScratchDir dir;
   CHECK(run_mapfkc("bench --merge a.csv --map m.map", dir.path()).exit_code == 2);
   const auto r = run_mapfkc("bench --agents 5", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("--map") != std::string::npos);
+  check_refused(r, "--map");
 }
 
 namespace {
@@ -177,16 +175,12 @@ TEST_CASE(
   mapfkc::test::write_file(dir / "open.csv",
                            kHeader + "\"map1.map,2,0,1,fixed,,,1,1,0.5,12,6,90,1,0\n");
   auto bad = run_mapfkc("bench --merge open.csv --csv x.csv", dir.path());
-  CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("open.csv: line 2, column 1: a quoted field is not closed") !=
-        std::string::npos);
+  check_refused(bad, "open.csv: line 2, column 1: a quoted field is not closed");
   mapfkc::test::write_file(dir / "stray.csv",
                            kHeader + "map\"1.map,2,0,1,fixed,,,1,1,0.5,12,6,90,1,0\n");
   bad = run_mapfkc("bench --merge stray.csv --csv x.csv", dir.path());
-  CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("stray.csv: line 2, column 4: a quote inside an unquoted field") !=
-        std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir / "x.csv"));
+  check_refused(bad, "stray.csv: line 2, column 4: a quote inside an unquoted field",
+                {dir / "x.csv"});
 }
 
 TEST_CASE("--merge refuses a shard given twice, naming both files") {
@@ -200,13 +194,12 @@ TEST_CASE("--merge refuses a shard given twice, naming both files") {
   CHECK(slurp(dir / "all.csv") == kHeader + grid_rows("m.map", 4, 1, 0, 4, {"0.5", "1"}, {"1"}));
   std::filesystem::remove(dir / "all.csv");
   auto r = run_mapfkc("bench --merge a.csv b.csv a.csv --csv all.csv", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("a.csv: is given twice to --merge (also as a.csv)") != std::string::npos);
+  check_refused(r, "a.csv: is given twice to --merge (also as a.csv)");
   r = run_mapfkc("bench --merge a.csv b.csv copy.csv --csv all.csv", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("copy.csv: line 2: repeats the run m.map instance 0 kinematic h1 step 0.5 of "
-                   "a.csv line 2: the same shard given twice?") != std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir / "all.csv"));
+  check_refused(r,
+                "copy.csv: line 2: repeats the run m.map instance 0 kinematic h1 step 0.5 of "
+                "a.csv line 2: the same shard given twice?",
+                {dir / "all.csv"});
 }
 
 TEST_CASE("--merge refuses shards of two configurations, naming what differs") {
@@ -232,10 +225,10 @@ TEST_CASE("--merge refuses shards of two configurations, naming what differs") {
     CAPTURE(c.message);
     mapfkc::test::write_file(dir / "b.csv", kHeader + c.rows);
     const auto r = run_mapfkc("bench --merge a.csv b.csv --csv all.csv", dir.path());
-    CHECK(r.exit_code == 2);
-    CHECK(r.err.find("b.csv: comes from another bench configuration than the CSVs before it (" +
-                     c.message + "); merge the shards of one grid") != std::string::npos);
-    CHECK_FALSE(std::filesystem::exists(dir / "all.csv"));
+    check_refused(r,
+                  "b.csv: comes from another bench configuration than the CSVs before it (" +
+                      c.message + "); merge the shards of one grid",
+                  {dir / "all.csv"});
   }
 }
 
@@ -248,9 +241,7 @@ TEST_CASE("--merge accepts trailing blank lines, not blank lines between rows") 
   CHECK(slurp(dir / "all.csv") == kHeader + rows);
   mapfkc::test::write_file(dir / "gap.csv", kHeader + "\n" + rows);
   r = run_mapfkc("bench --merge gap.csv --csv gap_all.csv", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("gap.csv: line 2, column 1: expected 15 comma-separated fields, found 1") !=
-        std::string::npos);
+  check_refused(r, "gap.csv: line 2, column 1: expected 15 comma-separated fields, found 1");
 }
 
 TEST_CASE("bench names a run's settings with their labels") {
@@ -294,7 +285,7 @@ TEST_CASE(
   // An executed speed the other shard's instances do not run is a mix.
   mapfkc::test::write_file(dir / "b.csv", kHeader + "m.map,4,3,4,execute,,,2,1,0.5,12,6,90,1,0\n");
   const auto mixed = run_mapfkc("bench --merge a.csv b.csv --csv mixed.csv", dir.path());
-  CHECK(mixed.exit_code == 2);
-  CHECK(mixed.err.find("executed speed 2 in b.csv; the instances of a.csv run speed steps 1 x "
-                       "heuristics h1,h2 and fixed speeds 1, executed 1") != std::string::npos);
+  check_refused(mixed,
+                "executed speed 2 in b.csv; the instances of a.csv run speed steps 1 x "
+                "heuristics h1,h2 and fixed speeds 1, executed 1");
 }

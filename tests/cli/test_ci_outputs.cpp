@@ -11,6 +11,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
 using mapfkc::test::slurp;
@@ -82,8 +83,7 @@ TEST_CASE("validate --fail-on: exit 1 only for violations of the classes named")
   CHECK(run_mapfkc("validate " + kFeasible + " " + kHeadOn + " --fail-on contact", dir.path())
             .exit_code == 1);
   const auto bad = run_mapfkc("validate " + kHeadOn + " --fail-on contacts", dir.path());
-  CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("contacts") != std::string::npos);
+  check_refused(bad, "contacts");
 }
 
 TEST_CASE(

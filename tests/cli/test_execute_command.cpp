@@ -10,6 +10,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::has;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
@@ -35,9 +36,7 @@ TEST_CASE("cli execute: plan --fixed-speed, execute, validate with no flags") {
           0);
   // The fixed-speed plan's a_max and d_max are null: the robot needs them.
   auto r = run_mapfkc("execute fs.json -o out.json", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(has(r.err, "--a-max"));
-  CHECK_FALSE(fs::exists(dir / "out.json"));
+  check_refused(r, "--a-max", {dir / "out.json"});
   r = run_mapfkc("execute fs.json --a-max 1 --d-max 1 -o out.json", dir.path());
   REQUIRE(r.exit_code == 0);
   CHECK(has(r.out, "executed 25/25 agents: sum of costs "));
@@ -120,9 +119,7 @@ TEST_CASE("cli execute: bad input is exit 2 with one line, nothing written") {
   for (const auto& c : cases) {
     CAPTURE(c.args);
     const auto r = run_mapfkc(c.args, dir.path());
-    CHECK(r.exit_code == 2);
-    CHECK(has(r.err, c.message));
-    CHECK_FALSE(fs::exists(dir / "o.json"));
+    check_refused(r, c.message, {dir / "o.json"});
   }
 }
 
@@ -140,8 +137,7 @@ TEST_CASE("cli execute: bench's method execute runs, validates and writes its ro
   CHECK(has(csv, ",fixed,,"));
   CHECK(has(csv, ",execute,,"));
   const auto bad = run_mapfkc("bench --map m.map --agents 20 --execute-speeds 3", dir.path());
-  CHECK(bad.exit_code == 2);
-  CHECK(has(bad.err, "--execute-speeds"));
+  check_refused(bad, "--execute-speeds");
   const auto help = run_mapfkc("execute --help", dir.path());
   CHECK(help.exit_code == 0);
   CHECK(has(help.out, "--turn-time"));

@@ -8,6 +8,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::run_raw;
 using mapfkc::test::ScratchDir;
@@ -96,9 +97,7 @@ TEST_CASE("fast start: validate takes several plans, one verdict line each") {
   for (const char* flag : {"--report r.json", "--format json"}) {
     CAPTURE(flag);
     const auto r = run_mapfkc("validate " + good + " " + good + " " + flag, dir.path());
-    CHECK(r.exit_code == 2);
-    CHECK(r.err.find("takes one plan, found 2") != std::string::npos);
-    CHECK_FALSE(fs::exists(dir / "r.json"));
+    check_refused(r, "takes one plan, found 2", {dir / "r.json"});
   }
 }
 

@@ -3,6 +3,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
 
@@ -19,9 +20,7 @@ TEST_CASE("generate map writes the presets and the general form") {
   REQUIRE(r.exit_code == 0);
   CHECK(mapfkc::read_movingai_map(dir / "g.map").width() == 21);
   r = run_mapfkc("generate map --blocks 30x2 --block-size 4x2 --size 20x10 -o bad.map", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("do not fit") != std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir / "bad.map"));
+  check_refused(r, "do not fit", {dir / "bad.map"});
 }
 
 TEST_CASE("generate instance writes distinct starts and goals, the same bytes for the same seed") {
@@ -45,15 +44,13 @@ TEST_CASE("generate instance writes distinct starts and goals, the same bytes fo
 TEST_CASE("generate refuses bad input with exit 2 and leaves no file") {
   ScratchDir dir;
   auto r = run_mapfkc("generate instance --map missing.map --agents 3 -o x.json", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("missing.map") != std::string::npos);
+  check_refused(r, "missing.map");
   r = run_mapfkc("generate instance --map " + mapfkc::test::samples("maps/map1.map").string() +
                      " --agents 3 --radius -1 -o x.json",
                  dir.path());
   CHECK(r.exit_code == 2);
   r = run_mapfkc("generate map --preset map1 -o no/such/folder/m.map", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("no/such/folder/m.map") != std::string::npos);
+  check_refused(r, "no/such/folder/m.map");
   CHECK_FALSE(std::filesystem::exists(dir / "x.json"));
 }
 
@@ -84,8 +81,6 @@ TEST_CASE("generate's messages: the map size asked for, an empty value that is n
   r = run_mapfkc("generate instance --map " + mapfkc::test::samples("maps/map1.map").string() +
                      " --agents '' -o x.json",
                  dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("--agents: the value is empty (give a value or leave the option out)") !=
-        std::string::npos);
+  check_refused(r, "--agents: the value is empty (give a value or leave the option out)");
   CHECK(r.err.find("file name") == std::string::npos);
 }

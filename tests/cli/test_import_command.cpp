@@ -13,6 +13,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::has;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
@@ -136,8 +137,7 @@ TEST_CASE("cli import: malformed files and misplaced flags exit 2 with the place
             "between 1e-06 and 1e+06"}}) {
     INFO(c.args);
     const auto r = run_mapfkc(c.args, dir.path());
-    CHECK(r.exit_code == 2);
-    CHECK(has(r.err, c.message));
+    check_refused(r, c.message);
   }
   CHECK_FALSE(fs::exists(dir / "p.json"));
 }
@@ -170,12 +170,10 @@ TEST_CASE("cli import: --dt on an XML log is refused, the log times every sectio
   ScratchDir dir;
   const auto r =
       run_mapfkc("validate --import ccbs " + data("ccbs/log.xml") + " --dt 2", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(has(r.err, "--dt: only for the grid formats"));
+  check_refused(r, "--dt: only for the grid formats");
   const auto a =
       run_mapfkc("validate --import auto " + data("aasipp/log.xml") + " --dt 2", dir.path());
-  CHECK(a.exit_code == 2);
-  CHECK(has(a.err, "--dt: only for the grid formats"));
+  check_refused(a, "--dt: only for the grid formats");
 }
 
 TEST_CASE("cli import: the auto line escapes the file name as error messages do (26.25)") {
@@ -199,9 +197,7 @@ TEST_CASE("cli import: a plan beyond a plan's bounds is refused and nothing is w
   const auto r = run_mapfkc(
       "convert --import tracker long.txt --map line.map --scen line-even-1.scen --dt 1e6 -o p.json",
       dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(has(r.err, "beyond a plan's limit"));
-  CHECK_FALSE(fs::exists(dir / "p.json"));
+  check_refused(r, "beyond a plan's limit", {dir / "p.json"});
   const auto ok = run_mapfkc(
       "convert --import tracker long.txt --map line.map --scen line-even-1.scen --dt 1e5 -o p.json",
       dir.path());
@@ -226,7 +222,5 @@ TEST_CASE(
   const auto t = run_mapfkc(
       "generate instance --map 'tab\tmap.map' --agents 2 --seed 1 --format scen -o t.scen",
       dir.path());
-  CHECK(t.exit_code == 2);
-  CHECK(has(t.err, "must not be empty or hold a tab"));
-  CHECK_FALSE(fs::exists(dir / "t.scen"));
+  check_refused(t, "must not be empty or hold a tab", {dir / "t.scen"});
 }

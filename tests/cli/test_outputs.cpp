@@ -9,6 +9,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
 using mapfkc::test::slurp;
@@ -101,13 +102,11 @@ TEST_CASE("a FIFO as the plan or as the map a plan names is refused, not waited 
   plan_demo(dir);
   REQUIRE(::mkfifo((dir / "fifo.json").c_str(), 0600) == 0);
   auto r = run_mapfkc("validate fifo.json", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("not a regular file") != std::string::npos);
+  check_refused(r, "not a regular file");
   fs::rename(dir / "map1.map", dir / "map1.real");
   REQUIRE(::mkfifo((dir / "map1.map").c_str(), 0600) == 0);
   r = run_mapfkc("validate p.json", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("not a regular file") != std::string::npos);
+  check_refused(r, "not a regular file");
 }
 
 TEST_CASE("demo reads a .scen as a scenario") {
@@ -115,8 +114,7 @@ TEST_CASE("demo reads a .scen as a scenario") {
   plan_demo(dir);
   write_file(dir / "x.scen", "version 1\n0\tmap1.map\t24\t46\t0\t0\t0\t0\t0\n");
   const auto r = run_mapfkc("demo --instance x.scen --out d", dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("x.scen: line 2") != std::string::npos);  // a .scen error, not a JSON one
+  check_refused(r, "x.scen: line 2");  // a .scen error, not a JSON one
 }
 
 TEST_CASE("a plan written into a symlinked folder names its map so that it reads back") {

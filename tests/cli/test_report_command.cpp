@@ -15,6 +15,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
 using mapfkc::test::slurp;
@@ -89,8 +90,7 @@ TEST_CASE("mapfkc report refuses bad input with one line, exit 2 and no page") {
   CHECK(r.exit_code == 2);
   mapfkc::test::write_file(dir / "file", "");
   r = run_mapfkc("report " + kPlan + " -o file" + kSmall, dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("file") != std::string::npos);
+  check_refused(r, "file");
 }
 
 TEST_CASE("mapfkc report --import judges a classical plan against the given limits") {
@@ -196,19 +196,16 @@ TEST_CASE("mapfkc report never replaces a folder that is not a review") {
   std::filesystem::create_directories(dir / "work" / "src");
   mapfkc::test::write_file(dir / "work" / "thesis.tex", "mine");
   auto r = run_mapfkc("report " + kPlan + " -o work" + kSmall, dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("work") != std::string::npos);
+  check_refused(r, "work");
   std::filesystem::remove_all(dir / "work" / "src");
   r = run_mapfkc("report " + kPlan + " -o work" + kSmall, dir.path());
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("not an earlier review") != std::string::npos);
+  check_refused(r, "not an earlier review");
   CHECK(slurp(dir / "work" / "thesis.tex") == "mine");
   // Nor the folder the command runs in, even an earlier review.
   REQUIRE(run_mapfkc("report " + kPlan + " -o page" + kSmall, dir.path()).exit_code == 1);
   const std::string index = slurp(dir / "page" / "index.html");
   r = run_mapfkc("report " + kPlan + " -o ." + kSmall, dir / "page");
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("is the current folder") != std::string::npos);
+  check_refused(r, "is the current folder");
   CHECK(slurp(dir / "page" / "index.html") == index);
 }
 

@@ -5,6 +5,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::run_raw;
 using mapfkc::test::ScratchDir;
@@ -47,9 +48,7 @@ TEST_CASE("plan: exit 1 lists the unsolved agents, exit 2 for bad input and usag
 
   const auto step =
       run_mapfkc("plan --instance " + demo() + " --speed-step 3 -o q.json", dir.path());
-  CHECK(step.exit_code == 2);
-  CHECK(step.err.find("speed_step") != std::string::npos);
-  CHECK(!std::filesystem::exists(dir / "q.json"));
+  check_refused(step, "speed_step", {dir / "q.json"});
 
   CHECK(run_mapfkc("plan --instance missing.json", dir.path()).exit_code == 2);
   CHECK(run_mapfkc("plan --instance " + demo() + " --heuristic h9", dir.path()).exit_code == 2);
@@ -129,8 +128,7 @@ TEST_CASE("hardening 17.14/17.17: out-of-range limits exit 2, a huge time limit 
   ScratchDir dir;
   const auto accel =
       run_mapfkc("plan --instance " + demo() + " --a-max 1e5 --d-max 1e5 -o p.json", dir.path());
-  CHECK(accel.exit_code == 2);
-  CHECK(accel.err.find("model/a_max: must be in [0.001, 100]") != std::string::npos);
+  check_refused(accel, "model/a_max: must be in [0.001, 100]");
   const auto limit =
       run_mapfkc("plan --instance " + demo() + " --time-limit 1e10 -o p.json", dir.path());
   CHECK(limit.exit_code == 0);

@@ -5,6 +5,7 @@
 #include "render_test_support.hpp"
 #include "run_command.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::ScratchDir;
 
 namespace {
@@ -42,9 +43,7 @@ TEST_CASE("mapfkc heatmap --import reads a foreign plan, parking at the goal is 
   r = heatmap(dir, quoted(mapfkc::test::data("render/small_plan.json")) + " --map " +
                        quoted(mapfkc::test::data("render/parked_lacam.map")) + " -o " +
                        quoted(dir / "x.png"));
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("--map") != std::string::npos);
-  CHECK_FALSE(std::filesystem::exists(dir / "x.png"));
+  check_refused(r, "--map", {dir / "x.png"});
 }
 
 TEST_CASE("mapfkc heatmap --size is the picture's size exactly") {
@@ -62,11 +61,9 @@ TEST_CASE("mapfkc heatmap --size is the picture's size exactly") {
   Run r = heatmap(dir, plan + " -o " + quoted(dir / "d.png"));
   CHECK(r.out.find(", 1760x1080,") != std::string::npos);
   r = heatmap(dir, plan + " --size 16x16 --cell-px 4 -o " + quoted(dir / "both.png"));
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("give --size or --cell-px, not both") != std::string::npos);
+  check_refused(r, "give --size or --cell-px, not both");
   r = heatmap(dir, plan + " --size 15x16 -o " + quoted(dir / "small.png"));
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("between 16 and 8192 px a side") != std::string::npos);
+  check_refused(r, "between 16 and 8192 px a side");
   CHECK_FALSE(std::filesystem::exists(dir / "both.png"));
   CHECK_FALSE(std::filesystem::exists(dir / "small.png"));
 }

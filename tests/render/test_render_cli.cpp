@@ -4,6 +4,7 @@
 #include "render_test_support.hpp"
 #include "run_command.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::ScratchDir;
 
 namespace {
@@ -99,8 +100,7 @@ TEST_CASE("mapfkc render refuses bad input with exit code 2 and no file") {
   CHECK(run(dir, "render " + quoted(dir / "broken.json") + " -o " + quoted(dir / "v.mp4"))
             .exit_code == 2);
   const Run missing = run(dir, "render " + kPlan + " -o " + quoted(dir / "no" / "v.mp4"));
-  CHECK(missing.exit_code == 2);
-  CHECK(missing.err.find((dir / "no" / "v.mp4").string()) != std::string::npos);
+  check_refused(missing, (dir / "no" / "v.mp4").string());
   std::filesystem::remove(dir / "broken.json");
   CHECK(std::filesystem::is_empty(dir.path()));
 }
@@ -114,8 +114,7 @@ TEST_CASE("mapfkc chart writes a chart, and refuses unknown agents") {
   CHECK(r.out.find("agents 0, 13") != std::string::npos);
   CHECK(cv::imread((dir / "c.png").string()).cols == 800);
   const Run bad = run(dir, "chart " + kPlan + " -o " + quoted(dir / "d.png") + " --agents 0,99");
-  CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("99") != std::string::npos);
+  check_refused(bad, "99");
   CHECK(run(dir, "chart " + kPlan + " -o " + quoted(dir / "d.png") + " --agents 0,x").exit_code ==
         2);
   CHECK_FALSE(std::filesystem::exists(dir / "d.png"));
@@ -130,8 +129,7 @@ TEST_CASE("mapfkc render, render --sheet and chart refuse the report of another 
                                      "chart " + kPlan + " -o " + quoted(dir / "c.png")}) {
     INFO(command);
     const Run r = run(dir, command + " --report " + quoted(dir / "other.json"));
-    CHECK(r.exit_code == 2);
-    CHECK(r.err.find("other.json: /summary: a report of another plan than ") != std::string::npos);
+    check_refused(r, "other.json: /summary: a report of another plan than ");
     CHECK(
         r.err.find("small_plan.json: 9 agents, 25 states against the plan's 4 agents, 21 states") !=
         std::string::npos);
@@ -150,8 +148,7 @@ TEST_CASE("mapfkc render, render --sheet and chart refuse the report of another 
               .exit_code != 2);
   const Run r = run(dir, "render " + kPlan + " --at 2 -o " + quoted(dir / "f.png") + " --report " +
                              quoted(dir / "moved_report.json"));
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("/summary/plan_digest: a report of another plan than") != std::string::npos);
+  check_refused(r, "/summary/plan_digest: a report of another plan than");
   // The older report of the fixture (no digest, the same counts) is still accepted.
   CHECK(run(dir, "render " + kPlan + " --at 2 -o " + quoted(dir / "f.png") + " --report " + kReport)
             .exit_code == 0);

@@ -10,6 +10,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
+using mapfkc::test::check_refused;
 using mapfkc::test::run_mapfkc;
 using mapfkc::test::ScratchDir;
 namespace fs = std::filesystem;
@@ -122,9 +123,7 @@ TEST_CASE("validator CLI: convert --import lacam writes a plan that validates th
   const auto bad = run_mapfkc(
       "convert --import lacam bad.txt --map " + fixture("small.map") + " --dt 1 -o out.json",
       dir.path());
-  CHECK(bad.exit_code == 2);
-  CHECK(bad.err.find("bad.txt: line 4, column 3") != std::string::npos);
-  CHECK_FALSE(fs::exists(dir / "out.json"));
+  check_refused(bad, "bad.txt: line 4, column 3", {dir / "out.json"});
   CHECK(
       run_mapfkc("convert " + fixture("lacam_small.txt") + " -o out.json", dir.path()).exit_code ==
       2);
