@@ -2,6 +2,10 @@
 // the loop (reservations of a swept cell, windows of a state) run over short
 // sorted lists that are rarely in cache, where a mispredicted branch per
 // probe costs more than the compare. Same result as std::lower_bound.
+// Forced inline: GCC kept the galloping search out of line in the push's
+// search of a state's windows, a call for every push, whose cost was the
+// call's more than the search's (3.7 % of the instructions on Map3 at 100
+// agents; 3 % faster at 300).
 #pragma once
 
 #include <algorithm>
@@ -12,7 +16,8 @@ namespace mapfkc::planner {
 
 /// The index of the first element e of `list` with !before(e, key).
 template <typename T, typename Key, typename Before>
-std::size_t first_not_before(std::span<const T> list, const Key& key, Before before) {
+[[gnu::always_inline]] inline std::size_t first_not_before(std::span<const T> list, const Key& key,
+                                                           Before before) {
   std::size_t n = list.size();
   if (n == 0) return 0;
   const T* base = list.data();
@@ -27,8 +32,9 @@ std::size_t first_not_before(std::span<const T> list, const Key& key, Before bef
 /// The same, galloping from `start` (a guess of the answer) toward it: a
 /// few probes near the guess instead of a search over the whole list.
 template <typename T, typename Key, typename Before>
-std::size_t first_not_before_from(std::span<const T> list, const Key& key, Before before,
-                                  std::size_t start) {
+[[gnu::always_inline]] inline std::size_t first_not_before_from(std::span<const T> list,
+                                                                const Key& key, Before before,
+                                                                std::size_t start) {
   const std::size_t n = list.size();
   std::size_t at = std::min(start, n);
   std::size_t step = 1;
