@@ -54,7 +54,8 @@ void Sipp::reset(std::size_t state_count) {
   }
   nodes_.clear();
   open_.clear();
-  lists_used_ = 0;
+  block_ = 0;
+  filled_ = 0;
 }
 
 // Push, step by step: find the state's windows near the new one, cut away
@@ -196,20 +197,33 @@ void Sipp::reset(std::size_t state_count) {
   *open_room(slot, at, 1) = w;
 }
 
-// The slot's inline windows moved to a list of their own, in storage kept
-// from earlier searches where there is some, with room for eight windows
-// at first, so that a new list does not grow again at once.
+// The slot's inline windows moved to a list of their own, with room for
+// eight windows at first, so that a new list does not grow again at once.
 void Sipp::list_windows(Slot& slot) {
   constexpr std::size_t kFirstCapacity = 8;
   const std::size_t count = slot.inline_count();
-  if (lists_used_ == lists_.size()) lists_.emplace_back();
-  std::vector<Window>& storage = lists_[lists_used_];
-  if (storage.size() < kFirstCapacity) storage.resize(kFirstCapacity);
+  Window* storage = take_windows(kFirstCapacity);
   // Copied before the list view takes the inline windows' place.
-  std::copy(slot.inline_windows, slot.inline_windows + count, storage.begin());
-  slot.where = static_cast<std::int32_t>(lists_used_++);
-  slot.list = ListView{storage.data(), static_cast<std::uint32_t>(count),
-                       static_cast<std::uint32_t>(storage.size())};
+  std::copy(slot.inline_windows, slot.inline_windows + count, storage);
+  slot.where = 0;
+  slot.list = ListView{storage, static_cast<std::uint32_t>(count),
+                       static_cast<std::uint32_t>(kFirstCapacity)};
+}
+
+// `count` places after the last taken, in the first block from there with
+// room (a new one, of at least that many, past the last block).
+Sipp::Window* Sipp::take_windows(std::size_t count) {
+  while (block_ < blocks_.size() && filled_ + count > blocks_[block_].size) {
+    ++block_;
+    filled_ = 0;
+  }
+  if (block_ == blocks_.size()) {
+    const std::size_t size = std::max(kBlockWindows, count);
+    blocks_.push_back(WindowBlock{std::make_unique_for_overwrite<Window[]>(size), size});
+  }
+  Window* taken = blocks_[block_].windows.get() + filled_;
+  filled_ += count;
+  return taken;
 }
 
 // Room for `count` windows at `at` in a listed slot, the windows from
@@ -218,10 +232,17 @@ Sipp::Window* Sipp::open_room(Slot& slot, std::size_t at, std::size_t count) {
   ListView& list = slot.list;
   const std::size_t size = list.size + count;
   if (size > list.capacity) {
-    std::vector<Window>& storage = lists_[static_cast<std::size_t>(slot.where)];
-    storage.resize(std::max(size, 2 * storage.size()));  // keeps the windows
-    list.data = storage.data();
-    list.capacity = static_cast<std::uint32_t>(storage.size());
+    const std::size_t capacity = std::max<std::size_t>(size, 2 * list.capacity);
+    const std::size_t more = capacity - list.capacity;
+    const bool last = blocks_[block_].windows.get() + filled_ == list.data + list.capacity;
+    if (last && filled_ + more <= blocks_[block_].size) {
+      filled_ += more;  // the last list taken: it grows in place
+    } else {
+      Window* moved = take_windows(capacity);
+      std::copy(list.data, list.data + list.size, moved);
+      list.data = moved;
+    }
+    list.capacity = static_cast<std::uint32_t>(capacity);
   }
   for (std::size_t k = list.size; k-- > at;) list.data[k + count] = list.data[k];
   list.size = static_cast<std::uint32_t>(size);

@@ -7,6 +7,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <utility>
@@ -82,17 +83,17 @@ class Sipp {
   };
   // Per state, one cache line: up to two windows inline (the usual case),
   // else a list of them, whose place the slot keeps where the inline
-  // windows were: reading it needs no second lookup in lists_ (at a
-  // thousand agents that lookup missed the cache more than any other
+  // windows were: reading it needs no second lookup (at a thousand agents
+  // a lookup in a table of lists missed the cache more than any other
   // load). Valid where stamp == search_, so nothing is cleared between
   // searches. It also keeps the state's heuristic, asked when the state
   // got its first window: six in ten of the nodes opened are of a state
   // opened before in the same search, and the slot is in cache by then.
   static constexpr int kInline = 2;
-  // A listed slot's windows: the first `size` of lists_[where], whose
-  // length is the list's capacity. Kept in the slot, so that adding a
-  // window reads no vector header in lists_ (a cache miss per push into a
-  // listed state at a thousand agents) unless the list must grow.
+  // A listed slot's windows: the first `size` of `capacity` places taken
+  // from the window blocks. Kept in the slot, so that adding a window
+  // reads nothing else (a vector header per list was a cache miss per
+  // push into a listed state at a thousand agents).
   struct ListView {
     Window* data;
     std::uint32_t size;
@@ -101,10 +102,10 @@ class Sipp {
   struct alignas(64) Slot {
     union {
       Window inline_windows[kInline];  // while not listed(): inline_count() in use
-      ListView list;                   // while listed(): lists_[where]'s
+      ListView list;                   // while listed()
     };
     std::uint32_t stamp;
-    std::int32_t where;  // >= 0: the windows are lists_[where]; else -1 - where are inline
+    std::int32_t where;  // 0: the windows are `list`; else -1 - where are inline
     double h;            // once the state has a window
     bool listed() const { return where >= 0; }
     bool reached() const { return where != -1; }
@@ -128,6 +129,7 @@ class Sipp {
   bool push_few(const SearchNode& s, std::int32_t parent, Slot& slot, std::span<const Window> list,
                 WindowIt first, WindowIt last, const Near& n);
   void list_windows(Slot& slot);
+  Window* take_windows(std::size_t count);
   Window* open_room(Slot& slot, std::size_t at, std::size_t count);
   void close_room(Slot& slot, std::size_t at, std::size_t count);
   Slot& slot_for_search(std::uint32_t state);
@@ -155,8 +157,22 @@ class Sipp {
   }
   void prefetch_windows(std::uint32_t state) const;  // a slot's list, if it has one
   ZeroedArray<Slot> slots_;                          // stamps 0: empty
-  std::vector<std::vector<Window>> lists_;           // listed slots' storage; reused
-  std::size_t lists_used_ = 0;
+  // The lists' places, taken in order from blocks kept between searches:
+  // a new list goes where the last one ended, beside lines just written,
+  // not into storage an earlier search last touched (a vector per list,
+  // whose first store missed the cache: 3.5 % of a thousand-agent run),
+  // and the blocks hold what one search needs, where each vector kept the
+  // largest capacity any search gave it (peak RSS at a thousand agents
+  // 267 -> 132 MiB). A list that grows takes new places, or extends in
+  // place when it is the last taken.
+  struct WindowBlock {
+    std::unique_ptr<Window[]> windows;
+    std::size_t size;
+  };
+  static constexpr std::size_t kBlockWindows = std::size_t{1} << 16;
+  std::vector<WindowBlock> blocks_;
+  std::size_t block_ = 0;   // the block being filled
+  std::size_t filled_ = 0;  // its places taken
   std::uint32_t search_ = 0;
   double resolution_s_ = 0.0;
   double weight_ = 1.0;
