@@ -112,6 +112,7 @@ void IntervalLists::spread_around(std::size_t cell) {
   }
   // The array grows by room for half of each list's length again, and one
   // place more per list (so an empty cell's first interval needs no move).
+  // `used` is the whole array's: the loop's last block was all of it.
   std::size_t room = 0;
   for (std::size_t c = 0; c < cells; ++c) room += count(c) / 2 + 1;
   const std::uint32_t size = checked_index(used + room);
