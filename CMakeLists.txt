@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(MAPFKC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MAPFKC_SANITIZE_THREAD "Build with ThreadSanitizer" OFF)
 option(MAPFKC_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(MAPFKC_TESTS "Build the tests" ON)
 # OFF: everything but the drawing commands (render, heatmap, chart, report,
@@ -40,6 +41,11 @@ function(mapfkc_warnings target)
     $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 endfunction()
 
+if(MAPFKC_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+
 if(MAPFKC_FUZZ)
   # Only the readers are fuzzed; everything they link is instrumented.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
@@ -58,6 +64,8 @@ add_subdirectory(generate)
 add_subdirectory(planner)
 add_subdirectory(execute)
 add_subdirectory(validator)
+add_subdirectory(review)
+add_subdirectory(bench)
 if(MAPFKC_RENDER)
   add_subdirectory(render)
 endif()

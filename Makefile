@@ -17,6 +17,9 @@ DEMO_DEPS := g++ cmake pkg-config make libopencv-dev libosmesa6-dev nlohmann-jso
 TEST_DEPS := doctest-dev ffmpeg chromium libxml2-utils python3-dev pybind11-dev python3-numpy \
              python3-pytest
 FUZZ_DEPS := clang libclang-rt-14-dev
+LINT_DEPS := clang-format clang-tidy
+# `pip install .` offline: Debian's pip, setuptools and wheel, in a venv.
+PIP_DEPS := python3-pip python3-setuptools python3-wheel python3-venv
 # Node for the browser test, from Debian, only where no node/npm is installed.
 NODE_DEPS := nodejs npm
 BROWSER_TESTS := tests/browser
@@ -30,10 +33,11 @@ LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
 # The Python module is built for Debian's interpreter, whose packages
 # (pybind11, numpy, pytest) TEST_DEPS installs.
 PYTHON ?= /usr/bin/python3
-TEST_CONFIG := -DMAPFKC_TESTS=ON -DMAPFKC_PYTHON=ON -DPython3_EXECUTABLE=$(PYTHON)
+TEST_CONFIG := -DMAPFKC_TESTS=ON -DMAPFKC_PYTHON=ON -DPython3_EXECUTABLE=$(PYTHON) \
+               -DCMAKE_EXPORT_COMPILE_COMMANDS=ON
 
-.PHONY: all deps demo-deps node-deps fuzz-deps build build-demo demo test test-debug test-asan \
-        test-lean fuzz fuzz-build format clean
+.PHONY: all deps demo-deps node-deps fuzz-deps lint-deps pip-deps pip-check build build-demo demo test test-debug \
+        test-asan test-tsan test-lean fuzz fuzz-build format lint clean
 
 all: build
 
@@ -72,6 +76,26 @@ $(BROWSER_TESTS)/node_modules/.package-lock.json: $(BROWSER_TESTS)/package.json 
 fuzz-deps:
 	$(call install_missing,$(FUZZ_DEPS))
 
+lint-deps:
+	$(call install_missing,$(LINT_DEPS))
+
+pip-deps:
+	$(call install_missing,$(PIP_DEPS))
+
+# `pip install .` as a Python user runs it, offline (pyproject.toml), into a
+# fresh venv that sees Debian's numpy; then the installed module judges a plan
+# as `mapfkc validate` does.
+PIP_VENV := build-pip/venv
+pip-check: deps pip-deps
+	rm -rf $(PIP_VENV)
+	$(PYTHON) -m venv --system-site-packages $(PIP_VENV)
+	CMAKE_BUILD_PARALLEL_LEVEL=$(JOBS) $(PIP_VENV)/bin/pip install --no-build-isolation --no-index -q .
+	cd /tmp && $(CURDIR)/$(PIP_VENV)/bin/python -c "import mapfkc, sys; \
+	  r = mapfkc.validate(mapfkc.read_plan(sys.argv[1])); \
+	  assert r.valid, r; assert mapfkc.__file__.startswith('$(CURDIR)/$(PIP_VENV)/'), mapfkc.__file__; \
+	  print('pip install: mapfkc', mapfkc.__version__, 'from', mapfkc.__file__)" \
+	  $(CURDIR)/tests/data/validator/spec_example.json
+
 # Everything, tests and the Python module included.
 build: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(TEST_CONFIG) $(LAUNCHER) >/dev/null
@@ -101,6 +125,19 @@ test-asan: deps
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  ctest --test-dir build-asan -j$(JOBS) --output-on-failure
 
+# The threaded code under ThreadSanitizer: the parallel bench runs (bench -j)
+# and the tests that run them. The Python module's threads need an
+# instrumented interpreter, so its thread test stays in the Release suite.
+TSAN_TESTS := test_bench test_cli
+TSAN_REGEX := parallel runs call every task|bench -j 2 gives the rows of -j 1
+test-tsan: deps
+	@cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMAPFKC_SANITIZE_THREAD=ON \
+	  -DMAPFKC_TESTS=ON -DMAPFKC_PYTHON=OFF -DMAPFKC_RENDER=OFF -DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON \
+	  $(LAUNCHER) >/dev/null
+	@cmake --build build-tsan -j$(JOBS) --target mapfkc $(TSAN_TESTS)
+	TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 \
+	  ctest --test-dir build-tsan -j$(JOBS) --output-on-failure -R '$(TSAN_REGEX)'
+
 # Without the drawing module, as on a machine without OpenCV and OSMesa
 # (their CMake and pkg-config files are not even looked for).
 test-lean: deps
@@ -121,5 +158,16 @@ fuzz: fuzz-build
 format:
 	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
 
+# Every C++ file as clang-format writes it, and clang-tidy's checks
+# (.clang-tidy) over every source of the parts and the CLI, read from the
+# Release build's compile commands.
+LINT_SOURCES = $$(git ls-files '*/src/*.cpp' | grep -v '^tests/')
+lint: lint-deps build
+	@clang-format --dry-run -Werror $$(git ls-files '*.cpp' '*.hpp')
+	@echo "clang-format: $$(git ls-files '*.cpp' '*.hpp' | wc -l) files as formatted"
+	@run-clang-tidy -quiet -p $(BUILD) -j $(JOBS) -extra-arg=-Wno-unknown-warning-option \
+	  $(LINT_SOURCES) > $(BUILD)/clang-tidy.log 2>&1 || { grep -E 'warning:|error:' $(BUILD)/clang-tidy.log; exit 1; }
+	@echo "clang-tidy: $$(echo $(LINT_SOURCES) | wc -w) sources clean"
+
 clean:
-	rm -rf build build-debug build-asan build-fuzz build-lean
+	rm -rf build build-debug build-asan build-tsan build-fuzz build-lean

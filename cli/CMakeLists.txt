@@ -10,8 +10,6 @@ find_package(Threads REQUIRED)
 
 add_executable(mapfkc
   src/main.cpp
-  src/bench_csv.cpp
-  src/bench_runner.cpp
   src/cli_common.cpp
   src/command_bench.cpp
   src/command_convert.cpp
@@ -22,12 +20,12 @@ add_executable(mapfkc
   src/junit_report.cpp
   src/import_flags.cpp
   src/draw_module.cpp
-  src/parallel_runs.cpp
+  src/command_report.cpp
 )
 target_compile_definitions(mapfkc PRIVATE MAPFKC_VERSION="${PROJECT_VERSION}"
   MAPFKC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" MAPFKC_DRAW_MODULE_DIR="${MAPFKC_DRAW_MODULE_DIR}")
 target_link_libraries(mapfkc PRIVATE mapfkc::format mapfkc::import mapfkc::generate mapfkc::planner
-  mapfkc::execute mapfkc::validator CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS})
+  mapfkc::execute mapfkc::validator mapfkc::review mapfkc::bench CLI11::CLI11 Threads::Threads ${CMAKE_DL_LIBS})
 mapfkc_warnings(mapfkc)
 # The binary sits at build/mapfkc, where the Makefile and the docs look.
 set_target_properties(mapfkc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -53,13 +51,13 @@ add_library(mapfkc_draw MODULE
   src/command_demo.cpp
   src/command_heatmap.cpp
   src/command_render.cpp
-  src/command_report.cpp
   src/import_flags.cpp
+  src/review_pictures.cpp
 )
 target_compile_definitions(mapfkc_draw PRIVATE MAPFKC_VERSION="${PROJECT_VERSION}"
   MAPFKC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(mapfkc_draw PRIVATE mapfkc::format mapfkc::import mapfkc::planner mapfkc::validator
-  mapfkc::render CLI11::CLI11)
+  mapfkc::review mapfkc::bench mapfkc::render CLI11::CLI11)
 target_link_options(mapfkc_draw PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
 set_target_properties(mapfkc_draw PROPERTIES PREFIX "" OUTPUT_NAME mapfkc-draw
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON

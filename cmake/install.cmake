@@ -1,5 +1,5 @@
 # Installing mapfkc: the libraries mapfkc::format, ::import, ::generate,
-# ::planner, ::execute, ::validator and ::render (without it when MAPFKC_RENDER is OFF)
+# ::planner, ::execute, ::validator, ::review and ::render (without it when MAPFKC_RENDER is OFF)
 # with their public headers, and a CMake package
 # (find_package(mapfkc 0.2 REQUIRED COMPONENTS validator)) whose components
 # are those libraries. Each component's find_dependency() calls are derived
@@ -11,7 +11,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(MAPFKC_COMPONENTS format import generate planner execute validator)  # dependencies first
+set(MAPFKC_COMPONENTS format import generate planner execute validator review bench)  # dependencies first
 if(MAPFKC_RENDER)
   list(APPEND MAPFKC_COMPONENTS render)
 endif()
@@ -57,9 +57,18 @@ foreach(component ${MAPFKC_COMPONENTS})
   target_include_directories(${target} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   install(TARGETS ${target} EXPORT mapfkc-${component}-targets COMPONENT development
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # Every public header, unless the part names those a user needs
+  # (MAPFKC_PUBLIC_HEADERS, relative to include/mapfkc/<part>/).
   get_target_property(source_dir ${target} SOURCE_DIR)
-  install(DIRECTORY ${source_dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-    COMPONENT development)
+  get_target_property(public_headers ${target} MAPFKC_PUBLIC_HEADERS)
+  if(public_headers)
+    list(TRANSFORM public_headers PREPEND ${source_dir}/include/mapfkc/${component}/)
+    install(FILES ${public_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mapfkc/${component}
+      COMPONENT development)
+  else()
+    install(DIRECTORY ${source_dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+      COMPONENT development)
+  endif()
   install(EXPORT mapfkc-${component}-targets NAMESPACE mapfkc::
     DESTINATION ${MAPFKC_CMAKE_DIR} COMPONENT development)
 

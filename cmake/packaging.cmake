@@ -11,6 +11,19 @@ set(CPACK_PACKAGE_CONTACT "mapfkc maintainers <mapfkc@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
   "Multi-agent path finding with kinematic constraints: planner, validator, renderer")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+# The licence: SPDX Apache-2.0. Each package carries Debian's machine-readable
+# copyright file naming it (the full text is Debian's common-licenses copy).
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+foreach(component runtime development python)
+  if(component STREQUAL "python" AND NOT MAPFKC_PYTHON)
+    continue()
+  endif()
+  set(package_runtime mapfkc)
+  set(package_development libmapfkc-dev)
+  set(package_python python3-mapfkc)
+  install(FILES ${PROJECT_SOURCE_DIR}/cmake/copyright
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/${package_${component}} COMPONENT ${component})
+endforeach()
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_COMPONENTS_ALL runtime development)

@@ -13,18 +13,11 @@ add_library(mapfkc_render STATIC
   src/heatmap.cpp
   src/gl_program.cpp
   src/grid_raster.cpp
-  src/html_text.cpp
   src/line_plot.cpp
   src/motion_sampler.cpp
   src/osmesa_context.cpp
   src/output_file.cpp
   src/replay_frames.cpp
-  src/output_folder.cpp
-  src/review.cpp
-  src/review_page.cpp
-  src/review_replay.cpp
-  src/review_sheet.cpp
-  src/review_table.cpp
   src/scene_renderer.cpp
   src/sheet.cpp
   src/text_drawing.cpp
@@ -34,19 +27,6 @@ add_library(mapfkc_render STATIC
 )
 add_library(mapfkc::render ALIAS mapfkc_render)
 
-# The review page's CSS and script live as files in page/ and are compiled in
-# as string constants (mapfkc_render_page/page_assets.hpp).
-set(page_files ${CMAKE_CURRENT_SOURCE_DIR}/page/review.css ${CMAKE_CURRENT_SOURCE_DIR}/page/review.js
-  ${CMAKE_CURRENT_SOURCE_DIR}/page/replay_motion.js ${CMAKE_CURRENT_SOURCE_DIR}/page/replay.js)
-set(page_header ${CMAKE_CURRENT_BINARY_DIR}/generated/mapfkc_render_page/page_assets.hpp)
-add_custom_command(OUTPUT ${page_header}
-  COMMAND ${CMAKE_COMMAND} "-DINPUTS=${page_files}" -DOUT=${page_header}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/page/embed.cmake
-  DEPENDS ${page_files} ${CMAKE_CURRENT_SOURCE_DIR}/page/embed.cmake
-  COMMENT "Embedding the review page's CSS and script"
-  VERBATIM)
-target_sources(mapfkc_render PRIVATE ${page_header})
-target_include_directories(mapfkc_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_include_directories(mapfkc_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # libOSMesa carries the whole GL API itself; linking libGL beside it would

@@ -32,9 +32,9 @@ std::string number(double v) {
   return s;
 }
 
-std::vector<std::string> maps_in_order(const std::vector<BenchRow>& rows) {
+std::vector<std::string> maps_in_order(const std::vector<bench::BenchRow>& rows) {
   std::vector<std::string> maps;
-  for (const BenchRow& r : rows) {
+  for (const bench::BenchRow& r : rows) {
     if (std::find(maps.begin(), maps.end(), r.map) == maps.end()) maps.push_back(r.map);
   }
   return maps;
@@ -42,7 +42,7 @@ std::vector<std::string> maps_in_order(const std::vector<BenchRow>& rows) {
 
 }  // namespace
 
-void write_bench_plot(const std::vector<BenchRow>& rows, const BenchConfig& config,
+void write_bench_plot(const std::vector<bench::BenchRow>& rows, const bench::BenchConfig& config,
                       const std::filesystem::path& out_png) {
   const Model& model = config.model;
   std::vector<render::PlotPanel> panels;
@@ -52,7 +52,7 @@ void write_bench_plot(const std::vector<BenchRow>& rows, const BenchConfig& conf
     // baselines first, then the same plans run by the executor.
     std::map<std::pair<bool, double>, SeriesMeans> fixed;
     int agents = 0;
-    for (const BenchRow& r : rows) {
+    for (const bench::BenchRow& r : rows) {
       if (r.map != map) continue;
       agents = r.agents;
       const bool one_speed = r.mode != "kinematic";

@@ -7,14 +7,14 @@
 #include <filesystem>
 #include <vector>
 
-#include "bench_runner.hpp"
+#include "mapfkc/bench/bench_runner.hpp"
 
 namespace mapfkc::cli {
 
 /// One pair of panels per map, in the order the maps first appear in
 /// `rows` (so rows merged from CSVs plot as well); config.model names the
 /// setting in the panel titles.
-void write_bench_plot(const std::vector<BenchRow>& rows, const BenchConfig& config,
+void write_bench_plot(const std::vector<bench::BenchRow>& rows, const bench::BenchConfig& config,
                       const std::filesystem::path& out_png);
 
 }  // namespace mapfkc::cli

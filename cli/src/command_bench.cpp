@@ -5,15 +5,15 @@
 #include <iostream>
 #include <sstream>
 
-#include "bench_csv.hpp"
 #include "bench_plot.hpp"
-#include "bench_runner.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "draw_module.hpp"
+#include "mapfkc/bench/bench_csv.hpp"
+#include "mapfkc/bench/bench_runner.hpp"
+#include "mapfkc/bench/parallel_runs.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
-#include "parallel_runs.hpp"
 
 namespace mapfkc::cli {
 namespace {
@@ -44,24 +44,24 @@ std::string clock_text(double seconds) {
   return out.str();
 }
 
-void show_progress(const BenchProgress& p) {
+void show_progress(const bench::BenchProgress& p) {
   const double left = p.done == 0 ? 0.0
                                   : p.elapsed_s / static_cast<double>(p.done) *
                                         static_cast<double>(p.total - p.done);
   std::cerr << "\r[" << p.done << "/" << p.total << "] " << clock_text(p.elapsed_s) << " elapsed, ~"
             << clock_text(left) << " left";
   if (p.last) {
-    std::cerr << "  " << p.last->map << " #" << p.last->instance << " " << bench_run_label(*p.last)
-              << "   ";
+    std::cerr << "  " << p.last->map << " #" << p.last->instance << " "
+              << bench::bench_run_label(*p.last) << "   ";
   }
   if (p.done == p.total) std::cerr << "\n";
   std::cerr.flush();
 }
 
-BenchConfig grid_config(const BenchFlags& f) {
+bench::BenchConfig grid_config(const BenchFlags& f) {
   if (f.maps.empty()) throw InputError("--map", "", "give at least one .map file (or --merge)");
   if (f.agents.empty()) throw InputError("--agents", "", "give the agents per instance");
-  BenchConfig config;
+  bench::BenchConfig config;
   for (const std::string& m : f.maps) config.maps.emplace_back(m);
   config.agents = f.agents;
   config.instances = f.instances;
@@ -74,8 +74,8 @@ BenchConfig grid_config(const BenchFlags& f) {
   config.model = f.model.apply(Model{});
   config.time_limit_s = f.time_limit_s;
   config.arrival_resolution_s = f.arrival_resolution_s;
-  config.shard = parse_shard(f.shard);
-  config.jobs = f.jobs > 0 ? f.jobs : available_cores();
+  config.shard = bench::parse_shard(f.shard);
+  config.jobs = f.jobs > 0 ? f.jobs : bench::available_cores();
   for (double step : config.speed_steps) {
     if (!(step > 0.0) || step > config.model.v_max) {
       throw InputError("--speed-steps", "",
@@ -110,22 +110,22 @@ void check_outputs(const BenchFlags& f) {
 
 // Writes the CSV and the plot, prints the one-line summary; the counts of
 // unsolved and infeasible runs decide the exit code.
-bool write_outputs(const std::vector<BenchRow>& rows, const BenchConfig& config,
+bool write_outputs(const std::vector<bench::BenchRow>& rows, const bench::BenchConfig& config,
                    const BenchFlags& f) {
   std::size_t solved = 0;
   std::size_t invalid = 0;
   double runtime = 0;
-  for (const BenchRow& r : rows) {
+  for (const bench::BenchRow& r : rows) {
     solved += r.solved ? 1 : 0;
     runtime += r.runtime_s;
     if (!r.valid) {
       ++invalid;
       std::cerr << "mapfkc bench: error: infeasible plan: " << r.map << " instance " << r.instance
-                << " seed " << r.seed << " " << bench_run_label(r) << ": " << r.violations
+                << " seed " << r.seed << " " << bench::bench_run_label(r) << ": " << r.violations
                 << " violations\n";
     }
   }
-  if (!f.csv.empty()) write_text_file_atomic(f.csv, format_bench_csv(rows));
+  if (!f.csv.empty()) write_text_file_atomic(f.csv, bench::format_bench_csv(rows));
   if (!f.plot.empty()) write_bench_plot(rows, config, f.plot);
   std::cout << rows.size() << " runs: " << solved << " solved, " << invalid
             << " infeasible, planner time " << std::fixed << std::setprecision(2) << runtime
@@ -137,17 +137,17 @@ bool write_outputs(const std::vector<BenchRow>& rows, const BenchConfig& config,
 }
 
 int run_grid(const BenchFlags& f) {
-  const BenchConfig config = grid_config(f);
+  const bench::BenchConfig config = grid_config(f);
   check_outputs(f);
   const bool terminal = stderr_is_terminal();
   if (terminal) {
-    const auto [first, last] = shard_range(bench_run_count(config), config.shard);
+    const auto [first, last] = bench::shard_range(bench::bench_run_count(config), config.shard);
     std::cerr << "mapfkc bench: runs " << first + 1 << "-" << last << " of "
-              << bench_run_count(config) << " (shard " << f.shard << "), " << config.jobs
+              << bench::bench_run_count(config) << " (shard " << f.shard << "), " << config.jobs
               << " at a time\n";
   }
-  const std::vector<BenchRow> rows =
-      run_bench(config, terminal ? show_progress : std::function<void(const BenchProgress&)>{});
+  const std::vector<bench::BenchRow> rows = bench::run_bench(
+      config, terminal ? show_progress : std::function<void(const bench::BenchProgress&)>{});
   return write_outputs(rows, config, f) ? 0 : 1;
 }
 
@@ -155,8 +155,8 @@ int run_grid(const BenchFlags& f) {
 // and written (the rows' own verdicts are in the summary line).
 int run_merge(const BenchFlags& f) {
   check_outputs(f);
-  const std::vector<BenchRow> rows = merge_bench_csvs(f.merge);
-  BenchConfig titles;  // the plot's titles name the model only
+  const std::vector<bench::BenchRow> rows = bench::merge_bench_csvs(f.merge);
+  bench::BenchConfig titles;  // the plot's titles name the model only
   titles.model = f.model.apply(Model{});
   write_outputs(rows, titles, f);
   return 0;

@@ -13,8 +13,9 @@
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/planner/planner.hpp"
-#include "mapfkc/render/review.hpp"
+#include "mapfkc/review/review.hpp"
 #include "mapfkc/validator/validator.hpp"
+#include "review_pictures.hpp"
 
 namespace mapfkc::cli {
 namespace fs = std::filesystem;
@@ -48,9 +49,9 @@ int run_demo(const DemoFlags& flags) {
   const fs::path instance_path =
       flags.instance.empty() ? default_instance() : fs::path(flags.instance);
   // Every option is checked before any work, so that a bad one leaves nothing.
-  render::VideoOptions video;
-  std::tie(video.width, video.height) = parse_size(flags.size, "--size");
-  render::check_video_options(video);
+  ReviewPictureSettings pictures;
+  std::tie(pictures.width, pictures.height) = parse_size(flags.size, "--size");
+  check_review_pictures(pictures);
   planner::PlannerOptions options;
   options.speed_step = flags.speed_step;
   options.heuristic = parse_heuristic(flags.heuristic);
@@ -76,15 +77,17 @@ int run_demo(const DemoFlags& flags) {
             << report.violation_total() << " violations\n";
 
   // The review folder draws the video and the chart once; out/ gets copies.
-  render::ReviewOptions review;
+  review::ReviewOptions review;
   review.title = "the demo plan (" + instance_path.filename().string() + ")";
-  review.video = video;  // checked above, before any work
-  const render::ReviewFiles written =
-      render::write_review(planned.plan, report, review, out / "report");
-  const render::VideoStats& stats = written.video;
+  ReviewPictureStats stats;
+  const fs::path index = review::write_review(
+      planned.plan, report, review, out / "report",
+      [&](const fs::path& folder, review::ReviewPageAssets& assets) {
+        stats = draw_review_pictures(planned.plan, report, pictures, folder, assets);
+      });
   for (const std::string& w : stats.warnings) std::cerr << "mapfkc demo: warning: " << w << "\n";
-  std::cout << "rendered " << stats.frames << " frames (" << stats.codec << ") in "
-            << std::setprecision(1) << stats.wall_s << " s\n";
+  std::cout << "rendered " << stats.video_frames << " frames (" << stats.video_codec << ") in "
+            << std::setprecision(1) << stats.video_wall_s << " s\n";
   copy_atomic(out / "report" / "replay.mp4", out / "replay.mp4");
   copy_atomic(out / "report" / "chart.png", out / "chart.png");
 
@@ -93,8 +96,8 @@ int run_demo(const DemoFlags& flags) {
             << "  " << (out / "report.json").string() << "  the validation report\n"
             << "  " << (out / "replay.mp4").string() << "   the replay video\n"
             << "  " << (out / "chart.png").string() << "    the velocity profiles of "
-            << written.chart.agents.size() << " agents\n"
-            << "  " << written.index.string()
+            << stats.chart_agents << " agents\n"
+            << "  " << index.string()
             << "  the review page: verdict, violations, video, chart, sheet, heatmap\n";
   return report.valid && planned.unsolved_ids.empty() ? 0 : 1;
 }

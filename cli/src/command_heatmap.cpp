@@ -40,7 +40,7 @@ int run_heatmap(const HeatmapFlags& f) {
   options.cell_px = f.cell_px;
   Plan plan = f.import.load(f.plan);
   apply_model_flags(f.model, plan);
-  const render::HeatmapInfo info = render::render_heatmap(plan, options, f.out);
+  const HeatmapInfo info = render::render_heatmap(plan, options, f.out);
   char busiest[32];
   std::snprintf(busiest, sizeof busiest, "%.2f", info.max_seconds);
   std::cout << "wrote " << f.out << ": " << f.what << " heatmap, " << info.width << "x"

@@ -132,7 +132,7 @@ int run_render(const RenderFlags& f) {
 
   if (!f.sheet.empty()) {
     if (!report) throw InputError("--sheet", "", "needs a --report to show");
-    const render::SheetInfo sheet =
+    const SheetInfo sheet =
         render::render_violation_sheet(plan, *report, render::SheetOptions{}, f.sheet);
     std::cout << "wrote " << f.sheet << ": " << sheet.tiles.size() << " violation episodes";
     if (sheet.more > 0) std::cout << " (and " << sheet.more << " more)";

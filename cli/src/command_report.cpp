@@ -1,8 +1,10 @@
 // `mapfkc report`: a review folder for a plan — DIR/index.html with the
-// verdict, the summary and the violation table beside the replay video and
-// the velocity chart, the violation sheet and the heatmap, all files local
-// (issue 15). The plan (or an imported one) is judged here unless --report
-// gives its validation report.
+// verdict, the summary, the canvas replay and the violation table beside the
+// replay video, the velocity chart, the violation sheet and the heatmap, all
+// files local. The plan (or an imported one) is judged here unless --report
+// gives its validation report. The page is the binary's own; the pictures
+// come from the drawing module, and a build without it writes the page
+// without them and says so.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,13 +13,14 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "draw_module.hpp"
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
-#include "mapfkc/render/review.hpp"
+#include "mapfkc/review/review.hpp"
 #include "mapfkc/validator/validator.hpp"
 
 namespace mapfkc::cli {
@@ -39,7 +42,7 @@ struct ReportFlags {
 
 /// `value` with every string and key that is not UTF-8 escaped (printable()):
 /// an importer copies the file's name into the plan's metadata, and the page
-/// embeds that as JSON, which must be UTF-8 (issue 26, item 5).
+/// embeds that as JSON, which must be UTF-8.
 Json valid_utf8(const Json& value) {
   if (value.is_string()) {
     const std::string& text = value.get_ref<const std::string&>();
@@ -82,10 +85,17 @@ Report report_for(const Plan& plan, const ReportFlags& f) {
 }
 
 int run_report(const ReportFlags& f) {
-  render::ReviewOptions options;
-  std::tie(options.video.width, options.video.height) = parse_size(f.size, "--size");
-  options.video.fps = f.fps;
-  options.video.speed = f.speed;
+  ReviewPictureSettings pictures;
+  std::tie(pictures.width, pictures.height) = parse_size(f.size, "--size");
+  pictures.fps = f.fps;
+  pictures.speed = f.speed;
+  const ReviewPictureDrawer drawer = review_picture_drawer();
+  if (drawer.check) {
+    drawer.check(pictures);  // before any work
+  } else if (f.video == "on") {
+    throw DrawModuleError("--video on: " + drawer.missing);
+  }
+  review::ReviewOptions options;
   options.lead_s = f.lead;
   // The page and its JSON need valid UTF-8; a file name need not be one.
   options.title = printable(std::filesystem::path(f.plan).filename().string(), 200);
@@ -98,17 +108,30 @@ int run_report(const ReportFlags& f) {
     plan.map.file.replace_filename(printable(name, name.size() * 4 + 4));
   }
   const Report report = report_for(plan, f);
-  options.write_video =
-      f.video.empty() ? plan.agents.size() <= render::kVideoByDefaultMaxAgents : f.video == "on";
-  const render::ReviewFiles files = render::write_review(plan, report, options, f.out);
-  for (const std::string& warning : files.video.warnings)
+  pictures.video =
+      f.video.empty() ? plan.agents.size() <= review::kVideoByDefaultMaxAgents : f.video == "on";
+  ReviewPictureStats drawn;
+  const std::filesystem::path index = review::write_review(
+      plan, report, options, f.out,
+      [&](const std::filesystem::path& folder, review::ReviewPageAssets& assets) {
+        if (drawer.draw) {
+          drawn = drawer.draw(plan, report, pictures, folder, assets);
+        } else {
+          assets.pictures_missing = drawer.missing;
+        }
+      });
+  for (const std::string& warning : drawn.warnings)
     std::cerr << "mapfkc report: warning: " << warning << "\n";
-  std::cout << "wrote " << files.index.string() << ": "
-            << (report.valid ? "feasible" : "INFEASIBLE") << ", " << report.violation_total()
-            << (report.violation_total() == 1 ? " violation" : " violations") << "; "
-            << (options.write_video ? std::to_string(files.video.frames) + " frames of video"
-                                    : std::string("no video"))
-            << ", a chart of " << files.chart.agents.size() << " agents\n";
+  std::cout << "wrote " << index.string() << ": " << (report.valid ? "feasible" : "INFEASIBLE")
+            << ", " << report.violation_total()
+            << (report.violation_total() == 1 ? " violation" : " violations") << "; ";
+  if (drawer.draw) {
+    std::cout << (pictures.video ? std::to_string(drawn.video_frames) + " frames of video"
+                                 : std::string("no video"))
+              << ", a chart of " << drawn.chart_agents << " agents\n";
+  } else {
+    std::cout << "no pictures: " << drawer.missing << "\n";
+  }
   return report.valid ? 0 : 1;
 }
 
@@ -138,7 +161,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
       ->check(positive_number());
   cmd->add_option("--video", flags->video,
                   "Write replay.mp4 beside the page's own replay: on|off (default on up to " +
-                      std::to_string(render::kVideoByDefaultMaxAgents) + " agents, off above)")
+                      std::to_string(review::kVideoByDefaultMaxAgents) + " agents, off above)")
       ->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--lead", flags->lead,
                   "Plan seconds shown before a violation when its row is clicked (default 3)")

@@ -91,9 +91,21 @@ void add_drawing_command_summaries(CLI::App& app) {
     app.add_subcommand(std::string(c.name), std::string(c.summary) + note)->allow_extras();
 }
 
+ReviewPictureDrawer review_picture_drawer() {
+  ReviewPictureDrawer drawer;
+#ifdef MAPFKC_NO_DRAW_MODULE
+  drawer.missing = "this mapfkc is built without the drawing module (-DMAPFKC_RENDER=OFF)";
+#else
+  void* handle = open_checked_module();
+  drawer.check = symbol<ReviewPictureDrawer::Check>(handle, "mapfkc_draw_check_review_pictures");
+  drawer.draw = symbol<ReviewPictureDrawer::Draw>(handle, "mapfkc_draw_review_pictures");
+#endif
+  return drawer;
+}
+
 // `bench --plot` draws too: the binary's write_bench_plot forwards to the
 // module's, loaded at that moment.
-void write_bench_plot(const std::vector<BenchRow>& rows, const BenchConfig& config,
+void write_bench_plot(const std::vector<bench::BenchRow>& rows, const bench::BenchConfig& config,
                       const fs::path& out_png) {
   void* handle = open_checked_module();
   symbol<WriteBenchPlot>(handle, "mapfkc_draw_bench_plot")(rows, config, out_png);

@@ -11,7 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "bench_runner.hpp"
+#include "mapfkc/bench/bench_runner.hpp"
+#include "review_pictures.hpp"
 
 namespace mapfkc::cli {
 
@@ -28,7 +29,6 @@ inline constexpr DrawingCommand kDrawingCommands[] = {
     {"heatmap", "Congestion of a plan as a PNG: per cell, the seconds it is swept or waited in"},
     {"chart", "Velocity profiles of a plan as a PNG: each chosen agent's exact speed against time"},
     {"demo", "Plan the bundled sample, validate it, and write a video, a chart and a report"},
-    {"report", "A review page of a plan's verdict: one self-contained HTML folder"},
 };
 
 /// The module's file name, and where it is looked for: beside the binary
@@ -53,13 +53,27 @@ void load_drawing_commands(CLI::App& app, int& exit_code);
 /// this before its runs, as it checks its output paths.
 void require_drawing_module();
 
+/// The module's review pictures (review_pictures.hpp): `check` and `draw`
+/// are its functions; in a build without the module both are null and
+/// `missing` says so. Throws DrawModuleError when a module that was built
+/// cannot be loaded.
+struct ReviewPictureDrawer {
+  using Check = void(const ReviewPictureSettings&);
+  using Draw = ReviewPictureStats(const Plan&, const Report&, const ReviewPictureSettings&,
+                                  const std::filesystem::path&, review::ReviewPageAssets&);
+  Check* check = nullptr;
+  Draw* draw = nullptr;
+  std::string missing;
+};
+ReviewPictureDrawer review_picture_drawer();
+
 /// Registers a placeholder per drawing command so that `mapfkc --help`
 /// lists them without loading the module.
 void add_drawing_command_summaries(CLI::App& app);
 
 /// The module's side: the symbols the binary looks up by name.
 using RegisterDrawingCommands = void(CLI::App&, int&);
-using WriteBenchPlot = void(const std::vector<BenchRow>&, const BenchConfig&,
+using WriteBenchPlot = void(const std::vector<bench::BenchRow>&, const bench::BenchConfig&,
                             const std::filesystem::path&);
 /// An identifier of the build, compared on load so that a module from
 /// another build (another version or compiler) is refused rather than run.

@@ -9,13 +9,13 @@ namespace {
 
 void register_drawing_commands(CLI::App& app, int& exit_code) {
   // The module has its own copy of the format layer, so the binary's record
-  // of inputs does not reach it: it refuses outputs onto inputs itself.
+  // of inputs and its signal setting do not reach it: it turns both on itself.
   refuse_outputs_onto_inputs();
+  remove_outputs_on_signal();
   add_render_command(app, exit_code);
   add_heatmap_command(app, exit_code);
   add_chart_command(app, exit_code);
   add_demo_command(app, exit_code);
-  add_report_command(app, exit_code);
 }
 
 }  // namespace
@@ -32,7 +32,20 @@ extern "C" __attribute__((visibility("default"))) void mapfkc_draw_register(CLI:
 }
 
 extern "C" __attribute__((visibility("default"))) void mapfkc_draw_bench_plot(
-    const std::vector<mapfkc::cli::BenchRow>& rows, const mapfkc::cli::BenchConfig& config,
+    const std::vector<mapfkc::bench::BenchRow>& rows, const mapfkc::bench::BenchConfig& config,
     const std::filesystem::path& out_png) {
   mapfkc::cli::write_bench_plot(rows, config, out_png);
+}
+
+extern "C" __attribute__((visibility("default"))) void mapfkc_draw_check_review_pictures(
+    const mapfkc::cli::ReviewPictureSettings& settings) {
+  mapfkc::cli::check_review_pictures(settings);
+}
+
+extern "C" __attribute__((visibility("default"))) mapfkc::cli::ReviewPictureStats
+mapfkc_draw_review_pictures(const mapfkc::Plan& plan, const mapfkc::Report& report,
+                            const mapfkc::cli::ReviewPictureSettings& settings,
+                            const std::filesystem::path& folder,
+                            mapfkc::review::ReviewPageAssets& assets) {
+  return mapfkc::cli::draw_review_pictures(plan, report, settings, folder, assets);
 }

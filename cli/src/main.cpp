@@ -77,6 +77,7 @@ int run(int argc, char** argv) {
   }
   // No command may overwrite a file it read (`validate p.json --report p.json`).
   mapfkc::refuse_outputs_onto_inputs();
+  mapfkc::remove_outputs_on_signal();
 
   int exit_code = 0;
   mapfkc::cli::add_plan_command(app, exit_code);
@@ -85,6 +86,7 @@ int run(int argc, char** argv) {
   mapfkc::cli::add_convert_command(app, exit_code);
   mapfkc::cli::add_generate_command(app, exit_code);
   mapfkc::cli::add_bench_command(app, exit_code);
+  mapfkc::cli::add_report_command(app, exit_code);
   // The drawing commands (render, heatmap, chart, demo) come from the drawing module,
   // loaded only when one of them runs; otherwise --help lists their summaries.
   if (mapfkc::cli::runs_drawing_command(argc, argv)) {

@@ -147,6 +147,8 @@ std::FILE* open_input_stream(const fs::path& path) {
   return file;
 }
 
+void remove_outputs_on_signal() { detail::enable_removal_on_signal(); }
+
 void refuse_outputs_onto_inputs() {
   InputRecord& record = input_record();
   const std::lock_guard lock(record.mutex);

@@ -23,6 +23,7 @@ struct Slot {
 
 constexpr std::size_t kSlots = 64;
 std::array<Slot, kSlots> g_slots;  // process-wide: see the header
+std::atomic<bool> g_enabled{false};
 constexpr std::array<int, 2> kSignals = {SIGINT, SIGTERM};
 
 bool is_dot_or_dot_dot(const char* name) {
@@ -88,7 +89,10 @@ void install_handlers() {
 
 }  // namespace
 
+void enable_removal_on_signal() { g_enabled.store(true); }
+
 int remove_on_signal(const std::filesystem::path& path, Removal removal) {
+  if (!g_enabled.load()) return -1;
   install_handlers();  // each time: cheap, and a child may have reset the signals
   std::error_code ec;
   const std::string absolute = std::filesystem::absolute(path, ec).string();

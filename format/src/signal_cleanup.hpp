@@ -11,10 +11,14 @@ namespace mapfkc::detail {
 /// files in it (a folder being filled before it is renamed into place).
 enum class Removal { file, folder };
 
-/// Remembers `path` (made absolute) for removal on SIGINT/SIGTERM; installs the
-/// handlers where those signals still have their default action.
-/// Returns the slot to pass to forget_on_signal, or -1 if the table is full
-/// or the path too long (then only the destructor removes the file).
+/// From now on remove_on_signal remembers paths and installs the handlers.
+void enable_removal_on_signal();
+
+/// Once enabled: remembers `path` (made absolute) for removal on SIGINT/SIGTERM
+/// and installs the handlers where those signals still have their default
+/// action. Returns the slot to pass to forget_on_signal, or -1 if removal is
+/// not enabled, the table is full or the path too long (then only the
+/// destructor removes the file).
 int remove_on_signal(const std::filesystem::path& path, Removal removal = Removal::file);
 
 /// The file was committed or removed: the handler no longer touches it.

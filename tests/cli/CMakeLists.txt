@@ -36,3 +36,5 @@ if(NOT MAPFKC_XMLLINT_PROGRAM)
   set(MAPFKC_XMLLINT_PROGRAM "")
 endif()
 target_compile_definitions(test_cli PRIVATE MAPFKC_XMLLINT="${MAPFKC_XMLLINT_PROGRAM}")
+# Whether the drawing module is built: `report` writes its page either way.
+target_compile_definitions(test_cli PRIVATE MAPFKC_DRAWING=$<BOOL:${MAPFKC_RENDER}>)

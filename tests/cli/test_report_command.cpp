@@ -309,3 +309,31 @@ TEST_CASE("mapfkc report stopped by SIGTERM leaves no hidden folder and the old 
   CHECK(slurp(dir / "page" / "index.html") == old_page);
   CHECK_FALSE(std::filesystem::exists(dir / "page" / "replay.mp4"));
 }
+
+TEST_CASE("mapfkc report writes the page with its canvas replay in any build") {
+  // The page is the binary's own (review/); only its pictures need the
+  // drawing module. Without it, the page says why they are missing.
+  ScratchDir dir;
+  const auto r =
+      run_mapfkc("report " + kPlan + " -o page --video off" + std::string(kSmall), dir.path());
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 1);
+  const std::string page = slurp(dir / "page" / "index.html");
+  CHECK(page.find("<canvas") != std::string::npos);
+  CHECK(page.find("id=\"replay-data\"") != std::string::npos);
+  CHECK(std::filesystem::exists(dir / "page" / "report.json"));
+  if (MAPFKC_DRAWING) {
+    CHECK(page.find("src=\"chart.png\"") != std::string::npos);
+    CHECK(page.find("pictures-missing") == std::string::npos);
+  } else {
+    CHECK(r.out.find("no pictures: this mapfkc is built without the drawing module") !=
+          std::string::npos);
+    CHECK(page.find("id=\"pictures-missing\"") != std::string::npos);
+    CHECK(page.find("built without the drawing module") != std::string::npos);
+    CHECK(!std::filesystem::exists(dir / "page" / "chart.png"));
+    // A video cannot be asked for where nothing draws: exit 3, as for render.
+    const auto on = run_mapfkc("report " + kPlan + " -o other --video on", dir.path());
+    CHECK(on.exit_code == 3);
+    CHECK(!std::filesystem::exists(dir / "other"));
+  }
+}

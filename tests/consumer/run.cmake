@@ -12,6 +12,10 @@ endfunction()
 
 file(REMOVE_RECURSE ${PREFIX} ${CONSUMER_DIR})
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX} --component development)
+# Only what a library user needs is installed: the planner's search stays inside.
+if(NOT EXISTS ${PREFIX}/include/mapfkc/planner/planner.hpp OR EXISTS ${PREFIX}/include/mapfkc/planner/sipp.hpp)
+  message(FATAL_ERROR "the planner's installed headers should be planner.hpp alone")
+endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${CONSUMER_DIR} -DCMAKE_PREFIX_PATH=${PREFIX}
   -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
 run(${CMAKE_COMMAND} --build ${CONSUMER_DIR})

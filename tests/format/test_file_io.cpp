@@ -116,6 +116,7 @@ void run_until_signal(int signal_number, Body body) {
   REQUIRE(child >= 0);
   if (child == 0) {
     ::signal(signal_number, SIG_DFL);
+    mapfkc::remove_outputs_on_signal();  // as the CLI does at its start
     body();
     ::_exit(0);  // not reached: the signal ends the process
   }
@@ -159,6 +160,30 @@ TEST_CASE("SIGTERM or SIGINT removes a folder being filled, and only while it is
     CHECK_FALSE(std::filesystem::exists(folder));
     CHECK(std::filesystem::is_directory(kept));
   }
+}
+
+TEST_CASE("a library user's signals are left as they are until it asks for removal") {
+  // A Python process or a host program keeps its own SIGINT handling: the
+  // writers install nothing unless remove_outputs_on_signal was called.
+  const pid_t child = ::fork();
+  REQUIRE(child >= 0);
+  if (child == 0) {
+    ::signal(SIGTERM, SIG_DFL);
+    ScratchDir dir;
+    TemporaryOutput out(dir / "r.json");
+    struct sigaction current {};
+    ::sigaction(SIGTERM, nullptr, &current);
+    const bool untouched = current.sa_handler == SIG_DFL;
+    mapfkc::remove_outputs_on_signal();
+    TemporaryOutput second(dir / "s.json");
+    ::sigaction(SIGTERM, nullptr, &current);
+    const bool installed = current.sa_handler != SIG_DFL;
+    ::_exit(untouched && installed ? 0 : 1);
+  }
+  int status = 0;
+  REQUIRE(::waitpid(child, &status, 0) == child);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
 }
 
 TEST_CASE("same_file sees through symlinks and relative paths") {

@@ -1,7 +1,7 @@
 mapfkc_test(test_render
   SOURCES test_motion_sampler.cpp test_violation_timeline.cpp test_chart.cpp test_video.cpp
           test_text_drawing.cpp test_render_cli.cpp test_framing.cpp test_sheet.cpp
-          test_heatmap.cpp test_heatmap_cli.cpp test_review_page.cpp test_frame_overlay.cpp
+          test_heatmap.cpp test_heatmap_cli.cpp test_frame_overlay.cpp
           synthetic_plan.cpp
   LIBS mapfkc::render ${OpenCV_LIBS})
 # The tests also check the renderer's internal pieces (sampler, timeline).

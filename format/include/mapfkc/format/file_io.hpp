@@ -2,7 +2,8 @@
 // half-written file: content goes to a temporary file in the target folder
 // and is renamed over the target only when complete. Devices and FIFOs are
 // written directly (a rename would replace them), symlinks are followed to
-// the file they name, and a temporary file is removed on SIGINT/SIGTERM too.
+// the file they name, and a temporary file is removed on SIGINT/SIGTERM too
+// once the program asks for it (remove_outputs_on_signal).
 #pragma once
 
 #include <cstdio>
@@ -32,6 +33,13 @@ std::FILE* open_input_stream(const std::filesystem::path& path);
 /// own input; libraries used elsewhere keep plain behaviour.
 void refuse_outputs_onto_inputs();
 
+/// From now on, the temporary files and folders of the writers below are
+/// removed when SIGINT or SIGTERM stops the process: handlers are installed
+/// for those signals where they still have their default action. A program
+/// turns this on once (the CLI does); a library user (a Python process, a
+/// host with its own handlers) keeps its signals as they are.
+void remove_outputs_on_signal();
+
 /// The file a write to `target` lands in: symlinks followed, a dangling one to
 /// the path it names. InputError on a symlink loop.
 std::filesystem::path resolve_output_target(const std::filesystem::path& target);
@@ -52,7 +60,8 @@ void write_text_file_atomic(const std::filesystem::path& path, std::string_view 
 /// A temporary file beside `target` for writers that need a path (videos,
 /// images). commit() renames it over the target (or, for a device or FIFO,
 /// copies it into the target); otherwise the destructor removes it, so a
-/// failure leaves nothing at the target. SIGINT and SIGTERM remove it as well.
+/// failure leaves nothing at the target. SIGINT and SIGTERM remove it as well
+/// (after remove_outputs_on_signal).
 class TemporaryOutput {
  public:
   explicit TemporaryOutput(const std::filesystem::path& target);
@@ -73,7 +82,7 @@ class TemporaryOutput {
   int cleanup_slot_ = -1;  // in the signal handler's table, or -1
 };
 
-/// While it lives, SIGINT or SIGTERM removes the folder `folder` and the
+/// While it lives (and after remove_outputs_on_signal), SIGINT or SIGTERM removes the folder `folder` and the
 /// files in it (it must hold no subfolder) before the process dies: for a
 /// temporary folder that is filled and then renamed into place, so that an
 /// interrupted run leaves no hidden folder behind. Removing the folder

@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "mapfkc/format/picture_info.hpp"
 #include "mapfkc/format/plan.hpp"
 
 namespace mapfkc::render {
@@ -26,11 +27,6 @@ struct HeatmapOptions {
   // centred in it; false: it takes the map's aspect within those bounds.
   bool exact_size = false;
   std::optional<int> cell_px;  // px per cell instead of fitting (not with exact_size)
-};
-
-struct HeatmapInfo {
-  int width = 0, height = 0;  // of the picture, px
-  double max_seconds = 0;     // the top of the colour bar: the busiest cell's seconds
 };
 
 /// Seconds per cell of `plan.map.grid`, row-major (index y·width + x): the

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "mapfkc/format/picture_info.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/format/violation_type.hpp"
@@ -18,21 +19,6 @@ struct SheetOptions {
   int thumb_px = 240;             // side of a square thumbnail, px
   int columns = 4;                // thumbnails a row
   std::size_t max_episodes = 24;  // shown; the rest are counted ("and N more")
-};
-
-/// One thumbnail: the episode it shows and where it sits in the sheet.
-struct SheetTile {
-  ViolationType type;
-  std::vector<int> agents;       // ids involved, ascending
-  double t;                      // the episode's first time, s (the frame shown)
-  std::size_t violation;         // index into report.violations of the episode's first violation
-  int left, top, width, height;  // px in the sheet
-};
-
-struct SheetInfo {
-  int width = 0, height = 0;  // of the sheet, px
-  std::vector<SheetTile> tiles;
-  std::size_t more = 0;  // episodes not shown
 };
 
 /// An episode is the run of violations of one type among the same agents

@@ -1,0 +1,41 @@
+// The review page's sections: the interactive replay (a canvas and the plan
+// data it moves the agents from), the violation table (one row per listed
+// violation up to a cap per type, in the report's order, with the data its
+// script sorts, filters, folds and seeks by) and the violation sheet whose
+// thumbnails link to the rows.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/report.hpp"
+#include "mapfkc/review/review_page.hpp"
+
+namespace mapfkc::review {
+
+/// The replay's data: {"format": "mapfkc.replay", "version": 1, "width",
+/// "height", "lead", "map" (per row: the number of runs, then the runs,
+/// alternately passable and blocked), "ids", "radius" (per agent), "goals"
+/// (x, y per agent), "offsets" (agent i's states are offsets[i] up to
+/// offsets[i + 1]) and "states" (t, x, y, heading, v per state)}, numbers in
+/// the shortest form that reads back exactly.
+std::string replay_data_json(const Plan& plan, double lead_s);
+
+/// The replay's canvas, controls and data (in a script element of type
+/// application/json, escaped so that nothing in it can close the element).
+std::string replay_section(const Plan& plan, const ReviewPageAssets& assets);
+
+/// The section with the filters and the table; row i is `<tr id="v{i}">` for
+/// report.violations[i]. Only the first `assets.rows_per_type` violations of
+/// each type get a row (0: all); a note then gives the counts per type and
+/// points to the report for the rest.
+std::string violation_section(const Report& report, const ReviewPageAssets& assets);
+
+/// The sheet's picture with a link over each thumbnail to its row
+/// (`assets.sheet_tiles`, positioned in percent so they follow the picture
+/// when it is scaled); empty without a sheet.
+std::string sheet_section(const Report& report, const ReviewPageAssets& assets);
+
+}  // namespace mapfkc::review

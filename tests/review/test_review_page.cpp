@@ -1,0 +1,280 @@
+// The review page's text (review/review_page.hpp): what it shows of the
+// plan and the report, links from the sheet's thumbnails, escaping, and the
+// same bytes for the same input. Its behaviour in a browser is
+// tests/browser/review_page.test.mjs.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "html_text.hpp"
+#include "mapfkc/format/plan.hpp"
+#include "mapfkc/format/report.hpp"
+#include "mapfkc/review/review_page.hpp"
+#include "review_sections.hpp"
+#include "test_support.hpp"
+
+namespace {
+
+using mapfkc::Report;
+using mapfkc::review::format_review_page;
+using mapfkc::review::ReviewPageAssets;
+
+mapfkc::Plan small_plan() {
+  return mapfkc::read_plan(mapfkc::test::data("render/small_plan.json"));
+}
+Report small_report() {
+  return mapfkc::read_report(mapfkc::test::data("render/small_report.json"));
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+ReviewPageAssets assets() {
+  ReviewPageAssets a;
+  a.title = "small_plan.json";
+  a.video = "replay.mp4";
+  a.chart = "chart.png";
+  a.report_file = "report.json";
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("the review page shows the verdict, the summary and one row per violation") {
+  const Report report = small_report();  // a speed violation and a collision
+  const std::string page = format_review_page(small_plan(), report, assets());
+  CHECK(page.rfind("<!DOCTYPE html>", 0) == 0);
+  CHECK(page.find("<span class=\"verdict infeasible\">INFEASIBLE</span>") != std::string::npos);
+  CHECK(page.find("2 violations: 1 contact, 1 limit, 0 consistency") != std::string::npos);
+  CHECK(count(page, "<tr id=\"v") == report.violations.size());
+  // The report's order: speed at 1.5 s (row 0), the collision from 2.0 s (row 1).
+  CHECK(page.find("<tr id=\"v0\" tabindex=\"0\" data-index=\"0\" data-class=\"limit\" "
+                  "data-type=\"speed\" data-t=\"1.5\" data-agents=\"1\"") != std::string::npos);
+  CHECK(page.find("data-class=\"contact\" data-type=\"collision\" data-t=\"2\" "
+                  "data-t-end=\"3.5\" data-agents=\"0 2\"") != std::string::npos);
+  CHECK(page.find("2.000&ndash;3.500") != std::string::npos);  // the contact episode
+  CHECK(page.find("<td class=\"num\" data-sort=\"0.8\">0.800 m</td>") != std::string::npos);
+  CHECK(page.find("<td class=\"num\" data-sort=\"2\">2.000 m/s</td>") != std::string::npos);
+  // Summary: sum of the agents' last state times 12 + 4 + 4 + 6, makespan 12.
+  CHECK(page.find("<th>sum of costs</th><td class=\"num\">26.000 s</td>") != std::string::npos);
+  CHECK(page.find("<th>makespan</th><td class=\"num\">12.000 s</td>") != std::string::npos);
+  CHECK(page.find("small.map, 12&times;7") != std::string::npos);
+  CHECK(page.find("hand-written fixture") != std::string::npos);
+  // The plan's v_max beside the report's.
+  CHECK(page.find("<th>v_max</th><td>2.000 m/s</td><td>1.500 m/s</td>") != std::string::npos);
+}
+
+TEST_CASE("the review page names only its own assets and fetches nothing else") {
+  const std::string page = format_review_page(small_plan(), small_report(), assets());
+  CHECK(page.find("http:") == std::string::npos);
+  CHECK(page.find("https:") == std::string::npos);
+  CHECK(page.find("//cdn") == std::string::npos);
+  CHECK(page.find("<link") == std::string::npos);
+  CHECK(page.find("<script src") == std::string::npos);
+  CHECK(count(page, "src=\"") == 2);  // the video and the chart
+  CHECK(page.find("<video id=\"replay\" src=\"replay.mp4\"") != std::string::npos);
+  CHECK(page.find("data-lead-s=\"3\"") != std::string::npos);
+  CHECK(page.find("<img class=\"figure\" src=\"chart.png\"") != std::string::npos);
+  // The CSS and the script are inside.
+  CHECK(page.find("table.violations tbody tr.selected") != std::string::npos);
+  CHECK(page.find("function videoTime(t)") != std::string::npos);
+  CHECK(page.find(MAPFKC_TEST_DATA) == std::string::npos);  // no absolute paths
+}
+
+TEST_CASE("the review page is the same bytes for the same input") {
+  const mapfkc::Plan plan = small_plan();
+  const Report report = small_report();
+  CHECK(format_review_page(plan, report, assets()) == format_review_page(plan, report, assets()));
+}
+
+TEST_CASE("the review page escapes text from its input") {
+  ReviewPageAssets a = assets();
+  a.title = "<script>alert('x')</script> & \"co\".json";
+  Report report = small_report();
+  report.violations[0].detail = "<b>bold</b>";
+  const std::string page = format_review_page(small_plan(), report, a);
+  CHECK(page.find("<script>alert") == std::string::npos);
+  CHECK(page.find("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt; &amp; &quot;co&quot;.json") !=
+        std::string::npos);
+  CHECK(page.find("<b>bold</b>") == std::string::npos);
+  CHECK(page.find("&lt;b&gt;bold&lt;/b&gt;") != std::string::npos);
+}
+
+TEST_CASE("the review page marks limits given on the command line") {
+  Report report = small_report();
+  report.overridden = {"v_max"};
+  const std::string page = format_review_page(small_plan(), report, assets());
+  CHECK(count(page, "(overridden)") == 1);
+  CHECK(page.find("<th>v_max</th><td>2.000 m/s</td><td class=\"overridden\">1.500 m/s "
+                  "(overridden)</td>") != std::string::npos);
+}
+
+TEST_CASE("a feasible plan's page says so and has no table") {
+  Report report = small_report();
+  report.valid = true;
+  report.violations.clear();
+  const std::string page = format_review_page(small_plan(), report, assets());
+  CHECK(page.find("<span class=\"verdict feasible\">FEASIBLE</span> no violations") !=
+        std::string::npos);
+  CHECK(page.find("<table class=\"violations\"") == std::string::npos);
+  CHECK(page.find("The validator found none.") != std::string::npos);
+}
+
+TEST_CASE("the sheet's thumbnails link to their rows, placed in percent of the sheet") {
+  ReviewPageAssets a = assets();
+  a.sheet = "sheet.png";
+  a.sheet_info.width = 480;
+  a.sheet_info.height = 240;
+  a.sheet_info.tiles = {
+      {mapfkc::ViolationType::collision, {0, 2}, 2.0, 1, 0, 0, 240, 240},
+      {mapfkc::ViolationType::speed, {1}, 1.5, 0, 240, 0, 240, 120},
+      {mapfkc::ViolationType::speed, {1}, 1.5, 7, 240, 120, 240, 120},  // not a row: no link
+  };
+  a.sheet_info.more = 3;
+  const std::string page = format_review_page(small_plan(), small_report(), a);
+  CHECK(page.find("<img src=\"sheet.png\" width=\"480\" height=\"240\"") != std::string::npos);
+  CHECK(page.find("<a class=\"tile\" href=\"#v1\" data-violation=\"1\" "
+                  "data-t=\"2\" data-agents=\"0 2\" "
+                  "style=\"left:0.0000%;top:0.0000%;width:50.0000%;height:100.0000%\" "
+                  "title=\"collision, agents 0, 2 at 2.00 s\"") != std::string::npos);
+  CHECK(page.find("href=\"#v0\" data-violation=\"0\" data-t=\"1.5\" data-agents=\"1\" "
+                  "style=\"left:50.0000%;top:0.0000%;width:50.0000%;height:50.0000%\" "
+                  "title=\"speed, agent 1 at 1.50 s\"") != std::string::npos);
+  CHECK(count(page, "<a class=\"tile\"") == 2);
+  CHECK(page.find("3 more episodes are in the table only.") != std::string::npos);
+}
+
+namespace {
+
+/// True when `text` is well-formed UTF-8 (no stray or cut sequences).
+bool valid_utf8(const std::string& text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const auto b = static_cast<unsigned char>(text[i]);
+    const std::size_t n = b < 0x80             ? 1
+                          : (b & 0xE0) == 0xC0 ? 2
+                          : (b & 0xF0) == 0xE0 ? 3
+                          : (b & 0xF8) == 0xF0 ? 4
+                                               : 0;
+    if (n == 0 || i + n > text.size()) return false;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return false;
+    i += n;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("the summary lists the planner's metadata as keys and values, long ones cut") {
+  mapfkc::Plan plan = small_plan();
+  plan.planner = mapfkc::Json::object();
+  plan.planner["algorithm"] = std::string(5000, 'A');  // issue 26, item 21
+  plan.planner["seed"] = 7;
+  plan.planner["notes"] = std::string(300, 'n');
+  plan.map.file = std::string(400, 'm') + ".map";
+  const std::string page = format_review_page(plan, small_report(), assets());
+  // Cut to 48 characters with the whole text on hover.
+  CHECK(page.find("<th>planner</th><td><span class=\"cut\" title=\"" + std::string(4000, 'A') +
+                  "...\">" + std::string(48, 'A') + "...</span>") != std::string::npos);
+  CHECK(page.find("<tr class=\"meta\"><th>&nbsp;&nbsp;seed</th><td>7</td></tr>") !=
+        std::string::npos);
+  CHECK(page.find(std::string(48, 'n') + "...</span>") != std::string::npos);
+  CHECK(page.find(">" + std::string(48, 'm') + "...</span>, 12&times;7") != std::string::npos);
+  CHECK(page.find(">" + std::string(49, 'A')) == std::string::npos);
+  // A value of a megabyte: its hover text is cut too.
+  plan.planner["huge"] = std::string(1 << 20, 'h');
+  const std::string huge = format_review_page(plan, small_report(), assets());
+  CHECK(huge.find("title=\"" + std::string(4000, 'h') + "...\">") != std::string::npos);
+  CHECK(huge.size() < 100000);
+}
+
+TEST_CASE("a cut never splits a UTF-8 character, control bytes are shown, not written") {
+  // Issue 26, item 22: the 160-byte cut of the planner JSON split "é".
+  const std::string e_acute = "\xC3\xA9";
+  std::string accents;
+  for (int i = 0; i < 100; ++i) accents += e_acute;
+  CHECK(mapfkc::review::html::cut(accents, 48).size() == 48 * 2 + 3);
+  CHECK(mapfkc::review::html::cut("ab", 2) == "ab");
+  std::string faces;  // four-byte characters
+  for (int i = 0; i < 10; ++i) faces += "\xF0\x9F\x98\x80";
+  CHECK(mapfkc::review::html::cut(faces, 3) == faces.substr(0, 12) + "...");
+  CHECK(mapfkc::review::html::escape(faces) == faces);
+  // An overlong encoding and a lone surrogate are not UTF-8: shown as bytes.
+  CHECK(mapfkc::review::html::escape("\xC0\xAF") == "\\xC0\\xAF");
+  CHECK(mapfkc::review::html::escape("\xED\xA0\x80") == "\\xED\\xA0\\x80");
+  CHECK(mapfkc::review::html::escape("bell\a esc\x1b[31m nul") == "bell\\x07 esc\\x1B[31m nul");
+  CHECK(mapfkc::review::html::escape("bad \xFF\xFE end") == "bad \\xFF\\xFE end");
+  CHECK(mapfkc::review::html::escape("cut \xC3") == "cut \\xC3");
+  CHECK(mapfkc::review::html::escape("tab\tline\n") == "tab\tline\n");
+  mapfkc::Plan plan = small_plan();
+  plan.planner = mapfkc::Json::object();
+  plan.planner["options"] = mapfkc::Json::array();
+  for (int i = 0; i < 100; ++i) plan.planner["options"].push_back(e_acute);
+  plan.map.file = "map\a\x1b.map";
+  ReviewPageAssets a = assets();
+  a.title = "plan\a\x1b[2J\xFF.json";
+  const std::string page = format_review_page(plan, small_report(), a);
+  CHECK(valid_utf8(page));
+  CHECK(page.find('\a') == std::string::npos);
+  CHECK(page.find('\x1b') == std::string::npos);
+  CHECK(page.find("plan\\x07\\x1B[2J\\xFF.json") != std::string::npos);
+  CHECK(page.find("map\\x07\\x1B.map") != std::string::npos);
+}
+
+TEST_CASE("a huge report gives a page of capped rows with the counts per type") {
+  // Issue 26, item 12: 499 500 rows made a 241 MB page no browser opened.
+  Report report = small_report();
+  const mapfkc::Violation speed = report.violations[0];
+  report.violations.clear();
+  for (int i = 0; i < 1200; ++i) report.violations.push_back(speed);
+  report.violation_counts = {{mapfkc::ViolationType::speed, 499500}};
+  ReviewPageAssets a = assets();
+  a.rows_per_type = 500;
+  const std::string page = format_review_page(small_plan(), report, a);
+  CHECK(count(page, "<tr id=\"v") == 500);
+  CHECK(page.find("This page lists 500 of the 499500 violations found (the report lists 1200); "
+                  "by type: speed 499500. The rest are in <a href=\"report.json\">") !=
+        std::string::npos);
+  CHECK(page.find("<th>violations</th><td class=\"num\">499500</td>") != std::string::npos);
+  a.rows_per_type = 0;
+  CHECK(count(format_review_page(small_plan(), report, a), "<tr id=\"v") == 1200);
+}
+
+TEST_CASE("the replay's data is the plan's states, compact and safe inside its script") {
+  const mapfkc::Plan plan = small_plan();
+  const std::string data = mapfkc::review::replay_data_json(plan, 3);
+  const mapfkc::Json json = mapfkc::Json::parse(data);
+  CHECK(json["format"] == "mapfkc.replay");
+  CHECK(json["width"] == 12);
+  CHECK(json["height"] == 7);
+  REQUIRE(json["ids"].size() == plan.agents.size());
+  REQUIRE(json["offsets"].size() == plan.agents.size() + 1);
+  CHECK(json["states"].size() == 5 * plan.state_count());
+  // Agent 1's third state, exactly.
+  const std::size_t k = json["offsets"][1].get<std::size_t>() + 2;
+  const mapfkc::State& s = plan.agents[1].states[2];
+  CHECK(json["states"][5 * k].get<double>() == s.t);
+  CHECK(json["states"][5 * k + 1].get<double>() == s.x);
+  CHECK(json["states"][5 * k + 4].get<double>() == s.v);
+  // The map's runs cover each row exactly.
+  std::size_t r = 0;
+  for (int y = 0; y < 7; ++y) {
+    const std::size_t runs = json["map"][r++].get<std::size_t>();
+    int cells = 0;
+    for (std::size_t j = 0; j < runs; ++j) {
+      const int run = json["map"][r++].get<int>();
+      for (int x = cells; x < cells + run; ++x) CHECK(plan.map.grid.passable(x, y) == (j % 2 == 0));
+      cells += run;
+    }
+    CHECK(cells == 12);
+  }
+  CHECK(r == json["map"].size());
+  CHECK(data.size() <= 1.5 * mapfkc::format_plan(plan, "plan.json").size());
+  const std::string page = format_review_page(plan, small_report(), assets());
+  CHECK(page.find("<script type=\"application/json\" id=\"replay-data\">" + data + "</script>") !=
+        std::string::npos);
+  CHECK(page.find("<canvas id=\"canvas\" role=\"img\"") != std::string::npos);
+}
