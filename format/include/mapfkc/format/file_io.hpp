@@ -82,10 +82,11 @@ class TemporaryOutput {
   int cleanup_slot_ = -1;  // in the signal handler's table, or -1
 };
 
-/// While it lives (and after remove_outputs_on_signal), SIGINT or SIGTERM removes the folder `folder` and the
-/// files in it (it must hold no subfolder) before the process dies: for a
-/// temporary folder that is filled and then renamed into place, so that an
-/// interrupted run leaves no hidden folder behind. Removing the folder
+/// While it lives (and after remove_outputs_on_signal), SIGINT or SIGTERM
+/// removes the folder `folder` and the files in it (it must hold no
+/// subfolder) before the process dies: for a temporary folder that is filled
+/// and then renamed into place, so that an interrupted run leaves no hidden
+/// folder behind. Removing the folder
 /// otherwise (on failure) is its owner's work; the destructor only forgets it.
 class FolderRemovedOnSignal {
  public:
