@@ -8,6 +8,7 @@ add_library(mapfkc_format
   src/json_stream.cpp
   src/message_text.cpp
   src/movingai.cpp
+  src/number_text.cpp
   src/plan.cpp
   src/plan_digest.cpp
   src/report.cpp

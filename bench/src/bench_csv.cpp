@@ -11,6 +11,7 @@
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/message_text.hpp"
+#include "mapfkc/format/number_text.hpp"
 
 namespace mapfkc::bench {
 
@@ -66,7 +67,8 @@ constexpr std::size_t kColumns = 15;
 
 [[noreturn]] void fail_at(const std::string& file, int line, int column,
                           const std::string& message) {
-  throw InputError(file, "line " + std::to_string(line) + ", column " + std::to_string(column),
+  throw InputError(file,
+                   text_location(static_cast<std::size_t>(line), static_cast<std::size_t>(column)),
                    message);
 }
 
@@ -176,24 +178,15 @@ class CsvRow {
 
   template <typename T>
   T integer(std::size_t i) const {
-    T value{};
-    const std::string_view s = fields_[i].text;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-    if (s.empty() || ec != std::errc{} || end != s.data() + s.size() || value < T{}) {
-      fail(i, "expected a non-negative integer");
-    }
-    return value;
+    const std::optional<T> value = read_integer<T>(fields_[i].text);
+    if (!value || *value < T{}) fail(i, "expected a non-negative integer");
+    return *value;
   }
 
   double number(std::size_t i) const {
-    double value = 0;
-    const std::string_view s = fields_[i].text;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-    if (s.empty() || ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(value) ||
-        value < 0) {
-      fail(i, "expected a non-negative number");
-    }
-    return value;
+    const std::optional<double> value = read_number(fields_[i].text);
+    if (!value || *value < 0) fail(i, "expected a non-negative number");
+    return *value;
   }
 
   bool flag(std::size_t i) const {

@@ -9,6 +9,7 @@
 #include "mapfkc/execute/executor.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/map_ref.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/generate/instance_generator.hpp"
 #include "mapfkc/validator/validator.hpp"
 
@@ -122,11 +123,7 @@ std::vector<GridRun> grid_runs(const BenchConfig& c) {
 
 Shard parse_shard(const std::string& text) {
   const std::size_t slash = text.find('/');
-  auto number = [&](std::string_view digits) {
-    int value = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    return ec == std::errc{} && end == digits.data() + digits.size() && !digits.empty() ? value : 0;
-  };
+  auto number = [&](std::string_view digits) { return read_integer<int>(digits).value_or(0); };
   Shard shard;
   if (slash != std::string::npos) {
     shard.index = number(std::string_view(text).substr(0, slash));

@@ -2,31 +2,27 @@
 
 #include <unistd.h>
 
-#include <charconv>
-#include <cmath>
 #include <cstdint>
-#include <cstdlib>
+#include <optional>
+#include <string_view>
 
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/number_text.hpp"
 
 namespace mapfkc::cli {
 
 std::pair<int, int> parse_size(const std::string& text, const std::string& flag) {
   const std::size_t x = text.find('x');
-  int w = 0;
-  int h = 0;
-  bool ok = x != std::string::npos;
-  if (ok) {
-    auto [p1, e1] = std::from_chars(text.data(), text.data() + x, w);
-    auto [p2, e2] = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
-    ok = e1 == std::errc() && e2 == std::errc() && p1 == text.data() + x &&
-         p2 == text.data() + text.size();
-  }
-  if (!ok || w <= 0 || h <= 0) {
+  const std::string_view all = text;
+  const std::optional<int> w =
+      x == std::string::npos ? std::nullopt : read_integer<int>(all.substr(0, x));
+  const std::optional<int> h =
+      x == std::string::npos ? std::nullopt : read_integer<int>(all.substr(x + 1));
+  if (!w || !h || *w <= 0 || *h <= 0) {
     throw InputError(flag, "",
                      "expected WIDTHxHEIGHT with positive integers, found '" + text + "'");
   }
-  return {w, h};
+  return {*w, *h};
 }
 
 namespace {
@@ -35,10 +31,8 @@ CLI::Validator finite_number_check(bool zero_allowed) {
   const std::string what = zero_allowed ? "zero or a positive number" : "a positive number";
   return CLI::Validator(
       [=](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        const bool parsed = !text.empty() && end == text.c_str() + text.size();
-        if (parsed && std::isfinite(v) && (v > 0.0 || (zero_allowed && v == 0.0))) return {};
+        const std::optional<double> v = read_number(text);
+        if (v && (*v > 0.0 || (zero_allowed && *v == 0.0))) return {};
         return "must be " + what + ", found '" + text + "'";
       },
       zero_allowed ? "NONNEGATIVE" : "POSITIVE");
@@ -51,10 +45,9 @@ CLI::Validator positive_number() { return finite_number_check(false); }
 CLI::Validator seed_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        std::uint64_t value = 0;
-        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (error == std::errc() && end == text.data() + text.size()) return {};
-        if (error == std::errc::result_out_of_range)
+        IntegerError error = IntegerError::none;
+        if (read_integer<std::uint64_t>(text, &error)) return {};
+        if (error == IntegerError::out_of_range)
           return "must be below 2^64 (18446744073709551616), found '" + text + "'";
         return "must be a whole number from 0 to 2^64-1, found '" + text + "'";
       },

@@ -1,5 +1,6 @@
 // `mapfkc bench`: the paper's experiment as a grid of runs, written as CSV
 // and plotted like the paper's Fig. 3.
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -38,7 +39,7 @@ struct BenchFlags {
 };
 
 std::string clock_text(double seconds) {
-  const long s = static_cast<long>(seconds + 0.5);
+  const long s = std::lround(seconds);
   std::ostringstream out;
   out << s / 60 << ':' << std::setw(2) << std::setfill('0') << s % 60;
   return out.str();

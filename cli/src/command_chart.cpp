@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
@@ -34,19 +35,13 @@ std::vector<int> parse_ids(const std::string& text) {
   std::size_t start = 0;
   while (start <= text.size()) {
     const std::size_t comma = std::min(text.find(',', start), text.size());
-    const std::string word = text.substr(start, comma - start);
-    std::size_t used = 0;
-    int id = -1;
-    try {
-      id = std::stoi(word, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (word.empty() || used != word.size() || id < 0) {
+    const std::optional<int> id =
+        read_integer<int>(std::string_view(text).substr(start, comma - start));
+    if (!id || *id < 0) {
       throw InputError("--agents", "",
                        "expected agent ids separated by commas, e.g. 0,3,5, found '" + text + "'");
     }
-    ids.push_back(id);
+    ids.push_back(*id);
     start = comma + 1;
   }
   return ids;

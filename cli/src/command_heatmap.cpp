@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/render/heatmap.hpp"
 
@@ -41,8 +42,7 @@ int run_heatmap(const HeatmapFlags& f) {
   Plan plan = f.import.load(f.plan);
   apply_model_flags(f.model, plan);
   const HeatmapInfo info = render::render_heatmap(plan, options, f.out);
-  char busiest[32];
-  std::snprintf(busiest, sizeof busiest, "%.2f", info.max_seconds);
+  const std::string busiest = fixed_decimals(info.max_seconds, 2);
   std::cout << "wrote " << f.out << ": " << f.what << " heatmap, " << info.width << "x"
             << info.height << ", busiest cell " << busiest << " s\n";
   return 0;

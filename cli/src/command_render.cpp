@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
@@ -49,18 +50,12 @@ std::vector<int> parse_int_list(const std::string& text, const std::string& flag
   std::size_t begin = 0;
   while (begin <= text.size()) {
     const std::size_t end = std::min(text.find(',', begin), text.size());
-    const std::string item = text.substr(begin, end - begin);
-    std::size_t used = 0;
-    int value = 0;
-    try {
-      value = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size()) {
+    const std::optional<int> value =
+        read_integer<int>(std::string_view(text).substr(begin, end - begin));
+    if (!value) {
       throw InputError(flag, "", "expects integers separated by commas, found '" + text + "'");
     }
-    values.push_back(value);
+    values.push_back(*value);
     begin = end + 1;
   }
   return values;
@@ -113,11 +108,7 @@ render::VideoOptions video_options(const RenderFlags& f) {
   return options;
 }
 
-std::string fixed(double value, int decimals) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
+std::string fixed(double value, int decimals) { return fixed_decimals(value, decimals); }
 
 int run_render(const RenderFlags& f) {
   const render::VideoOptions options = video_options(f);

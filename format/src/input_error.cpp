@@ -23,4 +23,10 @@ InputError::InputError(std::string file, std::string where, std::string message)
       where_(std::move(where)),
       message_(std::move(message)) {}
 
+std::string text_location(std::size_t line, std::size_t column) {
+  return text_location(line) + ", column " + std::to_string(column);
+}
+
+std::string text_location(std::size_t line) { return "line " + std::to_string(line); }
+
 }  // namespace mapfkc

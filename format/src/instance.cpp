@@ -143,7 +143,7 @@ void check_scen_map(const std::vector<ScenEntry>& entries, const fs::path& scen_
                     const MapRef& map) {
   const ScenEntry& first = entries.front();
   for (const ScenEntry& e : entries) {
-    const std::string where = "line " + std::to_string(e.line);
+    const std::string where = text_location(static_cast<std::size_t>(e.line));
     if (e.map_name != first.map_name) {
       throw InputError(scen_path.string(), where,
                        "names map " + quoted_for_message(e.map_name) + ", line " +
@@ -173,7 +173,8 @@ Instance read_scen_instance(const fs::path& scen_path, const ScenOptions& option
     map_file = folder / entries.front().map_name;
     std::error_code ec;
     if (!fs::exists(map_file, ec)) {
-      throw InputError(scen_path.string(), "line " + std::to_string(entries.front().line),
+      throw InputError(scen_path.string(),
+                       text_location(static_cast<std::size_t>(entries.front().line)),
                        "map " + quoted_for_message(map_file.string()) +
                            " named by the scenario does not exist (give --map)");
     }
@@ -193,7 +194,7 @@ Instance read_scen_instance(const fs::path& scen_path, const ScenOptions& option
     a.goal = entries[i].goal;
     if (options.heading_seed) a.heading_deg = 90 * static_cast<int>(rng.below(4));
     instance.agents.push_back(a);
-    lines.push_back("line " + std::to_string(entries[i].line));
+    lines.push_back(text_location(static_cast<std::size_t>(entries[i].line)));
   }
   check_agents(instance, scen_path.string(), lines, false);
   return instance;

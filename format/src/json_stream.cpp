@@ -66,7 +66,7 @@ std::string JsonBytes::location(std::size_t offset) {
       left -= n;
     }
   }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+  return text_location(line, column);
 }
 
 Json parse_json_checked(JsonBytes& bytes, const std::string& file) {

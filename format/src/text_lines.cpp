@@ -5,13 +5,14 @@
 #include <cstdlib>
 
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/number_text.hpp"
 
 namespace mapfkc {
 
 void TextLine::fail(int column, const std::string& message) const {
-  throw InputError(file ? *file : std::string(),
-                   "line " + std::to_string(number) + ", column " + std::to_string(column),
-                   message);
+  throw InputError(
+      file ? *file : std::string(),
+      text_location(static_cast<std::size_t>(number), static_cast<std::size_t>(column)), message);
 }
 
 std::string_view without_utf8_bom(std::string_view text) {
@@ -37,7 +38,7 @@ TextLine TextLines::next_nonblank() {
 }
 
 void TextLines::fail_at_end(const std::string& message) const {
-  throw InputError(file_, "line " + std::to_string(number_ + 1), message);
+  throw InputError(file_, text_location(static_cast<std::size_t>(number_) + 1), message);
 }
 
 std::string_view trim(std::string_view s) {
@@ -84,13 +85,12 @@ int parse_int(const TextLine& line, std::string_view word, const std::string& fi
 }
 
 double parse_double(const TextLine& line, std::string_view word, const std::string& field) {
-  const std::string copy(word);
-  char* end = nullptr;
-  const double value = std::strtod(copy.c_str(), &end);
-  if (copy.empty() || end != copy.c_str() + copy.size() || !std::isfinite(value)) {
-    line.fail(column_of(line, word), field + ": expected a finite number, found '" + copy + "'");
+  const std::optional<double> value = read_number(word);
+  if (!value) {
+    line.fail(column_of(line, word),
+              field + ": expected a finite number, found '" + std::string(word) + "'");
   }
-  return value;
+  return *value;
 }
 
 }  // namespace mapfkc

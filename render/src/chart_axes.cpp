@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "mapfkc/format/number_text.hpp"
 #include "subpixel.hpp"
 
 namespace mapfkc::render {
@@ -24,14 +25,7 @@ Ticks nice_ticks(double lo, double hi, int target) {
   return ticks;
 }
 
-std::string tick_label(double value, int decimals) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string s = text;
-  if (s.find_first_not_of("-0.") == std::string::npos)
-    s = decimals > 0 ? s.substr(s[0] == '-') : "0";
-  return s;
-}
+std::string tick_label(double value, int decimals) { return fixed_decimals(value, decimals); }
 
 namespace {
 

@@ -64,15 +64,8 @@ Rgb speed_colour(double f) { return ramp(kSpeedKeys, f); }
 Rgb heat_colour(double f) { return ramp(kHeatKeys, f); }
 
 Rgb class_colour(ViolationClass klass) {
-  switch (klass) {
-    case ViolationClass::contact:
-      return palette::kViolation;
-    case ViolationClass::limit:
-      return palette::kLimit;
-    case ViolationClass::consistency:
-      return palette::kConsistency;
-  }
-  return palette::kViolation;
+  const Colour c = colours_of(klass).ring;
+  return {c.r, c.g, c.b};
 }
 
 Rgb blend(Rgb c, Rgb towards, double w) {

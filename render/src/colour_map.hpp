@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "mapfkc/format/class_colours.hpp"
 #include "mapfkc/format/violation_type.hpp"
 
 namespace mapfkc::render {
@@ -24,8 +25,7 @@ Rgb speed_colour(double f);
 /// matplotlib's inferno, for the heatmap.
 Rgb heat_colour(double f);
 
-/// Rings and notes of a violation class: contact red, limit orange,
-/// consistency violet.
+/// Rings and notes of a violation class (the ring colour of kClassColours).
 Rgb class_colour(ViolationClass klass);
 
 /// `c` mixed towards `towards` by `w` in [0, 1].
@@ -46,9 +46,8 @@ inline constexpr Rgb kGridLine{222, 222, 216};     // cell borders, when cells a
 inline constexpr Rgb kGoal{120, 120, 120};         // goal marks
 inline constexpr Rgb kGoalText{70, 70, 76};        // the agent ids beside them
 inline constexpr Rgb kTrail{60, 90, 140};          // trails behind agents
-inline constexpr Rgb kViolation{224, 32, 32};      // rings and text of contact violations
-inline constexpr Rgb kLimit{245, 150, 20};         // of limit violations
-inline constexpr Rgb kConsistency{176, 104, 240};  // of consistency violations
+inline constexpr Rgb kViolation{kClassColours[0].ring.r, kClassColours[0].ring.g,
+                                kClassColours[0].ring.b};  // contact: the chart's marks
 inline constexpr Rgb kPanel{28, 30, 36};           // the notes panel
 inline constexpr Rgb kBar{36, 39, 46};             // status bar
 inline constexpr Rgb kBarText{236, 236, 236};

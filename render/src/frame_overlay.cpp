@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "mapfkc/format/number_text.hpp"
 #include "subpixel.hpp"
 #include "violation_timeline.hpp"
 
@@ -16,9 +17,7 @@ constexpr std::size_t kMaxNotes = 4;  // violation lines; the rest are counted
 TextStyle bar_style(const FrameLayout& layout) { return text_style(layout.bar_height * 0.42); }
 
 std::string status_text(double t, double speed) {
-  char text[64];
-  std::snprintf(text, sizeof text, "t = %.2f s", t);
-  return std::string(text) + "    playback x" + short_number(speed);
+  return "t = " + fixed_decimals(t, 2) + " s    playback x" + short_number(speed);
 }
 
 }  // namespace

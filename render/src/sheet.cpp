@@ -11,6 +11,7 @@
 #include "frame_overlay.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "output_file.hpp"
 #include "replay_frames.hpp"
 #include "subpixel.hpp"
@@ -85,11 +86,7 @@ std::string agents_text(const std::vector<int>& agents) {
   return text.empty() ? "" : (agents.size() == 1 ? " agent " : " agents ") + text;
 }
 
-std::string time_text(double t) {
-  char text[48];
-  std::snprintf(text, sizeof text, "t = %.2f s", t);
-  return text;
-}
+std::string time_text(double t) { return "t = " + fixed_decimals(t, 2) + " s"; }
 
 void check(const SheetOptions& o) {
   if (o.thumb_px < 48 || o.thumb_px > 1024)

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "mapfkc/format/message_text.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "subpixel.hpp"
 
 namespace mapfkc::render {
@@ -15,11 +17,10 @@ constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 }  // namespace
 
 std::string short_number(double value) {
-  char text[32];
   const bool tiny = value != 0.0 && std::abs(value) < 0.01;
-  std::snprintf(text, sizeof text, tiny ? "%.2g" : "%.2f", value);
-  std::string s = text;
-  if (tiny || s.find('.') == std::string::npos) return s;
+  if (tiny) return message_number(value, 2);
+  std::string s = fixed_decimals(value, 2);
+  if (s.find('.') == std::string::npos) return s;
   while (s.back() == '0') s.pop_back();
   if (s.back() == '.') s.pop_back();
   return s;

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <unordered_map>
 
+#include "mapfkc/format/number_text.hpp"
+
 namespace mapfkc::render {
 namespace {
 
@@ -17,11 +19,7 @@ double segment_end(const Violation& v, const std::unordered_map<int, const PlanA
   return *v.state >= 0 && next < states.size() ? states[next].t : v.t;
 }
 
-std::string number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f", value);
-  return text;
-}
+std::string number(double value) { return fixed_decimals(value, 2); }
 
 std::string unit_of(ViolationType type) {
   const std::string_view unit = info(type).unit;

@@ -109,8 +109,13 @@
   var lastNow = null;
   var scratch = { x: 0, y: 0, heading: 0, speed: 0 };
   var activeNow = new Set();
-  // The page's class colours (review.css).
-  var kClassColour = { contact: "#b3261e", limit: "#a35a00", consistency: "#4a5bb3" };
+  // The rings of the violation classes: the CSS variables the page writes
+  // from format/class_colours.hpp, the video's colours.
+  var rootStyle = getComputedStyle(document.documentElement);
+  var kClassColour = {};
+  ["contact", "limit", "consistency"].forEach(function (klass) {
+    kClassColour[klass] = rootStyle.getPropertyValue("--" + klass + "-ring").trim();
+  });
 
   slider.min = String(begin);
   slider.max = String(end);
@@ -283,7 +288,7 @@
       var episode = episodes[e];
       if (episode.from > t || episode.to < t) continue;
       for (var m = 0; m < episode.agents.length; ++m) {
-        ring(episode.agents[m], kClassColour[episode.klass] || "#b3261e", 2.5 * dpr);
+        ring(episode.agents[m], kClassColour[episode.klass] || kClassColour.contact, 2.5 * dpr);
         activeNow.add(episode.agents[m]);
       }
     }

@@ -85,7 +85,8 @@ window.mapfkcMotion = function (data) {
       out.x = ax;
       out.y = ay;
       var turn = turnAngle(states[a + 3], states[b + 3]);
-      out.heading = (((states[a + 3] + (turn * tau) / duration) % 360) + 360) % 360;
+      // turn × (τ / T), in the validator's order of operations (the same bits)
+      out.heading = (((states[a + 3] + turn * (tau / duration)) % 360) + 360) % 360;
       out.speed = 0;
       return true;
     }

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "mapfkc/format/message_text.hpp"
+#include "mapfkc/format/number_text.hpp"
 
 namespace mapfkc::review::html {
 
@@ -28,13 +29,7 @@ std::string shortened(std::string_view text, std::size_t max_chars) {
          escape(short_text) + "</span>";
 }
 
-std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string out = text;
-  if (out.front() == '-' && out.find_first_not_of("-0.") == std::string::npos) out.erase(0, 1);
-  return out;
-}
+std::string fixed(double value, int decimals) { return fixed_decimals(value, decimals); }
 
 std::string exact(double value) {
   char text[32];

@@ -5,6 +5,7 @@
 #include <string_view>
 
 #include "html_text.hpp"
+#include "mapfkc/format/class_colours.hpp"
 #include "mapfkc_review_page/page_assets.hpp"
 #include "review_sections.hpp"
 
@@ -196,6 +197,17 @@ std::string figures_section(const ReviewPageAssets& assets) {
   return "<section>\n<h2>Figures</h2>\n<div class=\"figures\">\n" + inner + "</div>\n</section>\n";
 }
 
+/// The class colours as CSS variables: --contact (text) and --contact-ring, …
+std::string class_colour_css() {
+  std::string out = ":root {";
+  for (const ClassColours& c : kClassColours) {
+    const std::string name(name_of(c.klass));
+    out += " --" + name + ": " + hex_colour(c.ink) + "; --" + name + "-ring: " + hex_colour(c.ring) +
+           ";";
+  }
+  return out + " }\n";
+}
+
 }  // namespace
 
 std::string format_review_page(const Plan& plan, const Report& report,
@@ -206,7 +218,7 @@ std::string format_review_page(const Plan& plan, const Report& report,
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
       "<title>mapfkc review: " +
-      title + "</title>\n<style>\n" + std::string(page::kReviewCss) +
+      title + "</title>\n<style>\n" + class_colour_css() + std::string(page::kReviewCss) +
       "</style>\n</head>\n<body>\n<h1>Review of " + title + "</h1>\n" +
       verdict_html(report, counts) +
       "<div class=\"top\">\n<section class=\"summary-section\">\n<h2>Summary</h2>\n" +

@@ -149,7 +149,7 @@ TEST_CASE("validate --junit: the schema check itself refuses what CI servers wou
 
 TEST_CASE("README: the CI snippets' script is included verbatim and runs as a CI job") {
   const fs::path source = fs::path(MAPFKC_TEST_DATA).parent_path().parent_path();
-  const std::string script = slurp(source / "docs" / "ci" / "validate_plans.sh");
+  const std::string script = slurp(source / "ci" / "validate_plans.sh");
   const std::string readme = slurp(source / "README.md");
   REQUIRE(!script.empty());
   CHECK(readme.find(script) != std::string::npos);
@@ -157,7 +157,7 @@ TEST_CASE("README: the CI snippets' script is included verbatim and runs as a CI
   fs::create_directories(dir / "plans");
   const auto run_script = [&](const std::string& env, const std::string& plans) {
     return shell("cd " + quoted(dir.path()) + " && env MAPFKC='" MAPFKC_BINARY "' " + env +
-                 " bash " + quoted(source / "docs" / "ci" / "validate_plans.sh") + " " + plans +
+                 " bash " + quoted(source / "ci" / "validate_plans.sh") + " " + plans +
                  " >out.txt 2>&1");
   };
   CHECK(run_script("", kFeasible) == 0);

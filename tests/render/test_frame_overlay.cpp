@@ -168,10 +168,10 @@ TEST_CASE("a sheet's thumbnail rings its episode's agents alone") {
   REQUIRE(collision.type == ViolationType::collision);
   const cv::Rect picture(collision.left, collision.top, collision.width, collision.width);
   CHECK(count_near(sheet, picture, palette::kViolation, 30) > 20);
-  CHECK(count_near(sheet, picture, palette::kLimit, 30) == 0);
+  CHECK(count_near(sheet, picture, class_colour(ViolationClass::limit), 30) == 0);
   const SheetTile& speed = info.tiles[1];
   const cv::Rect speed_picture(speed.left, speed.top, speed.width, speed.width);
-  CHECK(count_near(sheet, speed_picture, palette::kLimit, 30) > 20);
+  CHECK(count_near(sheet, speed_picture, class_colour(ViolationClass::limit), 30) > 20);
   CHECK(count_near(sheet, speed_picture, palette::kViolation, 30) == 0);
 }
 

@@ -7,9 +7,11 @@
 #include <string>
 
 #include "html_text.hpp"
+#include "mapfkc/format/class_colours.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/review/review_page.hpp"
+#include "mapfkc_review_page/page_assets.hpp"
 #include "review_sections.hpp"
 #include "test_support.hpp"
 
@@ -277,4 +279,21 @@ TEST_CASE("the replay's data is the plan's states, compact and safe inside its s
   CHECK(page.find("<script type=\"application/json\" id=\"replay-data\">" + data + "</script>") !=
         std::string::npos);
   CHECK(page.find("<canvas id=\"canvas\" role=\"img\"") != std::string::npos);
+}
+
+TEST_CASE("the class colours come from the one table, and the page's files hold no copy") {
+  const std::string page = format_review_page(small_plan(), small_report(), assets());
+  for (const mapfkc::ClassColours& c : mapfkc::kClassColours) {
+    const std::string name(mapfkc::name_of(c.klass));
+    CHECK(page.find("--" + name + ": " + mapfkc::hex_colour(c.ink) + ";") != std::string::npos);
+    CHECK(page.find("--" + name + "-ring: " + mapfkc::hex_colour(c.ring) + ";") !=
+          std::string::npos);
+    // The style and the scripts name the variables, never the values.
+    for (const std::string_view file : {mapfkc::review::page::kReviewCss,
+                                        mapfkc::review::page::kReplayJs,
+                                        mapfkc::review::page::kReviewJs}) {
+      CHECK(file.find(mapfkc::hex_colour(c.ink)) == std::string_view::npos);
+      CHECK(file.find(mapfkc::hex_colour(c.ring)) == std::string_view::npos);
+    }
+  }
 }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/report.hpp"
 
 namespace mapfkc::validator {
@@ -21,17 +22,9 @@ inline double reported(double value) {
 
 inline Point reported(Point p) { return {reported(p.x), reported(p.y)}; }
 
-/// `value` with `digits` decimals, e.g. fixed(1.23456, 3) == "1.235".
-/// Magnitudes of 1e15 and more (and inf, nan) in exponent form, e.g.
-/// "1.000e+308", rather than hundreds of digits cut at the buffer's end.
-inline std::string fixed(double value, int digits) {
-  char buffer[64];
-  if (std::abs(value) < 1e15)
-    std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-  else
-    std::snprintf(buffer, sizeof buffer, "%.*e", digits, value);
-  return buffer;
-}
+/// `value` with `digits` decimals, e.g. fixed(1.23456, 3) == "1.235"
+/// (fixed_decimals: huge magnitudes in exponent form, no "-0.000").
+inline std::string fixed(double value, int digits) { return fixed_decimals(value, digits); }
 
 inline std::string point_text(Point p) { return "(" + fixed(p.x, 2) + ", " + fixed(p.y, 2) + ")"; }
 

@@ -2,6 +2,7 @@
 // (a JSON pointer, or "line L, column C") the offending value is.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -21,5 +22,10 @@ class InputError : public std::runtime_error {
   std::string where_;
   std::string message_;
 };
+
+/// The place of a value in a text file as every message gives it:
+/// "line L, column C" (both 1-based), or "line L" without a column.
+std::string text_location(std::size_t line, std::size_t column);
+std::string text_location(std::size_t line);
 
 }  // namespace mapfkc
