@@ -39,7 +39,8 @@ void set_box(Piece& piece) {
                std::max(y0, y1) + r};
 }
 
-/// The piece between states a and b (t_b > t_a).
+}  // namespace
+
 Piece segment_piece(const State& a, const State& b) {
   Piece piece;
   piece.t_begin = a.t;
@@ -64,7 +65,40 @@ Piece segment_piece(const State& a, const State& b) {
   return piece;
 }
 
+double turn_angle_deg(double from, double to) {
+  double d = std::fmod(to - from, 360.0);
+  if (d > 180.0) d -= 360.0;
+  if (d <= -180.0) d += 360.0;
+  return d;
+}
+
+namespace {
+
+Pose pose_turning(const Piece& piece, double heading_from, double heading_to, double t) {
+  const double tau = std::min(t, piece.t_end) - piece.t_begin;
+  const Point p = piece.at(piece.t_begin + tau);
+  Pose pose{p.x, p.y, heading_from, 0.0};
+  if (!piece.in_place()) {
+    pose.v = piece.c1 + 2.0 * piece.c2 * tau;
+  } else if (piece.t_end != kForever) {
+    const double fraction = tau / (piece.t_end - piece.t_begin);
+    pose.heading_deg += turn_angle_deg(heading_from, heading_to) * fraction;
+    pose.heading_deg = std::fmod(pose.heading_deg + 360.0, 360.0);
+  }
+  return pose;
+}
+
 }  // namespace
+
+Pose pose_on(const Piece& piece, const std::vector<State>& states, double t) {
+  const auto first = static_cast<std::size_t>(piece.state);
+  const std::size_t next = piece.t_end != kForever ? first + 1 : first;
+  return pose_turning(piece, states[first].heading_deg, states[next].heading_deg, t);
+}
+
+Pose pose_between(const State& a, const State& b, double t) {
+  return pose_turning(segment_piece(a, b), a.heading_deg, b.heading_deg, t);
+}
 
 AgentPieces::AgentPieces(const PlanAgent& agent, int agent_index, double radius_m)
     : states_(&agent.states), agent_(agent_index), radius_(radius_m) {

@@ -14,34 +14,13 @@ namespace {
 
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-/// The signed smaller angle from `from` to `to`, in (-180, 180].
-double turn_angle_deg(double from, double to) {
-  double d = std::fmod(to - from, 360.0);
-  if (d > 180.0) d -= 360.0;
-  if (d <= -180.0) d += 360.0;
-  return d;
-}
-
-/// The agent at `t` on `piece` (t >= piece.t_begin; a piece that ended
-/// before t, which only plans with time going backwards leave, holds its end).
-void pose_on(const Piece& piece, const std::vector<State>& states, double t, double* out) {
-  const double tau = std::min(t, piece.t_end) - piece.t_begin;
-  const Point p = piece.at(piece.t_begin + tau);
-  const State& first = states[static_cast<std::size_t>(piece.state)];
-  double heading = first.heading_deg;
-  double speed = 0.0;
-  if (!piece.in_place()) {
-    speed = piece.c1 + 2.0 * piece.c2 * tau;
-  } else if (piece.t_end != kForever) {
-    const State& next = states[static_cast<std::size_t>(piece.state) + 1];
-    const double fraction = tau / (piece.t_end - piece.t_begin);
-    heading += turn_angle_deg(first.heading_deg, next.heading_deg) * fraction;
-    heading = std::fmod(heading + 360.0, 360.0);
-  }
-  out[0] = p.x;
-  out[1] = p.y;
-  out[2] = heading;
-  out[3] = speed;
+/// The agent at `t` on `piece` (t >= piece.t_begin), into out[0..3].
+void pose_into(const Piece& piece, const std::vector<State>& states, double t, double* out) {
+  const Pose pose = pose_on(piece, states, t);
+  out[0] = pose.x;
+  out[1] = pose.y;
+  out[2] = pose.heading_deg;
+  out[3] = pose.v;
 }
 
 }  // namespace
@@ -70,7 +49,7 @@ void sample_plan(const Plan& plan, std::span<const double> times, std::span<doub
         begun = pieces.current();
         any_begun = true;
       }
-      if (any_begun) pose_on(begun, agent.states, t, &out[(k * agents + i) * kSampleFields]);
+      if (any_begun) pose_into(begun, agent.states, t, &out[(k * agents + i) * kSampleFields]);
     }
   }
 }

@@ -1,7 +1,8 @@
 // An agent's motion re-derived from its plan states as pieces on which it
 // follows one constant-acceleration law (formats.md, "Plan": move, wait/turn,
 // parked after the last state). The collision and obstacle checks work on
-// these pieces only.
+// these pieces only, and every other part that asks where an agent is (the
+// sampler, the renderer, the heatmap) evaluates the same pieces here.
 #pragma once
 
 #include <cmath>
@@ -46,6 +47,40 @@ struct Piece {
   /// The arc lengths reached on [t_begin, t_end]: [s_min, s_max].
   std::pair<double, double> arc_range() const;
 };
+
+/// The piece between states a and b (b.t > a.t): constant acceleration from
+/// a.v to b.v, stretched to end at b when the segment's length does not match
+/// its speeds (an inconsistent plan still moves continuously); in place when
+/// the positions are equal. Its radius, agent, state and box are left unset.
+Piece segment_piece(const State& a, const State& b);
+
+/// The signed smaller angle from `from` to `to` in degrees, in (-180, 180]:
+/// the way a turn in place goes.
+double turn_angle_deg(double from, double to);
+
+/// Where an agent is at one time and how fast it goes.
+struct Pose {
+  double x = 0.0;  // m
+  double y = 0.0;  // m
+  double heading_deg = 0.0;
+  double v = 0.0;  // m/s, the rate of the motion along the piece (0 in place)
+};
+
+/// The pose at `t` (>= piece.t_begin) on `piece`, one of the pieces of an
+/// agent whose states are `states`: along a move the position of the piece's
+/// law, its derivative as the speed and the heading of the piece's first
+/// state; in place speed 0 and the heading turned by the smaller angle to the
+/// next state's at a constant rate over the piece (the parked piece keeps the
+/// last state's). A piece that ended before `t`, which only plans with time
+/// going backwards leave, holds its end.
+Pose pose_on(const Piece& piece, const std::vector<State>& states, double t);
+
+/// The pose at `t` on the segment from `a` to `b` (a.t <= t <= b.t, b.t >
+/// a.t): pose_on of segment_piece(a, b), the same arithmetic, bit for bit.
+Pose pose_between(const State& a, const State& b, double t);
+
+/// The pose after the last state: there, at rest, forever.
+inline Pose parked_at(const State& last) { return {last.x, last.y, last.heading_deg, 0.0}; }
 
 /// The limits one agent is judged against: its model, overridden by options.
 struct AgentLimits {
