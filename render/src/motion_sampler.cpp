@@ -1,56 +1,60 @@
 #include "motion_sampler.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace mapfkc::render {
 namespace {
 
-/// The signed smaller angle from `from` to `to`, in (-180, 180].
-double turn_angle_deg(double from, double to) {
-  double d = std::fmod(to - from, 360.0);
-  if (d > 180.0) d -= 360.0;
-  if (d <= -180.0) d += 360.0;
-  return d;
+AgentPose present(const validator::Pose& pose) {
+  return {true, pose.x, pose.y, pose.heading_deg, pose.v};
 }
 
-AgentPose parked_at(const State& s) { return {true, s.x, s.y, s.heading_deg, s.v}; }
+bool time_goes_backwards(const std::vector<State>& states) {
+  for (std::size_t k = 0; k + 1 < states.size(); ++k) {
+    if (states[k + 1].t < states[k].t) return true;
+  }
+  return false;
+}
 
 }  // namespace
 
-AgentPose pose_between(const State& a, const State& b, double t) {
-  const double duration = b.t - a.t;
-  const double tau = std::clamp(t - a.t, 0.0, duration);
-  const double fraction = duration > 0.0 ? tau / duration : 1.0;
-  const double v = a.v + (b.v - a.v) * fraction;
-  const double dx = b.x - a.x;
-  const double dy = b.y - a.y;
-  if (dx == 0.0 && dy == 0.0) {
-    double heading = a.heading_deg + turn_angle_deg(a.heading_deg, b.heading_deg) * fraction;
-    heading = std::fmod(heading + 360.0, 360.0);
-    return {true, a.x, a.y, heading, v};
-  }
-  // Distance travelled as the fraction of the whole segment's distance.
-  const double acceleration = duration > 0.0 ? (b.v - a.v) / duration : 0.0;
-  const double travelled = a.v * tau + 0.5 * acceleration * tau * tau;
-  const double total = a.v * duration + 0.5 * acceleration * duration * duration;
-  const double along = total > 0.0 ? std::clamp(travelled / total, 0.0, 1.0) : fraction;
-  return {true, a.x + dx * along, a.y + dy * along, a.heading_deg, v};
-}
-
 MotionSampler::MotionSampler(const Plan& plan)
-    : plan_(plan), segment_(plan.agents.size(), 0), poses_(plan.agents.size()) {}
+    : plan_(plan),
+      segment_(plan.agents.size(), 0),
+      unordered_(plan.agents.size()),
+      poses_(plan.agents.size()) {
+  for (std::size_t i = 0; i < plan.agents.size(); ++i) {
+    if (!time_goes_backwards(plan.agents[i].states)) continue;
+    validator::AgentPieces pieces(plan.agents[i], static_cast<int>(i), 0.0);
+    for (; !pieces.done(); pieces.advance()) unordered_[i].push_back(pieces.current());
+  }
+}
 
 const std::vector<AgentPose>& MotionSampler::sample(double t) {
   t_ = t;
   for (std::size_t i = 0; i < plan_.agents.size(); ++i) {
     const std::vector<State>& states = plan_.agents[i].states;
+    if (!unordered_[i].empty()) {
+      // The latest piece begun by t, as sample_plan walks them.
+      const std::vector<validator::Piece>& pieces = unordered_[i];
+      const auto after = std::upper_bound(
+          pieces.begin(), pieces.end(), t,
+          [](double time, const validator::Piece& piece) { return time < piece.t_begin; });
+      if (after == pieces.begin()) {
+        poses_[i] = AgentPose{};
+      } else {
+        const validator::Piece& piece = *(after - 1);
+        segment_[i] = static_cast<std::size_t>(piece.state);
+        poses_[i] = present(validator::pose_on(piece, states, t));
+      }
+      continue;
+    }
     if (states.empty() || t < states.front().t) {
       poses_[i] = AgentPose{};
       continue;
     }
     if (t >= states.back().t) {
-      poses_[i] = parked_at(states.back());
+      poses_[i] = present(validator::parked_at(states.back()));
       continue;
     }
     // Back first, then forward: afterwards states[k].t <= t < states[k+1].t.
@@ -58,7 +62,7 @@ const std::vector<AgentPose>& MotionSampler::sample(double t) {
     k = std::min(k, states.size() - 2);
     while (k > 0 && states[k].t > t) --k;
     while (k + 1 < states.size() - 1 && states[k + 1].t <= t) ++k;
-    poses_[i] = pose_between(states[k], states[k + 1], t);
+    poses_[i] = present(validator::pose_between(states[k], states[k + 1], t));
   }
   return poses_;
 }
@@ -73,8 +77,9 @@ void MotionSampler::trail(std::size_t agent, double t_from, std::vector<TrailPoi
   std::size_t k = t_ >= states.back().t ? states.size() - 1 : segment_[agent];
   std::size_t first = k;
   while (first > 0 && states[first].t > t_from) --first;
-  if (states[first].t < t_from && first + 1 < states.size()) {
-    const AgentPose tail = pose_between(states[first], states[first + 1], t_from);
+  if (states[first].t < t_from && first + 1 < states.size() &&
+      states[first + 1].t > states[first].t) {
+    const validator::Pose tail = validator::pose_between(states[first], states[first + 1], t_from);
     out.push_back({tail.x, tail.y, t_from});
   }
   for (std::size_t j = first; j <= k; ++j) {

@@ -1,4 +1,5 @@
-// Each agent's pose at any real time, from the plan's states (formats.md,
+// Each agent's pose at any real time, from the plan's states, by the
+// validator's motion law (validator/motion.hpp, pose_between: formats.md,
 // "Plan"): constant acceleration along a move, heading turned by the smaller
 // angle in place, absent before the first state, parked after the last.
 #pragma once
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "mapfkc/format/plan.hpp"
+#include "mapfkc/validator/motion.hpp"
 
 namespace mapfkc::render {
 
@@ -18,11 +20,6 @@ struct AgentPose {
   double v = 0.0;  // m/s
 };
 
-/// The pose at `t` on the segment from `a` to `b`, a.t <= t < b.t. A move
-/// follows s(τ) = v_a·τ + a·τ²/2, scaled to end at b when the segment's
-/// length and speeds disagree (an inconsistent plan still moves continuously).
-AgentPose pose_between(const State& a, const State& b, double t);
-
 /// One point of a trail: where an agent was and when.
 struct TrailPoint {
   double x = 0.0;  // m
@@ -33,7 +30,10 @@ struct TrailPoint {
 /// Samples every agent of a plan at a sequence of times. Each agent keeps the
 /// index of its current segment and moves it forward (or back) from the
 /// previous call, so a frame costs O(agents + states passed), not a search
-/// from the start. The results do not depend on the times asked before.
+/// from the start. The results do not depend on the times asked before; they
+/// are validator::sample_plan's, bit for bit (an agent whose times go
+/// backwards, which no valid plan has, is looked up among its validator
+/// pieces instead, as sample_plan orders them).
 class MotionSampler {
  public:
   explicit MotionSampler(const Plan& plan);
@@ -49,6 +49,8 @@ class MotionSampler {
  private:
   const Plan& plan_;
   std::vector<std::size_t> segment_;  // per agent: index k with states[k].t <= t < states[k+1].t
+  // Per agent whose times go backwards: its pieces by start; empty for the others.
+  std::vector<std::vector<validator::Piece>> unordered_;
   std::vector<AgentPose> poses_;
   double t_ = 0.0;
 };

@@ -3,7 +3,7 @@ mapfkc_test(test_render
           test_text_drawing.cpp test_render_cli.cpp test_framing.cpp test_sheet.cpp
           test_heatmap.cpp test_heatmap_cli.cpp test_review_page.cpp test_frame_overlay.cpp
           synthetic_plan.cpp
-  LIBS mapfkc::render ${OpenCV_LIBS})
+  LIBS mapfkc::render mapfkc::validator ${OpenCV_LIBS})
 # The tests also check the renderer's internal pieces (sampler, timeline).
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 target_include_directories(test_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mapfkc/render/heatmap.hpp"
+#include "mapfkc/validator/motion.hpp"
 #include "motion_sampler.hpp"
 #include "render_test_support.hpp"
 
@@ -45,7 +46,7 @@ std::vector<double> sampled_occupancy(const Plan& plan, double step) {
         const State& a = agent.states[k];
         const State& b = agent.states[k + 1];
         if (t < a.t || t >= b.t) continue;
-        const AgentPose p = pose_between(a, b, t);
+        const validator::Pose p = validator::pose_between(a, b, t);
         for (int y = 0; y < grid.height(); ++y) {
           for (int x = 0; x < grid.width(); ++x) {
             const double dx = std::max(0.0, std::abs(p.x - x) - 0.5);

@@ -1,6 +1,14 @@
+// The renderer's sampler (render/src/motion_sampler.hpp): absent and parked
+// agents, the moving index, trails, and that it draws the validator's motion
+// (validator/sample.hpp) exactly.
 #include <cmath>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
 
 #include "mapfkc/format/plan.hpp"
+#include "mapfkc/validator/sample.hpp"
 #include "motion_sampler.hpp"
 #include "synthetic_plan.hpp"
 #include "test_support.hpp"
@@ -25,39 +33,6 @@ Plan plan_with(std::vector<std::vector<State>> agents) {
 
 }  // namespace
 
-TEST_CASE("a move follows constant acceleration, not a straight line in time") {
-  // From rest to 2 m/s over 2 s: a = 1, s(τ) = τ²/2, so 0.5 m at τ = 1 (not 1 m).
-  const State a{1.0, 1.0, 1.0, 0.0, 0.0};
-  const State b{3.0, 3.0, 1.0, 0.0, 2.0};
-  const AgentPose p = pose_between(a, b, 2.0);
-  CHECK(p.present);
-  CHECK(p.x == doctest::Approx(1.5));
-  CHECK(p.y == doctest::Approx(1.0));
-  CHECK(p.v == doctest::Approx(1.0));
-  CHECK(p.heading_deg == 0.0);
-  // Braking: 2 -> 0 m/s over 2 m going south (+y): s(1) = 2·1 − 1/2 = 1.5.
-  const AgentPose q = pose_between({0, 4, 0, 90, 2}, {2, 4, 2, 90, 0}, 1.0);
-  CHECK(q.x == doctest::Approx(4.0));
-  CHECK(q.y == doctest::Approx(1.5));
-  CHECK(q.heading_deg == 90.0);
-}
-
-TEST_CASE("an inconsistent segment still ends at its end state") {
-  // Speeds say 1 m, positions say 2 m: scaled, continuous at both ends.
-  const State a{0, 0, 0, 0, 1};
-  const State b{1, 2, 0, 0, 1};
-  CHECK(pose_between(a, b, 0.5).x == doctest::Approx(1.0));
-  CHECK(pose_between(a, b, 1.0).x == doctest::Approx(2.0));
-}
-
-TEST_CASE("a turn in place goes the shorter way round") {
-  const AgentPose p = pose_between({0, 2, 1, 350, 0}, {1, 2, 1, 30, 0}, 0.25);
-  CHECK(p.heading_deg == doctest::Approx(0.0).epsilon(1e-9));
-  const AgentPose q = pose_between({0, 2, 1, 0, 0}, {2, 2, 1, 270, 0}, 1.0);
-  CHECK(q.heading_deg == doctest::Approx(315.0));
-  CHECK(q.x == 2.0);
-}
-
 TEST_CASE("agents are absent before their first state and parked after the last") {
   const Plan plan = plan_with({{{2, 1, 1, 0, 0}, {3, 1.5, 1, 0, 1}, {4, 2, 1, 0, 0}}});
   MotionSampler sampler(plan);
@@ -65,6 +40,13 @@ TEST_CASE("agents are absent before their first state and parked after the last"
   CHECK(sampler.sample(2.0)[0].x == 1.0);
   CHECK(sampler.sample(100.0)[0].x == 2.0);
   CHECK(sampler.sample(100.0)[0].v == 0.0);
+}
+
+TEST_CASE("a parked agent is at rest even where its last state gives a speed") {
+  const Plan plan = plan_with({{{0, 1, 1, 0, 0}, {2, 3, 1, 0, 2}}});
+  MotionSampler sampler(plan);
+  CHECK(sampler.sample(2.0)[0].x == 3.0);
+  CHECK(sampler.sample(2.0)[0].v == 0.0);
 }
 
 TEST_CASE("a speed jump takes effect at its time") {
@@ -95,6 +77,94 @@ TEST_CASE("the moving index gives the same poses in any order of times") {
       CHECK(a[k].heading_deg == b[k].heading_deg);
     }
   }
+}
+
+namespace {
+
+/// Every field of the sampler's poses against validator::sample_plan at
+/// `times`, compared with ==: the same law, the same arithmetic.
+void check_same_as_sample_plan(const Plan& plan, const std::vector<double>& times) {
+  const std::size_t agents = plan.agents.size();
+  std::vector<double> sampled(times.size() * agents * validator::kSampleFields);
+  validator::sample_plan(plan, times, sampled);
+  MotionSampler sampler(plan);
+  std::size_t compared = 0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const std::vector<AgentPose>& poses = sampler.sample(times[k]);
+    for (std::size_t i = 0; i < agents; ++i) {
+      const double* want = &sampled[(k * agents + i) * validator::kSampleFields];
+      const AgentPose& got = poses[i];
+      INFO("agent " << i << " at t = " << times[k]);
+      REQUIRE(got.present == !std::isnan(want[0]));
+      if (!got.present) continue;
+      CHECK(got.x == want[0]);
+      CHECK(got.y == want[1]);
+      CHECK(got.heading_deg == want[2]);
+      CHECK(got.v == want[3]);
+      ++compared;
+    }
+  }
+  CHECK(2 * compared > times.size() * agents);  // most agents present most of the time
+}
+
+/// Times over the plan's span and a little past it, irregular so that they
+/// fall inside pieces, plus every state's own time and its neighbours.
+std::vector<double> times_over(const Plan& plan, int count) {
+  const double start = plan_start_s(plan);
+  const double end = plan_end_s(plan);
+  std::vector<double> times;
+  for (int i = 0; i <= count; ++i) {
+    const double u = (i + 0.5 * std::sin(i * 1.7)) / count;
+    times.push_back(start - 0.5 + (end - start + 1.0) * u);
+  }
+  for (const PlanAgent& agent : plan.agents) {
+    for (const State& s : agent.states) {
+      times.push_back(s.t);
+      times.push_back(std::nextafter(s.t, -HUGE_VAL));
+      times.push_back(std::nextafter(s.t, HUGE_VAL));
+    }
+  }
+  return times;
+}
+
+}  // namespace
+
+TEST_CASE("the sampler draws the validator's motion exactly, on real plans") {
+  for (const std::string file : {"render/small_plan.json", "review/head_on_plan.json",
+                                 "validator/golden_plan.json", "validator/spec_example.json"}) {
+    INFO(file);
+    const Plan plan = read_plan(test::data(file).string());
+    check_same_as_sample_plan(plan, times_over(plan, 2000));
+  }
+  for (const std::string file : {"plan/demo_h2_step0.5.plan.json", "plan/demo_fixed1.plan.json"}) {
+    INFO(file);
+    // The golden plans name their map as the demo instance does, beside samples/.
+    std::ifstream in(std::filesystem::path(MAPFKC_GOLDEN) / file, std::ios::binary);
+    const std::string text{std::istreambuf_iterator<char>(in), {}};
+    const Plan plan = parse_plan(text, test::samples("golden.plan.json"));
+    check_same_as_sample_plan(plan, times_over(plan, 1500));
+  }
+}
+
+TEST_CASE("the sampler draws the validator's motion exactly on turns and inconsistent segments") {
+  // Agent 0: a turn in place over 2 s the short way round (350 -> 10), an
+  // instant turn, then a move whose length (3 m) its speeds (1 m) disagree
+  // with, so that it is stretched; agent 1: a wait with speeds that are not
+  // 0, a speed jump, a move with a negative speed, and a last state moving.
+  const Plan plan = plan_with(
+      {{{0, 1, 1, 350, 0}, {2, 1, 1, 10, 0}, {2, 1, 1, 0, 0}, {3, 4, 1, 0, 2}, {4, 5, 1, 0, 0}},
+       {{0.5, 8, 2, 180, 0.5},
+        {1.5, 8, 2, 180, 0.5},
+        {1.5, 8, 2, 180, 1},
+        {3, 6, 2, 180, -0.5},
+        {4, 5.5, 2, 180, 1}}});
+  check_same_as_sample_plan(plan, times_over(plan, 500));
+  MotionSampler sampler(plan);
+  // The stretched move: speed is the rate at which the drawn disk moves
+  // (3 m where the speeds say 1 m: three times faster), not the states' speed.
+  CHECK(sampler.sample(3.0 - 1e-9)[0].v == doctest::Approx(6.0));
+  CHECK(sampler.sample(1.0)[0].heading_deg == doctest::Approx(0.0).epsilon(1e-9));
+  CHECK(sampler.sample(1.0)[1].v == 0.0);  // in place: at rest, whatever the states say
 }
 
 TEST_CASE("a trail follows the path over its window, ending at the agent") {
