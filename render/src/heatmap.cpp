@@ -12,6 +12,7 @@
 #include "frame_layout.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/validator/motion.hpp"
 #include "output_file.hpp"
 #include "subpixel.hpp"
 #include "text_drawing.hpp"
@@ -144,18 +145,18 @@ Span slab(double p, double d, double lo, double hi, Span within) {
   return {std::max(within.lo, a), std::min(within.hi, b)};
 }
 
-/// The u in [0, 1] at which a disk of `radius` centred on p0 + u·d overlaps
+/// The u in `within` at which a disk of `radius` centred on p0 + u·d overlaps
 /// cell (cx, cy): the line through the cell's square grown by the radius
 /// (two crossed rectangles and four corner circles, a convex set, so one
 /// interval). Its ends are where the overlap starts or stops. The overlap is
 /// strict, as in cells_under_disk, so pieces of zero length (a disk that
 /// only touches the cell) count for nothing.
-Span overlap_span(double x0, double y0, double dx, double dy, double radius, int cx, int cy) {
-  const Span unit{0.0, 1.0};
+Span overlap_span(double x0, double y0, double dx, double dy, double radius, int cx, int cy,
+                  Span within) {
   Span out;
   const double h = 0.5;
   for (const auto& [gx, gy] : {std::pair{h + radius, h}, std::pair{h, h + radius}}) {
-    const Span s = slab(y0, dy, cy - gy, cy + gy, slab(x0, dx, cx - gx, cx + gx, unit));
+    const Span s = slab(y0, dy, cy - gy, cy + gy, slab(x0, dx, cx - gx, cx + gx, within));
     if (s.lo < s.hi) out.join(s.lo, s.hi);
   }
   const double aa = dx * dx + dy * dy;
@@ -167,23 +168,24 @@ Span overlap_span(double x0, double y0, double dx, double dy, double radius, int
       const double disc = bb * bb - aa * cc;
       if (aa == 0.0 || disc <= 0.0) continue;  // a tangent touches, it does not overlap
       const double root = std::sqrt(disc);
-      const double a = std::max(0.0, (-bb - root) / aa);
-      const double b = std::min(1.0, (-bb + root) / aa);
+      const double a = std::max(within.lo, (-bb - root) / aa);
+      const double b = std::min(within.hi, (-bb + root) / aa);
       if (a < b) out.join(a, b);
     }
   }
   return out;
 }
 
-/// A piece of a segment on which the travelled distance is monotone:
-/// s(τ) = v0·τ + acc·τ²/2 over τ in [0, duration] (τ from the piece's start).
-struct Piece {
-  double t0 = 0.0;        // s, the piece's start
+/// A stretch of a move on which the travelled distance is monotone:
+/// s(τ) = s0 + v0·τ + acc·τ²/2 over τ in [0, duration] (τ from the stretch's
+/// start), the validator's piece law s = c1·τ + c2·τ² restarted there.
+struct Stretch {
+  double t0 = 0.0;        // s, the stretch's start
   double duration = 0.0;  // s
   double s0 = 0.0;        // distance at the start, in units of `scale`
   double v0 = 0.0;
   double acc = 0.0;
-  double scale = 1.0;  // the segment's distance: u = s / scale
+  double scale = 1.0;  // the segment's length: u = s / scale
 
   double u_at(double tau) const { return (s0 + v0 * tau + 0.5 * acc * tau * tau) / scale; }
   /// The τ at which u reaches `u` (between its values at the ends).
@@ -203,52 +205,61 @@ struct Piece {
   }
 };
 
-/// The segment from `a` to `b` as monotone pieces of u (pose_between's
-/// motion: constant acceleration, u the travelled fraction of the distance,
-/// or the time fraction when that distance is not positive).
-std::vector<Piece> monotone_pieces(const State& a, const State& b) {
-  const double duration = b.t - a.t;
-  const double acc = (b.v - a.v) / duration;
-  const double total = a.v * duration + 0.5 * acc * duration * duration;
-  if (!(total > 0.0)) return {{a.t, duration, 0.0, 1.0, 0.0, duration}};
-  // The speed changes sign at most once, where v0 + acc·τ = 0.
-  const double turn = acc != 0.0 ? -a.v / acc : -1.0;
+/// The validator's piece of a move (validator::segment_piece) as stretches
+/// on which u, the travelled fraction of the segment, is monotone.
+std::vector<Stretch> monotone_stretches(const validator::Piece& piece, double length) {
+  const double duration = piece.t_end - piece.t_begin;
+  const double acc = 2.0 * piece.c2;
+  // The speed c1 + acc·τ changes sign at most once.
+  const double turn = acc != 0.0 ? -piece.c1 / acc : -1.0;
   if (turn > 0.0 && turn < duration) {
-    const Piece first{a.t, turn, 0.0, a.v, acc, total};
-    const double s_turn = a.v * turn + 0.5 * acc * turn * turn;
-    return {first, {a.t + turn, duration - turn, s_turn, 0.0, acc, total}};
+    const Stretch first{piece.t_begin, turn, 0.0, piece.c1, acc, length};
+    return {first, {piece.t_begin + turn, duration - turn, piece.arc(turn), 0.0, acc, length}};
   }
-  return {{a.t, duration, 0.0, a.v, acc, total}};
+  return {{piece.t_begin, duration, 0.0, piece.c1, acc, length}};
 }
 
 /// Adds the seconds in [from, to] of the disk of agent state pair (a, b),
 /// moving in a straight line, to every cell it sweeps: per cell the span of
-/// u in which the disk overlaps it, turned into times on each monotone piece.
-/// The u outside [0, 1] of an inconsistent segment is held at its end, as
-/// pose_between holds it.
+/// u in which the disk overlaps it, turned into times on each monotone
+/// stretch. The span covers [0, 1] and, where a negative speed takes the
+/// disk behind a or beyond b, the u it reaches there.
 void add_move(CellSeconds& seconds, const Grid& grid, const State& a, const State& b, double radius,
               double to) {
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
-  const std::vector<Piece> pieces = monotone_pieces(a, b);
+  const validator::Piece piece = validator::segment_piece(a, b);
+  const double length = validator::length_of(dx, dy);
+  const std::vector<Stretch> stretches = monotone_stretches(piece, length);
+  // Only a negative speed takes u out of [0, 1]; without one, u ends at 1
+  // but for rounding, which must not widen the span.
+  Span reached{0.0, 1.0};
+  double y_low = std::min(a.y, b.y);
+  double y_high = std::max(a.y, b.y);
+  if (a.v < 0.0 || b.v < 0.0) {
+    const auto [s_lo, s_hi] = piece.arc_range();
+    reached.join(s_lo / length, s_hi / length);
+    y_low = std::min({y_low, a.y + dy * reached.lo, a.y + dy * reached.hi});
+    y_high = std::max({y_high, a.y + dy * reached.lo, a.y + dy * reached.hi});
+  }
   const double reach = radius + 0.5;
-  const auto [y_first, y_last] =
-      cell_range(std::min(a.y, b.y) - reach, std::max(a.y, b.y) + reach, grid.height());
+  const auto [y_first, y_last] = cell_range(y_low - reach, y_high + reach, grid.height());
   for (int cy = y_first; cy <= y_last; ++cy) {
     // The columns this row can touch: the segment's x over the u at which
     // its y is within reach of the row, widened by the reach.
-    const Span rows = slab(a.y, dy, cy - reach, cy + reach, {0.0, 1.0});
+    const Span rows = slab(a.y, dy, cy - reach, cy + reach, reached);
     if (rows.empty()) continue;
     const double xa = a.x + dx * rows.lo;
     const double xb = a.x + dx * rows.hi;
     const auto [x_first, x_last] =
         cell_range(std::min(xa, xb) - reach, std::max(xa, xb) + reach, grid.width());
     for (int cx = x_first; cx <= x_last; ++cx) {
-      const Span span = overlap_span(a.x, a.y, dx, dy, radius, cx, cy);
+      const Span span = overlap_span(a.x, a.y, dx, dy, radius, cx, cy, reached);
       if (span.empty()) continue;
-      const double lo = span.lo <= 0.0 ? -HUGE_VAL : span.lo;
-      const double hi = span.hi >= 1.0 ? HUGE_VAL : span.hi;
-      for (const Piece& p : pieces) {
+      // Open at the ends of the reach: a stretch's u may round just past them.
+      const double lo = span.lo <= reached.lo ? -HUGE_VAL : span.lo;
+      const double hi = span.hi >= reached.hi ? HUGE_VAL : span.hi;
+      for (const Stretch& p : stretches) {
         const double u0 = p.u_at(0.0);
         const double u1 = p.u_at(p.duration);
         const double from_u = std::max(lo, std::min(u0, u1));
@@ -275,7 +286,7 @@ CellSeconds accumulate(const Plan& plan, HeatmapQuantity what) {
       if (a.t >= end) break;
       if (!(b.t > a.t)) continue;
       const double to = std::min(b.t, end);
-      const bool still = a.x == b.x && a.y == b.y;
+      const bool still = validator::segment_piece(a, b).in_place();
       if (what == HeatmapQuantity::waiting) {
         if (still && a.v == 0.0 && b.v == 0.0) {
           seconds.add(static_cast<int>(std::lround(a.x)), static_cast<int>(std::lround(a.y)), a.t,

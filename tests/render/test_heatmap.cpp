@@ -112,6 +112,25 @@ TEST_CASE("the heatmap's closed form agrees with fine sampling on every cell") {
   CHECK(busiest > 1.0);
 }
 
+TEST_CASE("the heatmap follows the validator's motion where a speed is negative") {
+  // From (3, 3) at -1 m/s to (4, 3) at 3 m/s in 1 s: the length matches the
+  // speeds, but s(τ) = −τ + 2τ² takes the disk 0.125 m behind its start over
+  // τ in (0, 0.5), into cell (2, 3), which a disk held at its start only
+  // touches along the edge. Then a stretched move (2 m where the speeds say
+  // 1 m) back over the row.
+  Plan plan = one_agent_plan();
+  plan.agents[0].states = {{0, 3, 3, 0, -1}, {1, 4, 3, 0, 3}, {2, 6, 3, 0, 0}};
+  CHECK(validator::pose_between(plan.agents[0].states[0], plan.agents[0].states[1], 0.25).x ==
+        doctest::Approx(2.875));
+  CHECK(seconds_at(plan, HeatmapQuantity::occupancy, 2, 3) == doctest::Approx(0.5).epsilon(1e-12));
+  const std::vector<double> exact = heatmap_seconds(plan, HeatmapQuantity::occupancy);
+  const std::vector<double> sampled = sampled_occupancy(plan, 1e-4);
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    CAPTURE(i);
+    CHECK(exact[i] == doctest::Approx(sampled[i]).epsilon(2e-3));
+  }
+}
+
 TEST_CASE("a disk wider than the map covers every cell, as cheaply as a small one") {
   Plan plan = one_agent_plan();
   plan.agents[0].model = plan.model;
