@@ -11,7 +11,7 @@ add_dependencies(test_render mapfkc)
 
 # The benchmark of the issue (not a test): 300 agents on map3 at 1280x720.
 add_executable(bench_render bench_render.cpp synthetic_plan.cpp)
-target_link_libraries(bench_render PRIVATE mapfkc::render ${OpenCV_LIBS})
+target_link_libraries(bench_render PRIVATE mapfkc::render mapfkc::validator ${OpenCV_LIBS})
 target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 target_include_directories(bench_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_definitions(bench_render PRIVATE MAPFKC_SAMPLES="${PROJECT_SOURCE_DIR}/samples")
