@@ -75,8 +75,9 @@ double turn_angle_deg(double from, double to) {
 namespace {
 
 Pose pose_turning(const Piece& piece, double heading_from, double heading_to, double t) {
-  const double tau = std::min(t, piece.t_end) - piece.t_begin;
-  const Point p = piece.at(piece.t_begin + tau);
+  const double t_on = std::min(t, piece.t_end);
+  const double tau = t_on - piece.t_begin;
+  const Point p = piece.at(t_on);
   Pose pose{p.x, p.y, heading_from, 0.0};
   if (!piece.in_place()) {
     pose.v = piece.c1 + 2.0 * piece.c2 * tau;
