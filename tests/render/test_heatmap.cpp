@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mapfkc/render/heatmap.hpp"
+#include "mapfkc/validator/motion.hpp"
 #include "motion_sampler.hpp"
 #include "render_test_support.hpp"
 
@@ -45,7 +46,7 @@ std::vector<double> sampled_occupancy(const Plan& plan, double step) {
         const State& a = agent.states[k];
         const State& b = agent.states[k + 1];
         if (t < a.t || t >= b.t) continue;
-        const AgentPose p = pose_between(a, b, t);
+        const validator::Pose p = validator::pose_between(a, b, t);
         for (int y = 0; y < grid.height(); ++y) {
           for (int x = 0; x < grid.width(); ++x) {
             const double dx = std::max(0.0, std::abs(p.x - x) - 0.5);
@@ -109,6 +110,25 @@ TEST_CASE("the heatmap's closed form agrees with fine sampling on every cell") {
     busiest = std::max(busiest, exact[i]);
   }
   CHECK(busiest > 1.0);
+}
+
+TEST_CASE("the heatmap follows the validator's motion where a speed is negative") {
+  // From (3, 3) at -1 m/s to (4, 3) at 3 m/s in 1 s: the length matches the
+  // speeds, but s(τ) = −τ + 2τ² takes the disk 0.125 m behind its start over
+  // τ in (0, 0.5), into cell (2, 3), which a disk held at its start only
+  // touches along the edge. Then a stretched move (2 m where the speeds say
+  // 1 m) back over the row.
+  Plan plan = one_agent_plan();
+  plan.agents[0].states = {{0, 3, 3, 0, -1}, {1, 4, 3, 0, 3}, {2, 6, 3, 0, 0}};
+  CHECK(validator::pose_between(plan.agents[0].states[0], plan.agents[0].states[1], 0.25).x ==
+        doctest::Approx(2.875));
+  CHECK(seconds_at(plan, HeatmapQuantity::occupancy, 2, 3) == doctest::Approx(0.5).epsilon(1e-12));
+  const std::vector<double> exact = heatmap_seconds(plan, HeatmapQuantity::occupancy);
+  const std::vector<double> sampled = sampled_occupancy(plan, 1e-4);
+  for (std::size_t i = 0; i < exact.size(); ++i) {
+    CAPTURE(i);
+    CHECK(exact[i] == doctest::Approx(sampled[i]).epsilon(2e-3));
+  }
 }
 
 TEST_CASE("a disk wider than the map covers every cell, as cheaply as a small one") {
