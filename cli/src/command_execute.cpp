@@ -32,6 +32,7 @@ struct ExecuteFlags {
   std::string delay;
   std::uint64_t seed = 1;
   bool partial = false;
+  bool repair = false;
   std::string stats = "text";
 };
 
@@ -83,10 +84,13 @@ execute::Delays parse_delay(const std::string& text, std::uint64_t seed) {
     d.max_s = std::strtod(s.c_str(), &end);
     ok = ok && !s.empty() && end == s.c_str() + s.size();
   }
-  if (!ok || !(d.probability >= 0.0 && d.probability <= 1.0) || !(d.max_s >= 0.0) ||
-      !std::isfinite(d.max_s))
+  // SECONDS is bounded so that the executed times stay within the plan
+  // bound of 1e9 s (the library refuses the same).
+  if (!ok || !(d.probability >= 0.0 && d.probability <= 1.0) ||
+      !(d.max_s >= 0.0 && d.max_s <= 1e6))
     throw InputError("--delay", "",
-                     "expected P,SECONDS with P in [0, 1] and SECONDS >= 0, found '" + text + "'");
+                     "expected P,SECONDS with P in [0, 1] and SECONDS in [0, 1e6], found '" +
+                         text + "'");
   return d;
 }
 
@@ -121,6 +125,9 @@ std::string summary_text(const execute::ExecuteResult& r, std::size_t agents, co
       << fixed(s.sum_of_costs) << " s (source " << fixed(s.source_sum_of_costs) << " s, stretch "
       << fixed(s.stretch, 4) << "), makespan " << fixed(s.makespan) << " s (source "
       << fixed(s.source_makespan) << " s), holds " << s.holds << " (" << fixed(s.hold_s) << " s)";
+  if (!s.stuck_ids.empty())
+    out << ", stuck " << s.stuck_ids.size() << " (source cost " << fixed(s.stuck_source_sum_of_costs)
+        << " s)";
   if (s.delays) out << ", random holds " << s.delays << " (" << fixed(s.delay_s) << " s)";
   out << ", runtime " << fixed(times.wall_s) << " s (processor " << fixed(times.cpu_s) << " s)\n";
   if (!s.held_longest.empty()) {
@@ -142,6 +149,9 @@ std::string stats_json(const execute::ExecuteResult& r, std::size_t agents, cons
     for (const Point& c : d.cells) cells.push_back({c.x, c.y});
     deadlocks.push_back({{"agents", d.agent_ids}, {"cells", cells}, {"source_t", d.source_t}});
   }
+  Json repaired = Json::array();
+  for (const execute::Repaired& x : r.repaired)
+    repaired.push_back({{"agent", x.agent_id}, {"cell", {x.cell.x, x.cell.y}}, {"t", x.t}});
   const Json j = {{"agents", agents},
                   {"complete", r.complete},
                   {"source_sum_of_costs", s.source_sum_of_costs},
@@ -155,7 +165,10 @@ std::string stats_json(const execute::ExecuteResult& r, std::size_t agents, cons
                   {"random_hold_s", s.delay_s},
                   {"held_longest", held},
                   {"stuck", s.stuck_ids},
+                  {"stuck_source_sum_of_costs", s.stuck_source_sum_of_costs},
+                  {"stuck_at_goal", s.stuck_at_goal_ids},
                   {"deadlocks", deadlocks},
+                  {"repaired", repaired},
                   {"moves", s.moves},
                   {"events", s.events},
                   {"states", s.states},
@@ -173,6 +186,7 @@ int run_execute(const ExecuteFlags& f) {
   options.model = robot_model(f, source);
   options.delays = parse_delay(f.delay, f.seed);
   options.partial = f.partial;
+  options.repair = f.repair;
   const auto began = std::chrono::steady_clock::now();
   const std::clock_t began_cpu = std::clock();
   execute::ExecuteResult result;
@@ -188,8 +202,13 @@ int run_execute(const ExecuteFlags& f) {
   const Times times{std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count(),
                     static_cast<double>(std::clock() - began_cpu) / CLOCKS_PER_SEC};
   const std::size_t agents = source.agents.size();
-  std::ostream& report = f.out.empty() ? std::cerr : std::cout;
+  // stdout carries the plan without -o, and the JSON alone with --stats json.
+  std::ostream& report = f.out.empty() || f.stats == "json" ? std::cerr : std::cout;
   for (const execute::Deadlock& d : result.deadlocks) report << deadlock_line(d) << "\n";
+  for (const execute::Repaired& x : result.repaired) {
+    report << "repaired: agent " << x.agent_id << " from cell (" << x.cell.x << ", " << x.cell.y
+           << ") at " << fixed(x.t) << " s\n";
+  }
   const bool write = result.complete || f.partial;
   if (write) {
     if (f.out.empty()) {
@@ -204,10 +223,25 @@ int run_execute(const ExecuteFlags& f) {
     report << summary_text(result, agents, times);
   }
   if (!result.complete) {
+    std::string detail;
+    if (f.repair) {
+      for (std::size_t i = 0; i < result.stats.stuck_ids.size(); ++i)
+        detail += (i ? ", " : "") + std::to_string(result.stats.stuck_ids[i]);
+      detail += ": --repair found no way home";
+    }
+    if (!result.stats.stuck_at_goal_ids.empty()) {
+      detail += std::string(detail.empty() ? "" : "; ") +
+                std::to_string(result.stats.stuck_at_goal_ids.size()) +
+                " of them stand on their own goal cell on the way through, which validate "
+                "counts as arrived";
+    }
+    const std::string stuck = detail.empty() ? "" : " (" + detail + ")";
     std::cerr << "mapfkc: " << result.stats.stuck_ids.size() << " of " << agents
-              << " agents never reach their goal; "
+              << " agents never reach their goal" << stuck << "; "
               << (f.partial ? "wrote the executed part, the stuck agents held where they stop\n"
-                            : "nothing written (--partial writes the executed part)\n");
+              : f.repair    ? "nothing written (--partial writes the executed part)\n"
+                            : "nothing written (--repair brings them home, --partial writes the "
+                              "executed part)\n");
   }
   return result.complete ? 0 : 1;
 }
@@ -248,6 +282,11 @@ void add_execute_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--partial", flags->partial,
                 "On a deadlock, still write the executed part: the agents that cannot go on\n"
                 "stay where they stop (validate then reports their goals)");
+  cmd->add_flag("--repair", flags->repair,
+                "On a deadlock, bring the agents left standing home one at a time once the\n"
+                "others have parked, each around the disks at rest (stepping one aside to\n"
+                "break a rotation); lists each repaired agent with the cell and time where its\n"
+                "new path begins; exit 1 naming those it cannot bring home");
   cmd->add_option("--stats", flags->stats,
                   "text: a summary line; json: the costs before and after, holds, deadlocks,\n"
                   "events on stdout (needs -o)")

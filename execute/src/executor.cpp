@@ -11,23 +11,29 @@
 #include "mapfkc/execute/motion_profile.hpp"
 #include "mapfkc/execute/source_path.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/random.hpp"
 #include "mapfkc/planner/free_space.hpp"
+#include "mapfkc/planner/planner.hpp"
 #include "text.hpp"
 
 namespace mapfkc::execute {
 namespace {
+
+// The longest random hold: times must stay within the plan bound of 1e9 s
+// (limits.hpp), and a million seconds a stop is far past any study.
+constexpr double kMaxHoldS = 1e6;
 
 constexpr int kDirX[4] = {1, 0, -1, 0};
 constexpr int kDirY[4] = {0, 1, 0, -1};
 
 // Pieces shorter than this are not written: the validator derives
 // accelerations from time differences, and a microsecond keeps them exact
-// to its tolerance at times of thousands of seconds.
-constexpr double kMinPiece = 1e-6;
-// Likewise no moving piece shorter than this (m): the validator takes a
-// displacement below its tolerance for a wait.
-constexpr double kMinArc = 1e-5;
+// to its tolerance at times of thousands of seconds. Likewise no moving
+// piece shorter than kMinArc (m): the validator takes a displacement below
+// its tolerance for a wait.
+constexpr double kMinPiece = kMinPhaseS;
+constexpr double kMinArc = kMinPhaseArc;
 
 int direction(Cell from, Cell to) {
   for (int d = 0; d < 4; ++d) {
@@ -41,20 +47,39 @@ double turn_angle(double from_deg, double to_deg) {
   return std::min(diff, 360.0 - diff);
 }
 
+// The planner's model limits (planner.hpp, ModelLimits): inside them the
+// written times and positions carry every phase to the validator's
+// tolerance; far outside (a_max 1e5: a ramp of 2e-5 s) they do not.
 void check_model(const Model& m) {
   auto bad = [](const char* field, const std::string& why) {
     throw InputError("model", std::string("/model/") + field, why);
   };
-  if (!(m.radius_m > 0.0) || !std::isfinite(m.radius_m))
-    bad("radius", "must be a positive number (--radius)");
-  if (!(m.v_max > 0.0) || !std::isfinite(m.v_max))
-    bad("v_max", "must be a positive number (--v-max)");
-  if (!m.a_max || !(*m.a_max > 0.0) || !std::isfinite(*m.a_max))
-    bad("a_max", "the executing robot needs a finite positive acceleration (--a-max)");
-  if (!m.d_max || !(*m.d_max > 0.0) || !std::isfinite(*m.d_max))
-    bad("d_max", "the executing robot needs a finite positive deceleration (--d-max)");
-  if (!(m.turn_time_s >= 0.0) || !std::isfinite(m.turn_time_s))
-    bad("turn_time", "must be zero or a positive number (--turn-time)");
+  auto range = [&](const char* field, const char* flag, double value, double lo, double hi) {
+    if (!(value >= lo && value <= hi))
+      bad(field, std::string("must be in [") + message_number(lo) + ", " + message_number(hi) +
+                     "], found " + message_number(value) + " (" + flag + ")");
+  };
+  const planner::ModelLimits limits;
+  if (!(m.radius_m > 0.0) || !(m.radius_m <= limits.radius_max_m))
+    bad("radius", "must be in (0, " + message_number(limits.radius_max_m) + "] m, found " +
+                      message_number(m.radius_m) + " (--radius)");
+  range("v_max", "--v-max", m.v_max, limits.speed_min, limits.speed_max);
+  if (!m.a_max) bad("a_max", "the executing robot needs a finite positive acceleration (--a-max)");
+  if (!m.d_max) bad("d_max", "the executing robot needs a finite positive deceleration (--d-max)");
+  range("a_max", "--a-max", *m.a_max, limits.acceleration_min, limits.acceleration_max);
+  range("d_max", "--d-max", *m.d_max, limits.acceleration_min, limits.acceleration_max);
+  range("turn_time", "--turn-time", m.turn_time_s, 0.0, limits.turn_time_max_s);
+  // A rest-to-rest move of one cell must ramp up and down over phase_min
+  // (m and s) each, as the planner asks.
+  const Profile one = stop_profile(0.0, 0.0, 0.0, 1.0, m.v_max, *m.a_max, *m.d_max);
+  for (const MotionPhase& p : {one.phases[0], one.phases[static_cast<std::size_t>(one.count - 1)]}) {
+    if (p.s_end - p.s_begin < limits.phase_min || p.t_end - p.t_begin < limits.phase_min)
+      bad("a_max", "with a_max " + message_number(*m.a_max) + ", d_max " +
+                       message_number(*m.d_max) + " and v_max " + message_number(m.v_max) +
+                       " a one-cell move ramps over " + message_number(p.s_end - p.s_begin) +
+                       " m in " + message_number(p.t_end - p.t_begin) + " s, less than " +
+                       message_number(limits.phase_min) + " (limits too far apart)");
+  }
 }
 
 // Every rest and move of every path must keep the disk clear of blocked
@@ -76,6 +101,42 @@ void check_fit(const Plan& plan, const std::vector<SourcePath>& paths, double ra
                          agent + "a disk of radius " + message_number(radius) +
                              " m cannot pass from " + cell_text(cells[k - 1]) + " to " +
                              cell_text(cells[k]));
+    }
+  }
+}
+
+// Disks that overlap at the start or at their goals are in collision before
+// the order can do anything about it (adjacent starts at r > 0.5, diagonal
+// ones at r > sqrt(2) / 2). Two disks touching is no collision.
+void check_rest_clearance(const Plan& plan, const std::vector<SourcePath>& paths, double radius,
+                          bool at_goal) {
+  const Grid& grid = plan.map.grid;
+  std::vector<int> agent_at(static_cast<std::size_t>(grid.width()) *
+                                static_cast<std::size_t>(grid.height()),
+                            -1);
+  auto cell_of = [&](std::size_t a) { return at_goal ? paths[a].cells.back() : paths[a].cells.front(); };
+  for (std::size_t a = 0; a < paths.size(); ++a)
+    agent_at[static_cast<std::size_t>(grid.index(cell_of(a)))] = static_cast<int>(a);
+  const int reach = static_cast<int>(std::ceil(2.0 * radius));
+  const double limit = 4.0 * radius * radius * (1.0 - 1e-12);
+  for (std::size_t a = 0; a < paths.size(); ++a) {
+    const Cell c = cell_of(a);
+    for (int dy = -reach; dy <= reach; ++dy) {
+      for (int dx = -reach; dx <= reach; ++dx) {
+        const Cell n{c.x + dx, c.y + dy};
+        if ((dx == 0 && dy == 0) || !grid.in_bounds(n) || dx * dx + dy * dy >= limit) continue;
+        const int b = agent_at[static_cast<std::size_t>(grid.index(n))];
+        if (b < 0 || static_cast<std::size_t>(b) > a) continue;
+        const std::string first = std::to_string(plan.agents[static_cast<std::size_t>(b)].id);
+        throw InputError(
+            "plan", "/agents/" + std::to_string(a),
+            "agents " + first + " and " + std::to_string(plan.agents[a].id) +
+                (at_goal ? " end at " : " start at ") + cell_text(cell_of(static_cast<std::size_t>(b))) +
+                " and " + cell_text(c) + ", " + message_number(std::sqrt(dx * dx + dy * dy)) +
+                " m apart: disks of radius " + message_number(radius) +
+                " m overlap there (the source is in collision " +
+                (at_goal ? "at its end)" : "at its start)"));
+      }
     }
   }
 }
@@ -134,6 +195,7 @@ class Execution {
   void release(std::size_t visit, double t);
   void on_release(int a, double t);
   void schedule(int a);
+  void repair(const std::vector<int>& ids, ExecuteResult& result);
   void write_phases_until(Runner& r, double t);
   void push_state(Runner& r, double t, double s, double v);
   Point position(const Runner& r, double s) const;
@@ -163,10 +225,20 @@ Point Execution::position(const Runner& r, double s) const {
 
 void Execution::push_state(Runner& r, double t, double s, double v) {
   const Point p = position(r, s);
-  const State state{t, p.x, p.y, r.heading_deg, v};
+  State state{t, p.x, p.y, r.heading_deg, v};
   if (!r.states.empty()) {
     const State& last = r.states.back();
     if (last == state) return;
+    // An event a rounding after the state written last (the queue never
+    // goes back in time, so an event computed an ulp early runs at now;
+    // a phase's end and a re-plan's cut computed apart) would write a
+    // piece of 1e-13 s: that state is already written, and an instant
+    // turn (turn_time 0) takes no time at all.
+    if (t - last.t < kMinPiece && std::abs(last.x - p.x) + std::abs(last.y - p.y) < 1e-9 &&
+        std::abs(last.v - v) < 1e-9) {
+      if (last.heading_deg == r.heading_deg) return;
+      state.t = last.t;
+    }
   }
   r.states.push_back(state);
 }
@@ -186,8 +258,12 @@ void Execution::prepare_runners() {
     r.hold_s.assign(static_cast<std::size_t>(r.n + 1), 0.0);
     if (delays) {
       for (int k = 0; k < r.n; ++k) {
-        if (uniform01(rng) < options_.delays.probability)
-          r.hold_s[static_cast<std::size_t>(k)] = uniform01(rng) * options_.delays.max_s;
+        if (uniform01(rng) < options_.delays.probability) {
+          // A hold too short to write is no hold (the draw is kept, so
+          // the other holds of the seed stay the same).
+          const double hold = uniform01(rng) * options_.delays.max_s;
+          r.hold_s[static_cast<std::size_t>(k)] = hold >= kMinPiece ? hold : 0.0;
+        }
       }
     }
     r.next_stop.assign(static_cast<std::size_t>(r.n + 1), r.n);
@@ -234,7 +310,10 @@ void Execution::decide(int a, double t) {
     push_state(r, t, r.cell, 0.0);
     r.mode = Mode::turning;
     r.turn_to_deg = want;
-    r.until = t + options_.model.turn_time_s * angle / 90.0;
+    // A turn takes its time, or none at all (turn_time 0: an instant turn,
+    // which the format allows); never a sliver of a microsecond.
+    const double turn_s = options_.model.turn_time_s * angle / 90.0;
+    r.until = t + (turn_s > 0.0 ? std::max(turn_s, kMinPiece) : 0.0);
     schedule(a);
     return;
   }
@@ -366,14 +445,52 @@ void Execution::on_release(int a, double t) {
   schedule(a);
 }
 
+// The agents left standing move home one at a time once the others have
+// parked (repair.hpp); those that arrive count as done at their arrival.
+void Execution::repair(const std::vector<int>& ids, ExecuteResult& result) {
+  RepairInput in;
+  in.grid = &source_.map.grid;
+  in.tiling = tiling_.get();
+  in.model = options_.model;
+  in.ids = ids;
+  bool any = false;
+  std::vector<std::vector<State>> states(runners_.size());
+  for (std::size_t a = 0; a < runners_.size(); ++a) {
+    in.goals.push_back(paths_[a].cells.back());
+    in.stuck.push_back(runners_[a].mode != Mode::done);
+    any = any || in.stuck.back();
+    states[a] = std::move(runners_[a].states);
+  }
+  if (any) {
+    RepairResult repaired = repair_stuck(in, states);
+    result.repaired = std::move(repaired.repaired);
+    result.repaired_unreachable = std::move(repaired.unreachable_ids);
+  }
+  for (std::size_t a = 0; a < runners_.size(); ++a) {
+    Runner& r = runners_[a];
+    r.states = std::move(states[a]);
+    const bool unreachable = std::find(result.repaired_unreachable.begin(),
+                                       result.repaired_unreachable.end(),
+                                       ids[a]) != result.repaired_unreachable.end();
+    if (r.mode != Mode::done && !unreachable) {
+      r.mode = Mode::done;
+      r.cost = r.states.back().t;
+    }
+  }
+}
+
 ExecuteResult Execution::run() {
   check_model(options_.model);
-  if (options_.delays.probability < 0.0 || options_.delays.probability > 1.0 ||
-      !(options_.delays.max_s >= 0.0) || !std::isfinite(options_.delays.max_s))
-    throw InputError("--delay", "", "expected a probability in [0, 1] and seconds >= 0");
+  if (!(options_.delays.probability >= 0.0 && options_.delays.probability <= 1.0) ||
+      !(options_.delays.max_s >= 0.0 && options_.delays.max_s <= kMaxHoldS))
+    throw InputError("--delay", "",
+                     "expected a probability in [0, 1] and seconds in [0, " +
+                         message_number(kMaxHoldS) + "]");
   paths_ = read_source_paths(source_);
   check_source_collisions(source_, paths_);
   check_fit(source_, paths_, options_.model.radius_m);
+  check_rest_clearance(source_, paths_, options_.model.radius_m, false);
+  check_rest_clearance(source_, paths_, options_.model.radius_m, true);
   tiling_ = std::make_unique<Tiling>(source_.map.grid, options_.model.radius_m);
   order_ = std::make_unique<CellOrder>(paths_, *tiling_);
   std::vector<int> ids;
@@ -394,23 +511,28 @@ ExecuteResult Execution::run() {
     on_event(e.agent, e.t);
   }
 
-  double source_of_arrived = 0.0;
+  if (options_.repair) repair(ids, result);
+
   for (std::size_t a = 0; a < paths_.size(); ++a) {
     const SourcePath& p = paths_[a];
     const Runner& r = runners_[a];
-    stats_.source_sum_of_costs += p.cost;
-    stats_.source_makespan = std::max(stats_.source_makespan, p.cost);
     stats_.moves += static_cast<std::size_t>(p.moves());
     if (r.mode != Mode::done) {
+      // Before and after count the same agents; the stuck ones apart.
       stats_.stuck_ids.push_back(ids[a]);
+      stats_.stuck_source_sum_of_costs += p.cost;
+      const State& last = r.states.back();
+      if (last.x == p.cells.back().x && last.y == p.cells.back().y)
+        stats_.stuck_at_goal_ids.push_back(ids[a]);
       continue;
     }
+    stats_.source_sum_of_costs += p.cost;
+    stats_.source_makespan = std::max(stats_.source_makespan, p.cost);
     stats_.sum_of_costs += r.cost;
     stats_.makespan = std::max(stats_.makespan, r.cost);
-    source_of_arrived += p.cost;
   }
-  // Over the agents that arrive, so that a deadlock does not flatter it.
-  if (source_of_arrived > 0.0) stats_.stretch = stats_.sum_of_costs / source_of_arrived;
+  if (stats_.source_sum_of_costs > 0.0)
+    stats_.stretch = stats_.sum_of_costs / stats_.source_sum_of_costs;
   std::vector<std::pair<int, double>> held;
   for (std::size_t a = 0; a < runners_.size(); ++a) {
     if (runners_[a].held_s > 0.0) held.emplace_back(ids[a], runners_[a].held_s);
@@ -421,17 +543,31 @@ ExecuteResult Execution::run() {
   if (held.size() > 5) held.resize(5);
   stats_.held_longest = std::move(held);
   std::sort(stats_.stuck_ids.begin(), stats_.stuck_ids.end());
+  std::sort(stats_.stuck_at_goal_ids.begin(), stats_.stuck_at_goal_ids.end());
 
-  result.complete = stats_.stuck_ids.empty() && result.deadlocks.empty();
+  result.complete = stats_.stuck_ids.empty() && (result.deadlocks.empty() || options_.repair);
   result.plan.map = source_.map;
   result.plan.model = options_.model;
   result.plan.planner = Json::object();
   result.plan.planner["algorithm"] = "execute";
-  result.plan.planner["source"] = source_.planner;
+  // Executing an executed plan again keeps the first planner as the
+  // source, so the metadata does not nest one level deeper on each run.
+  const Json& planner = source_.planner;
+  const bool executed = planner.is_object() && planner.contains("algorithm") &&
+                        planner["algorithm"] == "execute" && planner.contains("source");
+  result.plan.planner["source"] = executed ? planner["source"] : planner;
   if (options_.delays.probability > 0.0 && options_.delays.max_s > 0.0) {
     result.plan.planner["delays"] = {{"probability", options_.delays.probability},
                                      {"max_s", options_.delays.max_s},
                                      {"seed", options_.delays.seed}};
+  }
+  for (std::size_t a = 0; a < runners_.size(); ++a) {
+    const std::vector<State>& states = runners_[a].states;
+    if (states.back().t > limits::kMaxStateMagnitude)
+      throw InputError("--delay", "",
+                       "agent " + std::to_string(ids[a]) + " would reach t = " +
+                           message_number(states.back().t) +
+                           " s, past the plan bound of 1e9 s: shorten the holds");
   }
   if (result.complete || options_.partial) {
     for (std::size_t a = 0; a < paths_.size(); ++a) {

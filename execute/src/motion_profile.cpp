@@ -68,7 +68,25 @@ Profile stop_profile(double t, double s, double v, double s_stop, double v_max, 
       accel_len = rem - decel_len;
     }
   }
-  const double cruise_len = rem - accel_len - decel_len;
+  double cruise_len = rem - accel_len - decel_len;
+  // A phase too short for the written times to carry (a re-plan just below
+  // the peak or just short of the braking point) is folded into its
+  // neighbours: no acceleration then, or a gentler braking over the cruise
+  // as well. Both stay within the limits: v^2 / (2 rem) <= d_max since the
+  // original braking fits in rem.
+  auto too_short = [](double length, double v0, double v1) {
+    return length > 0.0 && (length < kMinPhaseArc || 2.0 * length / (v0 + v1) < kMinPhaseS);
+  };
+  if (too_short(accel_len, v, peak) && v > 0.0) {
+    peak = v;
+    accel_len = 0.0;
+    decel_len = std::min(rem, v * v / (2.0 * d_max));
+    cruise_len = rem - decel_len;
+  }
+  if (too_short(cruise_len, peak, peak) && peak > 0.0) {
+    decel_len += cruise_len;
+    cruise_len = 0.0;
+  }
   double now = t;
   double at = s;
   auto add = [&](double length, double v0, double v1, bool last) {
@@ -80,6 +98,14 @@ Profile stop_profile(double t, double s, double v, double s_stop, double v_max, 
     p.v_end = v1;
     // The duration from the length, so each phase's length is exactly (v0 + v1) / 2 * dt.
     p.t_end = now + 2.0 * length / (v0 + v1);
+    // The validator derives the acceleration from the written times; the
+    // rounding of t_end must not push it past the limit (at t = 1000 s an
+    // ulp is 1e-13 s, which on a phase of 1e-6 s is 1e-7 relative).
+    for (int i = 0; i < 8; ++i) {
+      const double rate = (v1 - v0) / (p.t_end - now);
+      if (rate <= a_max && -rate <= d_max) break;
+      p.t_end = std::nextafter(p.t_end, INFINITY);
+    }
     p.s_end = last ? s_stop : at + length;
     now = p.t_end;
     at = p.s_end;

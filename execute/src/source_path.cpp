@@ -7,6 +7,7 @@
 #include <string>
 
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/limits.hpp"
 #include "text.hpp"
 
 namespace mapfkc::execute {
@@ -51,7 +52,13 @@ class PathReader {
   SourcePath read() {
     const std::vector<State>& states = plan_.agents[agent_].states;
     const State& first = states.front();
-    for (std::size_t i = 0; i < states.size(); ++i) check_on_map(states[i], i);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      check_values(states[i], i);
+      if (i > 0 && states[i].t < states[i - 1].t)
+        fail(i, "time runs backwards: " + message_number(states[i].t) + " s after " +
+                    message_number(states[i - 1].t) + " s at state " + std::to_string(i - 1));
+      check_on_map(states[i], i);
+    }
     if (!near_integer(first.x) || !near_integer(first.y))
       fail(0, "the start " + point_text({first.x, first.y}) + " is not a cell centre");
     path_.start_t = first.t;
@@ -73,6 +80,22 @@ class PathReader {
   [[noreturn]] void fail(std::size_t state, const std::string& message) const {
     throw InputError("plan", pointer(agent_, state),
                      "agent " + std::to_string(plan_.agents[agent_].id) + ": " + message);
+  }
+
+  // The executor reads the source's timing as its order and its first
+  // heading as the robot's: a value the format would refuse on reading
+  // (plans built in memory, Python) is refused here too.
+  void check_values(const State& s, std::size_t state) const {
+    const double values[] = {s.t, s.x, s.y, s.heading_deg, s.v};
+    const char* names[] = {"time", "x", "y", "heading", "speed"};
+    for (std::size_t i = 0; i < 5; ++i) {
+      if (!std::isfinite(values[i]) || std::abs(values[i]) > limits::kMaxStateMagnitude)
+        fail(state, std::string("the ") + names[i] + " " + message_number(values[i]) +
+                        " is not a number within the plan bound of 1e9");
+    }
+    if (!(s.heading_deg >= 0.0 && s.heading_deg < 360.0))
+      fail(state, "the heading " + message_number(s.heading_deg) + " is outside [0, 360)");
+    if (s.v < 0.0) fail(state, "the speed " + message_number(s.v) + " is negative");
   }
 
   // Before any cell arithmetic: a position far off the map would overflow

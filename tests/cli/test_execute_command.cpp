@@ -92,6 +92,7 @@ TEST_CASE("cli execute: a lacam rotation is a deadlock, --partial writes what ra
                  dir.path());
   CHECK(r.exit_code == 1);
   CHECK(has(r.out, "deadlock: agents 0, 1 at cells (0, 0), (1, 0)"));
+  CHECK(has(r.err, "nothing written (--repair brings them home"));
   r = run_mapfkc("execute --import lacam " + data("follow.txt") + kOpen + kRobot + " -o f.json",
                  dir.path());
   CHECK(r.exit_code == 0);
@@ -115,6 +116,14 @@ TEST_CASE("cli execute: bad input is exit 2 with one line, nothing written") {
        "--delay: expected P,SECONDS with P in [0, 1]"},
       {"execute --import lacam " + data("follow.txt") + kOpen + kRobot + " --stats json",
        "--stats json: needs -o FILE"},
+      {"execute " + data("backwards.json") + " -o o.json",
+       "backwards.json: /agents/0/states/2: agent 0: time runs backwards: 0.5 s after 1 s"},
+      {"execute --import lacam " + data("follow.txt") + kOpen + kRobot +
+           " --delay 1,1e12 -o o.json",
+       "--delay: expected P,SECONDS with P in [0, 1] and SECONDS in [0, 1e6], found '1,1e12'"},
+      {"execute --import lacam " + data("follow.txt") + kOpen +
+           " --radius 0.5 --v-max 2 --a-max 1e5 --d-max 1 --turn-time 1 -o o.json",
+       "/model/a_max: must be in [0.001, 100], found 100000 (--a-max)"},
   };
   for (const auto& c : cases) {
     CAPTURE(c.args);
@@ -142,4 +151,31 @@ TEST_CASE("cli execute: bench's method execute runs, validates and writes its ro
   CHECK(help.exit_code == 0);
   CHECK(has(help.out, "--turn-time"));
   CHECK(has(help.out, "--delay"));
+}
+
+TEST_CASE("cli execute --repair: rotations and swaps arrive, the repaired agents listed") {
+  ScratchDir dir;
+  for (const char* file : {"rotation.txt", "rotation4.txt", "swap.txt", "swap_blocked.txt"}) {
+    CAPTURE(file);
+    auto r = run_mapfkc("execute --import lacam " + data(file) + kOpen + kRobot +
+                            " --repair -o out.json",
+                        dir.path());
+    REQUIRE(r.exit_code == 0);
+    CHECK(has(r.out, "deadlock: agents 0, 1"));
+    CHECK(has(r.out, "repaired: agent 0 from cell ("));
+    CHECK(has(r.out, "repaired: agent 1 from cell ("));
+    r = run_mapfkc("validate out.json", dir.path());
+    CHECK(r.exit_code == 0);
+    CHECK(has(r.out, "0 violations"));
+    fs::remove(dir / "out.json");
+  }
+  // --stats json: stdout is the JSON alone (deadlock and repair lines on stderr).
+  auto r = run_mapfkc("execute --import lacam " + data("rotation.txt") + kOpen + kRobot +
+                          " --repair --stats json -o out.json",
+                      dir.path());
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.rfind("{", 0) == 0);
+  CHECK(has(r.out, "\"repaired\": ["));
+  CHECK(has(r.err, "deadlock: agents 0, 1, 2, 3"));
+  CHECK(has(r.err, "repaired: agent"));
 }

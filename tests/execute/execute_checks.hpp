@@ -5,6 +5,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include "mapfkc/execute/executor.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/validator/validator.hpp"
@@ -18,15 +20,39 @@ inline execute::ExecuteOptions robot(double radius, double v_max = 2.0, double a
   return o;
 }
 
+/// An independent look at the pieces written, stricter than the
+/// validator's tolerance: identical times only for an instant turn (where
+/// turn_time is 0), no piece shorter than a tenth of a microsecond, no move
+/// shorter than a micrometre, every time within the plan bound.
+inline void check_pieces(const Plan& plan) {
+  std::size_t bad = 0;
+  for (const PlanAgent& a : plan.agents) {
+    for (std::size_t k = 1; k < a.states.size(); ++k) {
+      const State& p = a.states[k - 1];
+      const State& q = a.states[k];
+      const double dt = q.t - p.t;
+      const double length = std::hypot(q.x - p.x, q.y - p.y);
+      const bool instant_turn = dt == 0.0 && length == 0.0 && p.v == 0.0 && q.v == 0.0 &&
+                                p.heading_deg != q.heading_deg && plan.model.turn_time_s == 0.0;
+      const bool ok = (instant_turn || dt >= 1e-7) && (length == 0.0 || length >= 1e-6) &&
+                      std::abs(q.t) <= 1e9;
+      if (!ok && bad++ < 3)
+        MESSAGE("agent " << a.id << " state " << k << ": dt " << dt << " length " << length);
+    }
+  }
+  CHECK(bad == 0);
+}
+
 inline void check_executed(const Plan& source, const execute::ExecuteResult& result) {
   REQUIRE(result.complete);
-  CHECK(result.deadlocks.empty());
+  CHECK((result.deadlocks.empty() || !result.repaired.empty()));  // a deadlock only repaired
   const Report report = validator::validate(result.plan);
   for (const Violation& v : report.violations) {
     MESSAGE(name_of(v.type) << " agents " << (v.agents.empty() ? -1 : v.agents[0]) << " t " << v.t
                             << " " << v.detail);
   }
   CHECK(report.violations.empty());
+  check_pieces(result.plan);
   REQUIRE(result.plan.agents.size() == source.agents.size());
   double sum = 0.0;
   double makespan = 0.0;

@@ -211,7 +211,7 @@ TEST_CASE("execute: bad input is one InputError naming agents and place") {
   CHECK(has(message(jump, o), "changes direction at (0.5, 0)"));
   Plan far = classical({{{0, 0}, {1, 0}}});
   far.agents[0].states[1].x = 1e300;
-  CHECK(has(message(far, o), "agent 0: the state (1e+300, 0) is off the map"));
+  CHECK(has(message(far, o), "agent 0: the x 1e+300 is not a number within the plan bound of 1e9"));
   Plan goal = classical({{{0, 0}, {1, 0}}});
   goal.agents[0].goal = {3, 3};
   CHECK(has(message(goal, o), "is not at the goal (3, 3)"));
@@ -237,4 +237,98 @@ TEST_CASE("execute: the same input gives the same bytes, delays included") {
   CHECK(a == b);
   o.delays.seed = 100;
   CHECK(format_plan(execute::execute_plan(source, o).plan, "out.json") != a);
+}
+
+TEST_CASE("execute: the source is checked before it is driven") {
+  auto message = [](const Plan& plan, const execute::ExecuteOptions& o) -> std::string {
+    try {
+      execute::execute_plan(plan, o);
+    } catch (const InputError& e) {
+      return std::string(e.where()) + " " + e.what();
+    }
+    return "";
+  };
+  auto has = [](const std::string& text, const std::string& part) {
+    INFO(text);
+    return text.find(part) != std::string::npos;
+  };
+  const execute::ExecuteOptions o = robot(0.5);
+  // Time that runs backwards: driven as read, the two would meet head-on.
+  Plan backwards = classical({{{0, 0}, {1, 0}, {2, 0}}, {{3, 0}, {3, 1}}});
+  backwards.agents[0].states[2].t = 0.5;
+  CHECK(has(message(backwards, o), "/agents/0/states/2"));
+  CHECK(has(message(backwards, o), "agent 0: time runs backwards: 0.5 s after 1 s at state 1"));
+  Plan heading = classical({{{0, 0}, {1, 0}}});
+  heading.agents[0].states[0].heading_deg = 360.0;
+  CHECK(has(message(heading, o), "agent 0: the heading 360 is outside [0, 360)"));
+  heading.agents[0].states[0].heading_deg = -90.0;
+  CHECK(has(message(heading, o), "agent 0: the heading -90 is outside [0, 360)"));
+  Plan nan = classical({{{0, 0}, {1, 0}}});
+  nan.agents[0].states[1].t = std::nan("");
+  CHECK(has(message(nan, o), "agent 0: the time nan is not a number within the plan bound"));
+  Plan late = classical({{{0, 0}, {1, 0}}});
+  late.agents[0].states[1].t = 2e9;
+  CHECK(has(message(late, o), "agent 0: the time 2e+09 is not a number within the plan bound"));
+  // Adjacent starts at r = 0.6 overlap (inside the map's border, where
+  // such a disk fits); touching ones at r = 0.5 do not.
+  auto on_open = [](Plan plan) {
+    plan.map.grid = Grid(std::vector<std::string>(7, "......."));
+    for (PlanAgent& a : plan.agents) {
+      for (State& s : a.states) {
+        s.x += 1;
+        s.y += 1;
+      }
+      a.goal = {a.goal.x + 1, a.goal.y + 1};
+    }
+    return plan;
+  };
+  const Plan adjacent = on_open(classical({{{0, 0}, {0, 1}, {0, 2}}, {{1, 0}, {2, 0}, {3, 0}}}));
+  CHECK(has(message(adjacent, robot(0.6)),
+            "agents 0 and 1 start at (1, 1) and (2, 1), 1 m apart: disks of radius 0.6 m overlap "
+            "there (the source is in collision at its start)"));
+  CHECK(message(adjacent, robot(0.5)).empty());
+  const Plan goals =
+      on_open(classical({{{0, 0}, {0, 1}, {1, 1}, {1, 2}}, {{3, 0}, {3, 1}, {2, 1}, {2, 2}}}));
+  CHECK(has(message(goals, robot(0.6)), "agents 0 and 1 end at (2, 3) and (3, 3), 1 m apart"));
+  // Holds past the plan bound are refused; so are limits outside the planner's.
+  execute::ExecuteOptions hold = o;
+  hold.delays = {1.0, 1e12, 1};
+  CHECK(has(message(classical({{{0, 0}, {1, 0}}}), hold), "seconds in [0, 1e+06]"));
+  execute::ExecuteOptions steep = o;
+  steep.model.a_max = 1e5;
+  CHECK(has(message(classical({{{0, 0}, {1, 0}}}), steep), "must be in [0.001, 100], found 100000 (--a-max)"));
+  steep.model.a_max = 100.0;
+  steep.model.d_max = 1e-3;
+  CHECK(has(message(classical({{{0, 0}, {1, 0}}}), steep), "limits too far apart"));
+}
+
+TEST_CASE("execute: limits at the bounds the executor accepts give plans that validate") {
+  const MapRef map = preset_map("map1");
+  generate::InstanceSpec spec;
+  spec.agents = 20;
+  spec.seed = 5;
+  const Plan source = planned(generate::generate_instance(map, spec), true);
+  const Model models[] = {{0.5, 2.0, 100.0, 100.0, 1.0},  {0.5, 1000.0, 100.0, 100.0, 0.0},
+                          {0.3, 0.05, 0.001, 0.001, 1000}, {0.5, 2.0, 100.0, 5.0, 0.0},
+                          {0.5, 1.0, 0.01, 0.01, 0.5}};
+  for (const Model& m : models) {
+    for (double p : {0.0, 0.5}) {
+      CAPTURE(m.v_max);
+      CAPTURE(*m.a_max);
+      CAPTURE(p);
+      execute::ExecuteOptions o;
+      o.model = m;
+      o.delays = {p, 3.0, 2};
+      check_executed(source, execute::execute_plan(source, o));
+    }
+  }
+}
+
+TEST_CASE("execute: executing an executed plan keeps the first planner as the source") {
+  const Plan source = classical({{{0, 0}, {1, 0}, {2, 0}, {2, 1}}, {{3, 3}, {3, 3}, {2, 3}}});
+  Plan once = execute::execute_plan(source, robot(0.5)).plan;
+  const Plan twice = execute::execute_plan(once, robot(0.5)).plan;
+  CHECK(twice.planner["algorithm"] == "execute");
+  CHECK(twice.planner["source"] == source.planner);
+  CHECK(twice.planner == once.planner);
 }

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "mapfkc/execute/repair.hpp"
 #include "mapfkc/format/grid.hpp"
 #include "mapfkc/format/model.hpp"
 #include "mapfkc/format/plan.hpp"
@@ -37,6 +38,7 @@ struct ExecuteOptions {
   Model model;  // the robot that drives the plan; a_max and d_max must be finite
   Delays delays;
   bool partial = false;  // on a deadlock, keep the executed prefix in the result's plan
+  bool repair = false;   // bring the agents a deadlock leaves standing to their goals (repair.hpp)
 };
 
 /// A cycle in the order (agents following each other around a loop, a
@@ -48,6 +50,8 @@ struct Deadlock {
   double source_t = 0.0;       // s, the earliest source time among those orders
 };
 
+/// Costs before and after are over the same agents, those that arrive;
+/// the stuck ones are counted apart.
 struct ExecuteStats {
   double source_sum_of_costs = 0, source_makespan = 0;  // s; cost = arrival at the goal for good
   double sum_of_costs = 0, makespan = 0;                // s, of the executed plan
@@ -57,7 +61,12 @@ struct ExecuteStats {
   std::size_t delays = 0;  // random holds (Delays)
   double delay_s = 0;      // their total duration
   std::vector<std::pair<int, double>> held_longest;  // (agent id, hold seconds), at most 5
-  std::vector<int> stuck_ids;  // agents that never reach their goal (deadlock)
+  double stuck_source_sum_of_costs = 0;  // s, the source's costs of the stuck agents
+  /// The stuck agents that stand on their own goal cell on the way through:
+  /// stuck, though a --partial plan ends them at their goal (validate then
+  /// counts them as arrived: its goal violations are the other stuck ones).
+  std::vector<int> stuck_at_goal_ids;
+  std::vector<int> stuck_ids;  // agents that never reach their goal (deadlock; after a repair, those it could not bring home)
   std::size_t moves = 0;       // cell-to-cell moves of all paths
   std::size_t events = 0;      // events processed
   std::size_t states = 0;      // states written
@@ -65,9 +74,11 @@ struct ExecuteStats {
 
 struct ExecuteResult {
   Plan plan;  // model = options.model; empty agents on a deadlock unless options.partial
-  std::vector<Deadlock> deadlocks;
+  std::vector<Deadlock> deadlocks;  // found in the source's order (before any repair)
+  std::vector<Repaired> repaired;   // with options.repair: whose paths changed, where and when
+  std::vector<int> repaired_unreachable;  // with options.repair: stuck ids it found no way home for
   ExecuteStats stats;
-  bool complete = true;  // every agent reached its goal
+  bool complete = true;  // every agent reached its goal (with options.repair: after it)
 };
 
 /// InputError for bad input (agents sharing start/goal cells, a source plan

@@ -8,6 +8,12 @@
 
 namespace mapfkc::execute {
 
+/// No phase of a profile is shorter than these (m of arc, s) unless the
+/// whole move is: shorter ones cannot be told from rests by the validator's
+/// tolerance, nor their accelerations read exactly from the written times.
+inline constexpr double kMinPhaseArc = 1e-5;
+inline constexpr double kMinPhaseS = 1e-6;
+
 /// Constant acceleration from (t_begin, s_begin, v_begin) to (t_end, s_end, v_end).
 struct MotionPhase {
   double t_begin = 0, t_end = 0;  // s
