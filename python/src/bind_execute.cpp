@@ -24,7 +24,10 @@ const char* const kExecuteDoc =
     "             uniform random time below SECONDS with probability P\n"
     "  seed       Seed of delay (the same seed, the same holds)\n"
     "  partial    On a deadlock, still give the executed part in .plan: the agents that\n"
-    "             cannot go on stay where they stop\n\n"
+    "             cannot go on stay where they stop\n"
+    "  repair     On a deadlock, bring the agents left standing home one at a time once\n"
+    "             the others have parked (.repaired: agent, cell, t where the new path\n"
+    "             begins); .complete is False if some have no way home\n\n"
     "The GIL is released while executing. Raises InputError on a bad plan or setting;\n"
     "a deadlock is an outcome (.complete is False), not an error.";
 
@@ -53,6 +56,20 @@ void bind_execute(py::module_& m) {
           },
           "Each cycle that no timing can drive: {\"agents\", \"cells\", \"source_t\"}")
       .def_property_readonly(
+          "repaired",
+          [](const execute::ExecuteResult& r) {
+            py::list out;
+            for (const execute::Repaired& x : r.repaired) {
+              py::dict entry;
+              entry["agent"] = x.agent_id;
+              entry["cell"] = py::make_tuple(x.cell.x, x.cell.y);
+              entry["t"] = x.t;
+              out.append(entry);
+            }
+            return out;
+          },
+          "With repair=True, the agents whose paths changed: {\"agent\", \"cell\", \"t\"}")
+      .def_property_readonly(
           "stats",
           [](const execute::ExecuteResult& r) {
             const execute::ExecuteStats& s = r.stats;
@@ -68,6 +85,8 @@ void bind_execute(py::module_& m) {
             stats["random_hold_s"] = s.delay_s;
             stats["held_longest"] = s.held_longest;
             stats["stuck"] = s.stuck_ids;
+            stats["stuck_source_sum_of_costs"] = s.stuck_source_sum_of_costs;
+            stats["stuck_at_goal"] = s.stuck_at_goal_ids;
             stats["moves"] = s.moves;
             stats["events"] = s.events;
             stats["states"] = s.states;
@@ -84,30 +103,50 @@ void bind_execute(py::module_& m) {
       [](const Plan& source, std::optional<Model> model, std::optional<double> radius,
          std::optional<double> v_max, std::optional<double> a_max, std::optional<double> d_max,
          std::optional<double> turn_time, std::optional<std::pair<double, double>> delay,
-         std::uint64_t seed, bool partial) {
+         std::uint64_t seed, bool partial, bool repair) {
         const ModelOverrides overrides = model_overrides(radius, v_max, a_max, d_max, turn_time);
+        // As `mapfkc execute --import` does: an imported plan's model is the
+        // grid's (radius 0.354, v_max 1), not a robot to drive.
+        const bool imported = source.planner.is_object() && source.planner.contains("imported");
+        if (imported && !model) {
+          std::string missing;
+          const std::pair<bool, const char*> given[] = {{radius.has_value(), "radius="},
+                                                        {v_max.has_value(), "v_max="},
+                                                        {a_max.has_value(), "a_max="},
+                                                        {d_max.has_value(), "d_max="},
+                                                        {turn_time.has_value(), "turn_time="}};
+          for (const auto& [has, name] : given) {
+            if (!has) missing += std::string(missing.empty() ? "" : " ") + name;
+          }
+          if (!missing.empty())
+            throw InputError("plan", "",
+                             "an imported plan's model is the grid's (one cell per step, "
+                             "unlimited acceleration): give the robot with model= or " +
+                                 missing);
+        }
         execute::ExecuteOptions options;
         options.model = overrides.apply(model ? *model : source.model);
         options.delays.seed = seed;
         if (delay) {
           const auto [probability, max_s] = *delay;
-          if (!(probability >= 0.0 && probability <= 1.0) || !(max_s >= 0.0) ||
-              !std::isfinite(max_s))
+          if (!(probability >= 0.0 && probability <= 1.0) || !(max_s >= 0.0 && max_s <= 1e6))
             throw InputError("delay", "",
-                             "expected (P, SECONDS) with P in [0, 1] and SECONDS >= 0, found (" +
+                             "expected (P, SECONDS) with P in [0, 1] and SECONDS in [0, 1e6], "
+                             "found (" +
                                  py::repr(py::float_(probability)).cast<std::string>() + ", " +
                                  py::repr(py::float_(max_s)).cast<std::string>() + ")");
           options.delays.probability = probability;
           options.delays.max_s = max_s;
         }
         options.partial = partial;
+        options.repair = repair;
         py::gil_scoped_release release;
         return execute::execute_plan(source, options);
       },
       py::arg("plan"), py::kw_only(), py::arg("model") = py::none(), py::arg("radius") = py::none(),
       py::arg("v_max") = py::none(), py::arg("a_max") = py::none(), py::arg("d_max") = py::none(),
       py::arg("turn_time") = py::none(), py::arg("delay") = py::none(), py::arg("seed") = 1,
-      py::arg("partial") = false, kExecuteDoc);
+      py::arg("partial") = false, py::arg("repair") = false, kExecuteDoc);
 }
 
 }  // namespace mapfkc::python

@@ -332,3 +332,35 @@ TEST_CASE("execute: executing an executed plan keeps the first planner as the so
   CHECK(twice.planner["source"] == source.planner);
   CHECK(twice.planner == once.planner);
 }
+
+TEST_CASE("execute: the summary counts one population, the stuck ones apart") {
+  // Agent 4 arrives; the rotation's four are stuck and their source costs
+  // are counted apart, not in the sum before.
+  const Plan rotation = classical({{{1, 1}, {2, 1}},
+                                   {{2, 1}, {2, 2}},
+                                   {{2, 2}, {1, 2}},
+                                   {{1, 2}, {1, 1}},
+                                   {{0, 3}, {1, 3}, {2, 3}}});
+  execute::ExecuteOptions o = robot(0.5);
+  o.partial = true;
+  const execute::ExecuteResult r = execute::execute_plan(rotation, o);
+  CHECK(r.stats.source_sum_of_costs == 2.0);
+  CHECK(r.stats.stuck_source_sum_of_costs == 4.0);
+  CHECK(r.stats.stretch == doctest::Approx(r.stats.sum_of_costs / 2.0));
+  CHECK(r.stats.stuck_at_goal_ids.empty());
+  // Two agents that swap away from their goals and back: stuck on their
+  // own goal cells, which a partial plan ends them on (validate counts
+  // them as arrived: its goal violations are the stuck ones not at goal).
+  const Plan back = classical({{{0, 0}, {1, 0}, {0, 0}}, {{1, 0}, {0, 0}, {1, 0}}});
+  const execute::ExecuteResult s = execute::execute_plan(back, o);
+  CHECK(s.stats.stuck_ids == std::vector<int>{0, 1});
+  CHECK(s.stats.stuck_at_goal_ids == std::vector<int>{0, 1});
+  const Report report = validator::validate(s.plan);
+  std::size_t goal_violations = 0;
+  for (const Violation& v : report.violations) goal_violations += v.type == ViolationType::goal;
+  CHECK(goal_violations == s.stats.stuck_ids.size() - s.stats.stuck_at_goal_ids.size());
+  std::size_t rotation_goals = 0;
+  for (const Violation& v : validator::validate(r.plan).violations)
+    rotation_goals += v.type == ViolationType::goal;
+  CHECK(rotation_goals == r.stats.stuck_ids.size());
+}

@@ -60,9 +60,9 @@ def test_a_rotation_is_a_deadlock_named_as_the_cli_names_it(tmp_path, cli, parti
     source = mapfkc.import_plan("lacam", E / "rotation.txt", map=OPEN4)
     result = mapfkc.execute(source, partial=partial, **ROBOT)
     assert not result.complete
-    deadlock_lines, _, document = run.out.partition("{")
-    cli_stats = json.loads("{" + document)
-    assert deadlock_lines.startswith("deadlock: agents 0, 1, 2, 3 at cells ")
+    # --stats json: stdout is the JSON alone, the deadlock lines go to stderr.
+    cli_stats = json.loads(run.out)
+    assert run.err.startswith("deadlock: agents 0, 1, 2, 3 at cells ")
     assert result.deadlocks == [
         {"agents": d["agents"], "cells": [tuple(c) for c in d["cells"]], "source_t": d["source_t"]}
         for d in cli_stats["deadlocks"]
@@ -110,3 +110,35 @@ def test_bad_settings_raise_input_error(fixed_speed):
     # The fixed-speed plan's own model has no a_max: the robot needs one.
     with pytest.raises(mapfkc.InputError):
         mapfkc.execute(plan)
+
+
+def test_an_imported_plan_needs_the_robot_as_the_cli_says(tmp_path, cli):
+    path = E / "follow.txt"
+    expected = cli_error(cli("execute", "--import", "lacam", path, "--map", OPEN4, "--radius", "0.5",
+                             "-o", tmp_path / "o.json"))
+    assert "give the robot with --model FILE or --v-max --a-max --d-max --turn-time" in expected
+    source = mapfkc.import_plan("lacam", path, map=OPEN4)
+    with pytest.raises(mapfkc.InputError, match="give the robot with model= or v_max= a_max= d_max= turn_time="):
+        mapfkc.execute(source, radius=0.5)
+    with pytest.raises(mapfkc.InputError, match="imported plan's model is the grid's"):
+        mapfkc.execute(source)
+    checked(mapfkc.execute(source, **ROBOT).plan)
+    model = mapfkc.Model(**ROBOT)
+    checked(mapfkc.execute(source, model=model).plan)
+
+
+def test_repair_brings_a_rotation_home_as_the_cli_does(tmp_path, cli):
+    run = cli("execute", "--import", "lacam", E / "rotation.txt", "--map", OPEN4, *ROBOT_FLAGS,
+              "-o", tmp_path / "cli.json", "--stats", "json", "--repair")
+    assert run.exit_code == 0, run.err
+    source = mapfkc.import_plan("lacam", E / "rotation.txt", map=OPEN4)
+    result = mapfkc.execute(source, repair=True, **ROBOT)
+    assert result.complete
+    result.plan.write(tmp_path / "py.json")
+    assert (tmp_path / "py.json").read_bytes() == (tmp_path / "cli.json").read_bytes()
+    cli_stats = json.loads(run.out)
+    assert result.repaired == [
+        {"agent": r["agent"], "cell": tuple(r["cell"]), "t": r["t"]} for r in cli_stats["repaired"]
+    ]
+    assert sorted(r["agent"] for r in result.repaired) == [0, 1, 2, 3]
+    checked(result.plan)
