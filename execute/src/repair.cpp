@@ -63,7 +63,10 @@ class Repair {
     while (!left.empty()) {
       bool moved = false;
       for (std::size_t i = 0; i < left.size();) {
-        std::vector<int> path = find_path(left[i], in_.goals[left[i]]);
+        // A goal another disk rests on is out of reach this pass: seen from
+        // the tiles, without a search (in a rotation that is every goal).
+        std::vector<int> path;
+        if (goal_free(left[i])) path = find_path(left[i], in_.goals[left[i]]);
         if (!path.empty() && walls_in(left[i], left)) path.clear();
         if (path.empty()) {
           ++i;
@@ -95,6 +98,15 @@ class Repair {
     rest_tiles_[a].clear();
     in_.tiling->covered(centre(c), centre(c), rest_tiles_[a]);
     occupy(a, 1);
+  }
+
+  bool goal_free(std::size_t a) {
+    occupy(a, -1);
+    const bool free = std::all_of(goal_tiles_[a].begin(), goal_tiles_[a].end(), [this](int t) {
+      return occupied_[static_cast<std::size_t>(t)] == 0;
+    });
+    occupy(a, 1);
+    return free;
   }
 
   static bool meets(const std::vector<int>& x, const std::vector<int>& y) {
