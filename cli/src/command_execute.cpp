@@ -86,11 +86,10 @@ execute::Delays parse_delay(const std::string& text, std::uint64_t seed) {
   }
   // SECONDS is bounded so that the executed times stay within the plan
   // bound of 1e9 s (the library refuses the same).
-  if (!ok || !(d.probability >= 0.0 && d.probability <= 1.0) ||
-      !(d.max_s >= 0.0 && d.max_s <= 1e6))
-    throw InputError("--delay", "",
-                     "expected P,SECONDS with P in [0, 1] and SECONDS in [0, 1e6], found '" +
-                         text + "'");
+  if (!ok || !(d.probability >= 0.0 && d.probability <= 1.0) || !(d.max_s >= 0.0 && d.max_s <= 1e6))
+    throw InputError(
+        "--delay", "",
+        "expected P,SECONDS with P in [0, 1] and SECONDS in [0, 1e6], found '" + text + "'");
   return d;
 }
 
@@ -126,8 +125,8 @@ std::string summary_text(const execute::ExecuteResult& r, std::size_t agents, co
       << fixed(s.stretch, 4) << "), makespan " << fixed(s.makespan) << " s (source "
       << fixed(s.source_makespan) << " s), holds " << s.holds << " (" << fixed(s.hold_s) << " s)";
   if (!s.stuck_ids.empty())
-    out << ", stuck " << s.stuck_ids.size() << " (source cost " << fixed(s.stuck_source_sum_of_costs)
-        << " s)";
+    out << ", stuck " << s.stuck_ids.size() << " (source cost "
+        << fixed(s.stuck_source_sum_of_costs) << " s)";
   if (s.delays) out << ", random holds " << s.delays << " (" << fixed(s.delay_s) << " s)";
   out << ", runtime " << fixed(times.wall_s) << " s (processor " << fixed(times.cpu_s) << " s)\n";
   if (!s.held_longest.empty()) {
@@ -238,10 +237,10 @@ int run_execute(const ExecuteFlags& f) {
     const std::string stuck = detail.empty() ? "" : " (" + detail + ")";
     std::cerr << "mapfkc: " << result.stats.stuck_ids.size() << " of " << agents
               << " agents never reach their goal" << stuck << "; "
-              << (f.partial ? "wrote the executed part, the stuck agents held where they stop\n"
-              : f.repair    ? "nothing written (--partial writes the executed part)\n"
-                            : "nothing written (--repair brings them home, --partial writes the "
-                              "executed part)\n");
+              << (f.partial  ? "wrote the executed part, the stuck agents held where they stop\n"
+                  : f.repair ? "nothing written (--partial writes the executed part)\n"
+                             : "nothing written (--repair brings them home, --partial writes the "
+                               "executed part)\n");
   }
   return result.complete ? 0 : 1;
 }

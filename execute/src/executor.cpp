@@ -72,7 +72,8 @@ void check_model(const Model& m) {
   // A rest-to-rest move of one cell must ramp up and down over phase_min
   // (m and s) each, as the planner asks.
   const Profile one = stop_profile(0.0, 0.0, 0.0, 1.0, m.v_max, *m.a_max, *m.d_max);
-  for (const MotionPhase& p : {one.phases[0], one.phases[static_cast<std::size_t>(one.count - 1)]}) {
+  for (const MotionPhase& p :
+       {one.phases[0], one.phases[static_cast<std::size_t>(one.count - 1)]}) {
     if (p.s_end - p.s_begin < limits.phase_min || p.t_end - p.t_begin < limits.phase_min)
       bad("a_max", "with a_max " + message_number(*m.a_max) + ", d_max " +
                        message_number(*m.d_max) + " and v_max " + message_number(m.v_max) +
@@ -111,10 +112,11 @@ void check_fit(const Plan& plan, const std::vector<SourcePath>& paths, double ra
 void check_rest_clearance(const Plan& plan, const std::vector<SourcePath>& paths, double radius,
                           bool at_goal) {
   const Grid& grid = plan.map.grid;
-  std::vector<int> agent_at(static_cast<std::size_t>(grid.width()) *
-                                static_cast<std::size_t>(grid.height()),
-                            -1);
-  auto cell_of = [&](std::size_t a) { return at_goal ? paths[a].cells.back() : paths[a].cells.front(); };
+  std::vector<int> agent_at(
+      static_cast<std::size_t>(grid.width()) * static_cast<std::size_t>(grid.height()), -1);
+  auto cell_of = [&](std::size_t a) {
+    return at_goal ? paths[a].cells.back() : paths[a].cells.front();
+  };
   for (std::size_t a = 0; a < paths.size(); ++a)
     agent_at[static_cast<std::size_t>(grid.index(cell_of(a)))] = static_cast<int>(a);
   const int reach = static_cast<int>(std::ceil(2.0 * radius));
@@ -128,14 +130,14 @@ void check_rest_clearance(const Plan& plan, const std::vector<SourcePath>& paths
         const int b = agent_at[static_cast<std::size_t>(grid.index(n))];
         if (b < 0 || static_cast<std::size_t>(b) > a) continue;
         const std::string first = std::to_string(plan.agents[static_cast<std::size_t>(b)].id);
-        throw InputError(
-            "plan", "/agents/" + std::to_string(a),
-            "agents " + first + " and " + std::to_string(plan.agents[a].id) +
-                (at_goal ? " end at " : " start at ") + cell_text(cell_of(static_cast<std::size_t>(b))) +
-                " and " + cell_text(c) + ", " + message_number(std::sqrt(dx * dx + dy * dy)) +
-                " m apart: disks of radius " + message_number(radius) +
-                " m overlap there (the source is in collision " +
-                (at_goal ? "at its end)" : "at its start)"));
+        throw InputError("plan", "/agents/" + std::to_string(a),
+                         "agents " + first + " and " + std::to_string(plan.agents[a].id) +
+                             (at_goal ? " end at " : " start at ") +
+                             cell_text(cell_of(static_cast<std::size_t>(b))) + " and " +
+                             cell_text(c) + ", " + message_number(std::sqrt(dx * dx + dy * dy)) +
+                             " m apart: disks of radius " + message_number(radius) +
+                             " m overlap there (the source is in collision " +
+                             (at_goal ? "at its end)" : "at its start)"));
       }
     }
   }
@@ -469,9 +471,9 @@ void Execution::repair(const std::vector<int>& ids, ExecuteResult& result) {
   for (std::size_t a = 0; a < runners_.size(); ++a) {
     Runner& r = runners_[a];
     r.states = std::move(states[a]);
-    const bool unreachable = std::find(result.repaired_unreachable.begin(),
-                                       result.repaired_unreachable.end(),
-                                       ids[a]) != result.repaired_unreachable.end();
+    const bool unreachable =
+        std::find(result.repaired_unreachable.begin(), result.repaired_unreachable.end(), ids[a]) !=
+        result.repaired_unreachable.end();
     if (r.mode != Mode::done && !unreachable) {
       r.mode = Mode::done;
       r.cost = r.states.back().t;
@@ -483,9 +485,9 @@ ExecuteResult Execution::run() {
   check_model(options_.model);
   if (!(options_.delays.probability >= 0.0 && options_.delays.probability <= 1.0) ||
       !(options_.delays.max_s >= 0.0 && options_.delays.max_s <= kMaxHoldS))
-    throw InputError("--delay", "",
-                     "expected a probability in [0, 1] and seconds in [0, " +
-                         message_number(kMaxHoldS) + "]");
+    throw InputError(
+        "--delay", "",
+        "expected a probability in [0, 1] and seconds in [0, " + message_number(kMaxHoldS) + "]");
   paths_ = read_source_paths(source_);
   check_source_collisions(source_, paths_);
   check_fit(source_, paths_, options_.model.radius_m);
@@ -565,8 +567,8 @@ ExecuteResult Execution::run() {
     const std::vector<State>& states = runners_[a].states;
     if (states.back().t > limits::kMaxStateMagnitude)
       throw InputError("--delay", "",
-                       "agent " + std::to_string(ids[a]) + " would reach t = " +
-                           message_number(states.back().t) +
+                       "agent " + std::to_string(ids[a]) +
+                           " would reach t = " + message_number(states.back().t) +
                            " s, past the plan bound of 1e9 s: shorten the holds");
   }
   if (result.complete || options_.partial) {

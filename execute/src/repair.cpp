@@ -208,9 +208,8 @@ class Repair {
         const Cell c = in_.grid->cell(order[i]);
         std::vector<int> tiles;
         in_.tiling->covered(centre(c), centre(c), tiles);
-        const bool on_a_goal = std::any_of(left.begin(), left.end(), [&](std::size_t b) {
-          return meets(goal_tiles_[b], tiles);
-        });
+        const bool on_a_goal = std::any_of(
+            left.begin(), left.end(), [&](std::size_t b) { return meets(goal_tiles_[b], tiles); });
         if (on_a_goal) continue;
         ++tried;
         place(a, c);
@@ -257,8 +256,8 @@ class Repair {
         const double turn_s = m.turn_time_s * angle / 90.0;
         clock_ += turn_s > 0.0 ? std::max(turn_s, kMinPhaseS) : 0.0;
         heading = want;
-        out.push_back({clock_, static_cast<double>(from.x), static_cast<double>(from.y), heading,
-                       0.0});
+        out.push_back(
+            {clock_, static_cast<double>(from.x), static_cast<double>(from.y), heading, 0.0});
       }
       const double length = static_cast<double>(j - i);
       const Profile profile = stop_profile(clock_, 0.0, 0.0, length, m.v_max, *m.a_max, *m.d_max);

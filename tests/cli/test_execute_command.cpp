@@ -157,9 +157,9 @@ TEST_CASE("cli execute --repair: rotations and swaps arrive, the repaired agents
   ScratchDir dir;
   for (const char* file : {"rotation.txt", "rotation4.txt", "swap.txt", "swap_blocked.txt"}) {
     CAPTURE(file);
-    auto r = run_mapfkc("execute --import lacam " + data(file) + kOpen + kRobot +
-                            " --repair -o out.json",
-                        dir.path());
+    auto r = run_mapfkc(
+        "execute --import lacam " + data(file) + kOpen + kRobot + " --repair -o out.json",
+        dir.path());
     REQUIRE(r.exit_code == 0);
     CHECK(has(r.out, "deadlock: agents 0, 1"));
     CHECK(has(r.out, "repaired: agent 0 from cell ("));

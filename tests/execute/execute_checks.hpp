@@ -34,8 +34,8 @@ inline void check_pieces(const Plan& plan) {
       const double length = std::hypot(q.x - p.x, q.y - p.y);
       const bool instant_turn = dt == 0.0 && length == 0.0 && p.v == 0.0 && q.v == 0.0 &&
                                 p.heading_deg != q.heading_deg && plan.model.turn_time_s == 0.0;
-      const bool ok = (instant_turn || dt >= 1e-7) && (length == 0.0 || length >= 1e-6) &&
-                      std::abs(q.t) <= 1e9;
+      const bool ok =
+          (instant_turn || dt >= 1e-7) && (length == 0.0 || length >= 1e-6) && std::abs(q.t) <= 1e9;
       if (!ok && bad++ < 3)
         MESSAGE("agent " << a.id << " state " << k << ": dt " << dt << " length " << length);
     }

@@ -296,7 +296,8 @@ TEST_CASE("execute: the source is checked before it is driven") {
   CHECK(has(message(classical({{{0, 0}, {1, 0}}}), hold), "seconds in [0, 1e+06]"));
   execute::ExecuteOptions steep = o;
   steep.model.a_max = 1e5;
-  CHECK(has(message(classical({{{0, 0}, {1, 0}}}), steep), "must be in [0.001, 100], found 100000 (--a-max)"));
+  CHECK(has(message(classical({{{0, 0}, {1, 0}}}), steep),
+            "must be in [0.001, 100], found 100000 (--a-max)"));
   steep.model.a_max = 100.0;
   steep.model.d_max = 1e-3;
   CHECK(has(message(classical({{{0, 0}, {1, 0}}}), steep), "limits too far apart"));
@@ -308,8 +309,10 @@ TEST_CASE("execute: limits at the bounds the executor accepts give plans that va
   spec.agents = 20;
   spec.seed = 5;
   const Plan source = planned(generate::generate_instance(map, spec), true);
-  const Model models[] = {{0.5, 2.0, 100.0, 100.0, 1.0},  {0.5, 1000.0, 100.0, 100.0, 0.0},
-                          {0.3, 0.05, 0.001, 0.001, 1000}, {0.5, 2.0, 100.0, 5.0, 0.0},
+  const Model models[] = {{0.5, 2.0, 100.0, 100.0, 1.0},
+                          {0.5, 1000.0, 100.0, 100.0, 0.0},
+                          {0.3, 0.05, 0.001, 0.001, 1000},
+                          {0.5, 2.0, 100.0, 5.0, 0.0},
                           {0.5, 1.0, 0.01, 0.01, 0.5}};
   for (const Model& m : models) {
     for (double p : {0.0, 0.5}) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "execute_checks.hpp"
+#include "mapfkc/format/random.hpp"
 #include "mapfkc/import/importer.hpp"
 
 using namespace mapfkc;
@@ -96,4 +97,84 @@ TEST_CASE("execute --repair: an agent with no way home is named") {
   CHECK(r.stats.stuck_ids == std::vector<int>{0, 1});
   CHECK(r.repaired_unreachable == std::vector<int>{0, 1});
   CHECK(r.plan.agents.empty());
+}
+
+TEST_CASE(
+    "execute --repair: random rotations and swaps on cluttered maps, with and without delays") {
+  // 2 x 2 blocks on a 24 x 24 map with random obstacles; in each block four
+  // agents go round in one step or two swap. Every executed plan validates; an agent the repair
+  // cannot bring home is named, and the partial plan then misses exactly those goals.
+  std::size_t complete = 0, runs = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    SplitMix64 rng(seed);
+    std::vector<std::string> rows(24, std::string(24, '.'));
+    for (auto& row : rows) {
+      for (char& c : row) {
+        if (rng.next() % 100 < 12) c = '@';
+      }
+    }
+    std::vector<std::vector<Cell>> paths;
+    std::vector<bool> used(24 * 24, false);
+    auto free_block = [&](int x, int y) {
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx)
+          if (rows[static_cast<std::size_t>(y + dy)][static_cast<std::size_t>(x + dx)] != '.' ||
+              used[static_cast<std::size_t>((y + dy) * 24 + x + dx)])
+            return false;
+      return true;
+    };
+    for (int by = 1; by + 2 < 24; by += 4) {
+      for (int bx = 1; bx + 2 < 24; bx += 4) {
+        if (!free_block(bx, by) || rng.next() % 3 == 0) continue;
+        const Cell ring[4] = {{bx, by}, {bx + 1, by}, {bx + 1, by + 1}, {bx, by + 1}};
+        const bool swap = rng.next() % 3 == 0;
+        for (int i = 0; i < (swap ? 2 : 4); ++i) {
+          const Cell to = swap ? ring[1 - i] : ring[(i + 1) % 4];
+          paths.push_back({ring[i], to});
+          used[static_cast<std::size_t>(ring[i].y * 24 + ring[i].x)] = true;
+        }
+      }
+    }
+    Plan plan;
+    plan.map.grid = Grid(rows);
+    plan.model = Model{0.5, 1.0, std::nullopt, std::nullopt, 0.0};
+    for (std::size_t i = 0; i < paths.size(); ++i) {
+      PlanAgent a;
+      a.id = static_cast<int>(i);
+      a.goal = {static_cast<double>(paths[i].back().x), static_cast<double>(paths[i].back().y)};
+      for (std::size_t t = 0; t < paths[i].size(); ++t)
+        a.states.push_back({static_cast<double>(t), static_cast<double>(paths[i][t].x),
+                            static_cast<double>(paths[i][t].y), 0.0, 0.0});
+      plan.agents.push_back(a);
+    }
+    for (double radius : {0.3, 0.5}) {
+      for (double p : {0.0, 0.4}) {
+        CAPTURE(seed);
+        CAPTURE(radius);
+        CAPTURE(p);
+        execute::ExecuteOptions o = robot(radius);
+        o.delays = {p, 2.0, seed};
+        o.repair = true;
+        o.partial = true;
+        const execute::ExecuteResult r = execute::execute_plan(plan, o);
+        ++runs;
+        if (r.complete) {
+          ++complete;
+          check_executed(plan, r);
+          continue;
+        }
+        CHECK(r.stats.stuck_ids == r.repaired_unreachable);
+        const Report report = validator::validate(r.plan);
+        std::size_t goals = 0;
+        for (const Violation& v : report.violations) {
+          CHECK(v.type == ViolationType::goal);
+          goals += v.type == ViolationType::goal;
+        }
+        CHECK(goals == r.stats.stuck_ids.size() - r.stats.stuck_at_goal_ids.size());
+        check_pieces(r.plan);
+      }
+    }
+  }
+  MESSAGE(complete << " of " << runs << " repaired runs bring every agent home");
+  CHECK(complete * 4 >= runs * 3);  // the clutter walls in only a few
 }

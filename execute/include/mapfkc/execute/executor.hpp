@@ -61,12 +61,13 @@ struct ExecuteStats {
   std::size_t delays = 0;  // random holds (Delays)
   double delay_s = 0;      // their total duration
   std::vector<std::pair<int, double>> held_longest;  // (agent id, hold seconds), at most 5
-  double stuck_source_sum_of_costs = 0;  // s, the source's costs of the stuck agents
+  double stuck_source_sum_of_costs = 0;              // s, the source's costs of the stuck agents
   /// The stuck agents that stand on their own goal cell on the way through:
   /// stuck, though a --partial plan ends them at their goal (validate then
   /// counts them as arrived: its goal violations are the other stuck ones).
   std::vector<int> stuck_at_goal_ids;
-  std::vector<int> stuck_ids;  // agents that never reach their goal (deadlock; after a repair, those it could not bring home)
+  std::vector<int> stuck_ids;  // agents that never reach their goal (deadlock; after a repair,
+                               // those it could not bring home)
   std::size_t moves = 0;       // cell-to-cell moves of all paths
   std::size_t events = 0;      // events processed
   std::size_t states = 0;      // states written

@@ -29,14 +29,14 @@ struct Repaired {
 struct RepairInput {
   const Grid* grid = nullptr;
   const Tiling* tiling = nullptr;
-  Model model;                  // a_max and d_max set
-  std::vector<int> ids;         // per agent
-  std::vector<Cell> goals;      // per agent
-  std::vector<bool> stuck;      // per agent: still to bring to its goal
+  Model model;              // a_max and d_max set
+  std::vector<int> ids;     // per agent
+  std::vector<Cell> goals;  // per agent
+  std::vector<bool> stuck;  // per agent: still to bring to its goal
 };
 
 struct RepairResult {
-  std::vector<Repaired> repaired;  // in the order they first move
+  std::vector<Repaired> repaired;    // in the order they first move
   std::vector<int> unreachable_ids;  // sorted: no way found to their goals
 };
 
