@@ -367,3 +367,28 @@ TEST_CASE("execute: the summary counts one population, the stuck ones apart") {
     rotation_goals += v.type == ViolationType::goal;
   CHECK(rotation_goals == r.stats.stuck_ids.size());
 }
+
+TEST_CASE("execute: holds that would carry a time past the plan bound are refused") {
+  // 2600 cells in a line, a hold of up to 1e6 s at every one: about 1.3e9 s.
+  Plan plan;
+  plan.map.grid = Grid(std::vector<std::string>(3, std::string(2600, '.')));
+  plan.model = Model{0.5, 1.0, std::nullopt, std::nullopt, 0.0};
+  PlanAgent a;
+  a.id = 7;
+  a.goal = {2599, 1};
+  for (int x = 0; x < 2600; ++x) a.states.push_back(at(x, x, 1));
+  plan.agents.push_back(a);
+  execute::ExecuteOptions o = robot(0.5);
+  o.delays = {1.0, 1e6, 3};
+  try {
+    execute::execute_plan(plan, o);
+    FAIL("no InputError");
+  } catch (const InputError& e) {
+    const std::string text = e.what();
+    INFO(text);
+    CHECK(text.find("agent 7 would reach t = ") != std::string::npos);
+    CHECK(text.find("past the plan bound of 1e9 s") != std::string::npos);
+  }
+  o.delays = {1.0, 1e5, 3};  // about 1.3e8 s: within the bound, and valid
+  check_executed(plan, execute::execute_plan(plan, o));
+}
