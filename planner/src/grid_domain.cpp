@@ -23,20 +23,29 @@ GridDomain::GridDomain(const Grid& grid, const FreeSpace& free_space, const Spee
       found_(static_cast<std::size_t>(grid.cell_count()), 0) {
   for (int d = 0; d < kDirs; ++d) step_[d] = kDirY[d] * grid.width() + kDirX[d];
   const std::size_t count = table.all().size();
-  sweeps_.resize(count * kDirs);
-  for (std::size_t t = 0; t < count; ++t) {
+  // Each move's sweep turned into each heading, as cell offsets.
+  const auto turned = [&](std::span<const SweptCell> cells,
+                          std::vector<std::vector<WorldSweep>>& into, std::size_t t) {
     for (int d = 0; d < kDirs; ++d) {
       const int rx = -kDirY[d];  // right-hand side of the move
       const int ry = kDirX[d];
-      for (const SweptCell& s : sweeps.of(static_cast<int>(t))) {
+      for (const SweptCell& s : cells) {
         const int dx = s.cell.along * kDirX[d] + s.cell.side * rx;
         const int dy = s.cell.along * kDirY[d] + s.cell.side * ry;
-        sweeps_[t * kDirs + static_cast<std::size_t>(d)].push_back(
+        into[t * kDirs + static_cast<std::size_t>(d)].push_back(
             WorldSweep{dx, dy, dy * grid.width() + dx, s.t_begin, s.t_end});
         sweep_reach_ = std::max({sweep_reach_, std::abs(dx), std::abs(dy)});
       }
     }
-  }
+  };
+  sweeps_.resize(count * kDirs);
+  for (std::size_t t = 0; t < count; ++t) turned(sweeps.of(static_cast<int>(t)), sweeps_, t);
+  if (!reservations.wide()) return;
+  pass_sweeps_.resize(count * kDirs);
+  found_pass_.assign(found_.size(), 0);
+  const double pass_reach_m = reservations.reach_m() + kPassReachM;
+  for (std::size_t t = 0; t < count; ++t)
+    turned(sweep_move(table.all()[t].phases, pass_reach_m), pass_sweeps_, t);
 }
 
 void GridDomain::set_agent(Cell start, int start_dir, Cell goal, const GoalHeuristic& heuristic) {
@@ -155,6 +164,17 @@ std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32
     const auto reserved = reservations_.reserved(c);
     if (reserved.empty()) continue;
     keep_departures_between(reserved, s.t_begin, s.t_end, found_[static_cast<std::size_t>(c)]);
+    if (pieces_.empty()) return;
+  }
+  if (pass_sweeps_.empty()) return;
+  for (const WorldSweep& s :
+       pass_sweeps_[static_cast<std::size_t>(transition) * kDirs + static_cast<std::size_t>(dir)]) {
+    if (!from.inside && !grid_.in_bounds(from.at.x + s.dx, from.at.y + s.dy)) continue;
+    const int c = from.cell + s.offset;
+    const auto passing = reservations_.passing(c);
+    if (passing.empty()) continue;
+    keep_departures_between(passing, s.t_begin, s.t_end,
+                            found_pass_[static_cast<std::size_t>(c)]);
     if (pieces_.empty()) return;
   }
 }

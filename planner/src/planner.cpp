@@ -8,6 +8,7 @@
 #include <memory>
 #include <numeric>
 #include <string>
+#include <unordered_map>
 
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/message_text.hpp"
@@ -188,7 +189,107 @@ std::optional<Clock::time_point> deadline_after(Clock::time_point start, double 
          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit_s));
 }
 
+// The starts and goals of an instance by cell, to find the disks that
+// overlap one agent's start or goal.
+class EndpointIndex {
+ public:
+  explicit EndpointIndex(const Instance& instance)
+      : instance_(instance), width_(instance.map.grid.width()) {
+    for (std::size_t i = 0; i < instance.agents.size(); ++i) {
+      const InstanceAgent& a = instance.agents[i];
+      by_cell_.emplace(key(a.start), i);
+      by_cell_.emplace(key(a.goal), i);
+      largest_radius_ = std::max(largest_radius_, instance.model_of(a).radius_m);
+    }
+  }
+
+  /// The id of the first agent (in instance order) whose start or goal disk
+  /// overlaps agent i's start or goal disk, or -1.
+  int overlapping(std::size_t i) const {
+    const InstanceAgent& a = instance_.agents[i];
+    const double r = instance_.model_of(a).radius_m;
+    const int k = static_cast<int>(std::ceil(r + largest_radius_));
+    std::size_t first = std::numeric_limits<std::size_t>::max();
+    for (const Cell c : {a.start, a.goal}) {
+      for (int dy = -k; dy <= k; ++dy) {
+        for (int dx = -k; dx <= k; ++dx) {
+          const auto [lo, hi] = by_cell_.equal_range(key({c.x + dx, c.y + dy}));
+          for (auto it = lo; it != hi; ++it) {
+            if (it->second == i || it->second >= first) continue;
+            const double reach = r + instance_.model_of(instance_.agents[it->second]).radius_m;
+            // Endpoints are cell centres: squared distances are whole numbers.
+            if (double(dx) * dx + double(dy) * dy < reach * reach - 1e-9) first = it->second;
+          }
+        }
+      }
+    }
+    return first == std::numeric_limits<std::size_t>::max() ? -1 : instance_.agents[first].id;
+  }
+
+ private:
+  std::int64_t key(Cell c) const { return std::int64_t(c.y) * (width_ + 1) + c.x; }
+
+  const Instance& instance_;
+  int width_;
+  double largest_radius_ = 0.0;
+  std::unordered_multimap<std::int64_t, std::size_t> by_cell_;
+};
+
+// An agent without a path as the plan file keeps it: one state at its start.
+PlanAgent parked_agent(const InstanceAgent& agent, const PlannerOptions& options) {
+  PlanAgent a;
+  a.id = agent.id;
+  a.start = Point{double(agent.start.x), double(agent.start.y)};
+  a.goal = Point{double(agent.goal.x), double(agent.goal.y)};
+  if (agent.model) a.model = plan_model(*agent.model, options);
+  a.states.push_back(
+      State{0.0, double(agent.start.x), double(agent.start.y), double(agent.heading_deg), 0.0});
+  return a;
+}
+
 }  // namespace
+
+const char* status_name(AgentStatus status) {
+  switch (status) {
+    case AgentStatus::solved:
+      return "solved";
+    case AgentStatus::start_does_not_fit:
+      return "start_does_not_fit";
+    case AgentStatus::goal_does_not_fit:
+      return "goal_does_not_fit";
+    case AgentStatus::overlaps_endpoint:
+      return "overlaps_endpoint";
+    case AgentStatus::goal_unreachable:
+      return "goal_unreachable";
+    case AgentStatus::no_path:
+      return "no_path";
+    case AgentStatus::timed_out:
+      return "timed_out";
+  }
+  return "no_path";
+}
+
+std::string status_reason(const AgentOutcome& outcome) {
+  switch (outcome.status) {
+    case AgentStatus::solved:
+      return "solved";
+    case AgentStatus::start_does_not_fit:
+      return "its disk at rest on its start overlaps a blocked cell or the map's edge";
+    case AgentStatus::goal_does_not_fit:
+      return "its disk at rest on its goal overlaps a blocked cell or the map's edge";
+    case AgentStatus::overlaps_endpoint:
+      return "its start or goal disk overlaps the start or goal of agent " +
+             std::to_string(outcome.other_id);
+    case AgentStatus::goal_unreachable:
+      return "the map walls its goal off from its start at its radius";
+    case AgentStatus::no_path:
+      return "no path around the agents planned before it and the starts and goals of those "
+             "not planned yet";
+    case AgentStatus::timed_out:
+      return "the time limit ran out";
+  }
+  return "no path";
+}
 
 const char* heuristic_name(Heuristic heuristic) {
   switch (heuristic) {
@@ -232,20 +333,40 @@ class PrioritizedRun {
     for (const InstanceAgent& a : instance_.agents) hold_endpoints(a, +1);
 
     std::vector<std::optional<PlanAgent>> planned(instance_.agents.size());
+    for (const InstanceAgent& a : instance_.agents)
+      result.outcomes.push_back(AgentOutcome{a.id, AgentStatus::timed_out, -1});
     const std::vector<std::size_t> order = priority_order(instance_.agents.size(), options_);
     bool out_of_time = false;
     for (std::size_t k = 0; k < order.size(); ++k) {
-      const InstanceAgent& agent = instance_.agents[order[k]];
+      const std::size_t i = order[k];
+      const InstanceAgent& agent = instance_.agents[i];
       out_of_time = out_of_time || (deadline_ && Clock::now() > *deadline_);
+      AgentOutcome& outcome = result.outcomes[i];
       if (!out_of_time) {
-        const SearchStatus status = plan_agent(agent, planned[order[k]], result.stats);
-        out_of_time = status == SearchStatus::timed_out;
+        outcome.status = plan_agent(agent, planned[i], result.stats);
+        out_of_time = outcome.status == AgentStatus::timed_out;
+        if (outcome.status == AgentStatus::no_path) explain_no_path(i, outcome);
       }
-      if (!planned[order[k]]) result.unsolved_ids.push_back(agent.id);
+      if (!planned[i]) result.unsolved_ids.push_back(agent.id);
       if (options_.on_progress) options_.on_progress(Progress{k + 1, order.size(), elapsed_s()});
     }
-    for (auto& a : planned) {
-      if (a) result.plan.agents.push_back(std::move(*a));
+    Json without_path = Json::array();
+    Json reasons = Json::array();
+    for (std::size_t i = 0; i < planned.size(); ++i) {
+      if (planned[i]) {
+        result.plan.agents.push_back(std::move(*planned[i]));
+        continue;
+      }
+      result.plan.agents.push_back(parked_agent(instance_.agents[i], options_));
+      const AgentOutcome& outcome = result.outcomes[i];
+      without_path.push_back(outcome.id);
+      Json reason = {{"id", outcome.id}, {"status", status_name(outcome.status)}};
+      if (outcome.other_id >= 0) reason["other"] = outcome.other_id;
+      reasons.push_back(std::move(reason));
+    }
+    if (!without_path.empty()) {
+      result.plan.planner["without_path"] = std::move(without_path);
+      result.plan.planner["without_path_status"] = std::move(reasons);
     }
     result.stats.runtime_s = elapsed_s();
     if (options_.stats_in_plan) {
@@ -253,6 +374,12 @@ class PrioritizedRun {
       result.plan.planner["expansions"] = result.stats.expansions;
       result.plan.planner["solved"] = result.stats.solved;
       result.plan.planner["agents"] = result.stats.agents;
+      Json counts = Json::object();
+      for (const AgentOutcome& o : result.outcomes) {
+        const char* name = status_name(o.status);
+        counts[name] = counts.value(name, 0) + 1;
+      }
+      result.plan.planner["statuses"] = std::move(counts);
     }
     return result;
   }
@@ -287,15 +414,25 @@ class PrioritizedRun {
     reservations_.hold_endpoint(grid_.index(a.goal), delta);
   }
 
+  // A search that found no path: an overlapping start or goal is the likely
+  // cause (a goal overlapped for good cannot be rested on), and is known.
+  void explain_no_path(std::size_t i, AgentOutcome& outcome) {
+    if (!endpoints_) endpoints_.emplace(instance_);
+    outcome.other_id = endpoints_->overlapping(i);
+    if (outcome.other_id >= 0) outcome.status = AgentStatus::overlaps_endpoint;
+  }
+
   // SIPP for one agent against the reservations (its own endpoints
   // released); when solved, its trajectory's sweep replaces them.
-  SearchStatus plan_agent(const InstanceAgent& agent, std::optional<PlanAgent>& out,
-                          PlanStats& stats) {
+  AgentStatus plan_agent(const InstanceAgent& agent, std::optional<PlanAgent>& out,
+                         PlanStats& stats) {
     const std::shared_ptr<ModelContext> context = context_of(instance_.model_of(agent));
     ModelContext& ctx = *context;
-    // A goal the static map walls off from the start: known without a search.
+    // What the static map rules out, known without a search.
+    if (!ctx.free_space->rest_free(grid_.index(agent.start))) return AgentStatus::start_does_not_fit;
+    if (!ctx.free_space->rest_free(grid_.index(agent.goal))) return AgentStatus::goal_does_not_fit;
     if (!ctx.free_space->connected(grid_.index(agent.start), grid_.index(agent.goal))) {
-      return SearchStatus::no_path;
+      return AgentStatus::goal_unreachable;
     }
     hold_endpoints(agent, -1);
     ctx.heuristic.set_goal(grid_, *ctx.free_space, agent.goal,
@@ -307,7 +444,8 @@ class PrioritizedRun {
     stats.expansions += found.expansions;
     if (found.status != SearchStatus::found) {
       hold_endpoints(agent, +1);  // unplanned: reserved as for any agent not planned yet
-      return found.status;
+      return found.status == SearchStatus::timed_out ? AgentStatus::timed_out
+                                                     : AgentStatus::no_path;
     }
     const Trajectory trajectory = ctx.domain.trajectory(found.path);
     reserve_trajectory(trajectory, ctx.motion->table, ctx.motion->sweeps, reservations_);
@@ -320,7 +458,7 @@ class PrioritizedRun {
     stats.sum_of_costs += trajectory.arrival_s;
     stats.makespan = std::max(stats.makespan, trajectory.arrival_s);
     ++stats.solved;
-    return found.status;
+    return AgentStatus::solved;
   }
 
   double elapsed_s() const {
@@ -339,6 +477,7 @@ class PrioritizedRun {
   BoundedCache<std::array<double, 3>, const Motion> motions_{8};
   BoundedCache<double, const FreeSpace> free_spaces_{8};
   Sipp sipp_;
+  std::optional<EndpointIndex> endpoints_;  // built when a search first fails
 };
 
 }  // namespace

@@ -7,21 +7,32 @@ namespace mapfkc::planner {
 ReservationTable::ReservationTable(int width, int height, double reach_m)
     : width_(width),
       height_(height),
+      reach_m_(reach_m),
       footprint_(rest_footprint(reach_m)),
       trivial_footprint_(footprint_.size() == 1),
       sweep_(static_cast<std::size_t>(width) * height),
-      rest_(trivial_footprint_ ? 0 : static_cast<std::size_t>(width) * height) {}
+      rest_(trivial_footprint_ ? 0 : static_cast<std::size_t>(width) * height),
+      pass_(trivial_footprint_ ? 0 : static_cast<std::size_t>(width) * height) {}
 
 void ReservationTable::reserve(int cell, TimeInterval interval) {
   if (!(interval.begin < interval.end)) return;
   sweep_.insert(index(cell), interval);
-  if (trivial_footprint_) return;
+}
+
+void ReservationTable::reserve_rest(int cell, TimeInterval interval) {
+  if (!(interval.begin < interval.end)) return;
   const int x = cell % width_;
   const int y = cell / width_;
   for (const CellOffset& f : footprint_) {
     if (in_map(x + f.along, y + f.side))
-      rest_.insert(index((y + f.side) * width_ + x + f.along), interval);
+      sweep_.insert(index((y + f.side) * width_ + x + f.along), interval);
   }
+  if (!trivial_footprint_) rest_.insert(index(cell), interval);
+}
+
+void ReservationTable::reserve_pass(int cell, TimeInterval interval) {
+  if (!(interval.begin < interval.end) || trivial_footprint_) return;
+  pass_.insert(index(cell), interval);
 }
 
 void ReservationTable::hold_endpoint(int cell, int delta) {
@@ -30,14 +41,9 @@ void ReservationTable::hold_endpoint(int cell, int delta) {
   for (const CellOffset& f : footprint_) {
     const int sx = x + f.along;
     const int sy = y + f.side;
-    if (!in_map(sx, sy)) continue;
-    sweep_.hold(index(sy * width_ + sx), delta);
-    if (trivial_footprint_) continue;
-    for (const CellOffset& g : footprint_) {
-      if (in_map(sx + g.along, sy + g.side))
-        rest_.hold(index((sy + g.side) * width_ + sx + g.along), delta);
-    }
+    if (in_map(sx, sy)) sweep_.hold(index(sy * width_ + sx), delta);
   }
+  if (!trivial_footprint_) rest_.hold(index(cell), delta);
 }
 
 TimeInterval safe_interval_at(std::span<const TimeInterval> reserved, double t) {

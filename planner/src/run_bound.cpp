@@ -32,7 +32,9 @@ void RunBound::set_goal(const Grid& grid, const FreeSpace& free_space, Cell goal
     for (int d = 0; d < kDirections; ++d) {
       if (!free_space.move_free(c, d)) continue;
       const int to = grid.index({at.x + kDirX[d], at.y + kDirY[d]});
-      can_move_[static_cast<std::size_t>(c * 4 + d)] = !held.held(to);
+      // A held endpoint closer than reach to `to` meets any move into it
+      // (for r <= 0.5: the endpoint is `to`).
+      can_move_[static_cast<std::size_t>(c * 4 + d)] = !held.rest_held(to);
     }
   }
   enum Edge : std::size_t { kStop, kTurn, kCruise, kStart };

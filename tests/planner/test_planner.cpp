@@ -270,7 +270,10 @@ TEST_CASE(
   const PlanResult r = plan_instance(instance, o);
   CHECK(!r.unsolved_ids.empty());
   test::check_plan(instance, r);
-  CHECK(r.unsolved_ids.size() + r.plan.agents.size() == 30);
+  CHECK(r.plan.agents.size() == 30);  // every agent, the unsolved at their starts
+  for (const AgentOutcome& o : r.outcomes) {
+    CHECK((o.status == AgentStatus::solved || o.status == AgentStatus::timed_out));
+  }
 }
 
 TEST_CASE(
@@ -283,8 +286,11 @@ TEST_CASE(
   i.agents.push_back(InstanceAgent{9, {4, 0}, kHeadingWest, {0, 4}, std::nullopt});
   const PlanResult r = plan_instance(i, with(Heuristic::h2));
   CHECK(r.unsolved_ids == std::vector<int>{7});
-  REQUIRE(r.plan.agents.size() == 2);
+  REQUIRE(r.plan.agents.size() == 3);
   CHECK(r.plan.agents[0].states.size() == 1);
+  CHECK(r.plan.agents[1].states.size() == 1);  // kept, at its start
+  CHECK(r.outcomes[1].status == AgentStatus::goal_unreachable);
+  CHECK(r.plan.planner["without_path"] == Json::array({7}));
   test::check_plan(i, r);
 }
 
@@ -416,7 +422,10 @@ TEST_CASE("hardening 17.9: thousands of distinct per-agent models share and boun
         format_plan(plan_instance(i, PlannerOptions{}).plan, "p.json"));
   PlannerOptions limited;
   limited.time_limit_s = 1e-9;  // setup is inside the limit: nothing built, nothing planned
-  CHECK(plan_instance(i, limited).plan.agents.empty());
+  const PlanResult none = plan_instance(i, limited);
+  CHECK(none.stats.solved == 0);
+  CHECK(none.unsolved_ids.size() == i.agents.size());
+  test::check_plan(i, none);
 }
 
 TEST_CASE(

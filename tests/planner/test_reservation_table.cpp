@@ -50,17 +50,33 @@ TEST_CASE("endpoints are held until released, a wider footprint holds its neighb
   narrow.hold_endpoint(12, -1);
   CHECK(!narrow.held(12));
 
-  ReservationTable wide(5, 5, 1.2);  // r = 0.6: neighbours are swept by a disk at rest
+  // r = 0.6: a disk at rest reaches its neighbours' centres. The near
+  // lists (what an agent at rest checks) hold the footprint; the rest lists
+  // (what a move checks over the cells it passes) the endpoint's own cell.
+  ReservationTable wide(5, 5, 1.2);
   wide.hold_endpoint(12, +1);
+  CHECK(wide.wide());
   CHECK(wide.held(12));
-  CHECK(wide.held(13));
-  CHECK(wide.held(7));
-  CHECK(!wide.held(18));      // diagonal
-  CHECK(wide.rest_held(14));  // resting there would sweep 13
-  CHECK(!wide.rest_held(19));
-  wide.reserve(13, {2, 4});
-  CHECK(wide.rest_reserved(14).size() == 1);
-  CHECK(wide.rest_reserved(12).size() == 1);
-  CHECK(wide.rest_reserved(11).empty());
-  CHECK(wide.reserved(12).empty());
+  CHECK(!wide.held(13));
+  CHECK(wide.rest_held(12));
+  CHECK(wide.rest_held(13));
+  CHECK(wide.rest_held(7));
+  CHECK(!wide.rest_held(18));  // diagonal: sqrt 2 apart, more than 1.2
+  CHECK(!wide.rest_held(14));  // two cells apart: the disks do not meet
+  wide.hold_endpoint(12, -1);
+  CHECK(!wide.held(12));
+  CHECK(!wide.rest_held(13));
+  wide.reserve(13, {2, 4});  // a planned centre near cell 13
+  CHECK(wide.rest_reserved(13).size() == 1);
+  CHECK(wide.rest_reserved(14).empty());
+  CHECK(wide.reserved(13).empty());
+  wide.reserve_rest(12, {5, 6});  // resting on 12
+  CHECK(wide.reserved(12).size() == 1);
+  CHECK(wide.rest_reserved(7).size() == 1);
+  CHECK(wide.rest_reserved(14).empty());
+  wide.reserve_pass(12, {7, 8});
+  CHECK(wide.passing(12).size() == 1);
+  CHECK(narrow.passing(12).empty());
+  narrow.reserve_pass(12, {7, 8});  // no pass lists for r <= 0.5
+  CHECK(narrow.reserved(12).empty());
 }

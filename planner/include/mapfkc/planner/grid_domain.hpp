@@ -94,12 +94,16 @@ class GridDomain final : public SearchDomain {
   Divider per_level_;                            // by levels_
   Divider per_row_;                              // by the grid's width
   std::vector<std::vector<WorldSweep>> sweeps_;  // [transition * 4 + dir]
-  int sweep_reach_ = 0;                          // the largest |dx| or |dy| in sweeps_
+  // Wide disks only: the same at reach + kPassReachM, checked against the
+  // planned centres passing each cell (ReservationTable::passing).
+  std::vector<std::vector<WorldSweep>> pass_sweeps_;
+  int sweep_reach_ = 0;  // the largest |dx| or |dy| in sweeps_ and pass_sweeps_
   int step_[kDirs] = {};                         // a neighbour's cell index, from its own
   // Per cell, where the last search of its reservations ended: the moves
   // tried from one node sweep the same cells at nearly the same times, so
   // the next search starts there (any start gives the same answer).
   std::vector<std::uint32_t> found_;
+  std::vector<std::uint32_t> found_pass_;  // the same in the pass lists
 
   Cell start_;
   int start_dir_ = 0;

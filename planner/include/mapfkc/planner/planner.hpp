@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "mapfkc/format/instance.hpp"
@@ -74,9 +75,36 @@ struct PlanStats {
   std::uint64_t expansions = 0;
 };
 
+/// What became of one agent: solved, or why it has no path. Before its
+/// search: its start, then its goal, must fit the map at its radius, and
+/// the goal must be connected to the start in the free space of the
+/// static map. A search that ends without a path is put down to an
+/// overlapping start or goal where there is one, else to the other agents.
+enum class AgentStatus {
+  solved,
+  start_does_not_fit,  // its disk at rest on the start overlaps a blocked cell or the map's edge
+  goal_does_not_fit,   // the same at the goal
+  goal_unreachable,    // the static map walls the goal off from the start at its radius
+  overlaps_endpoint,   // its start or goal disk overlaps another agent's start or goal disk
+  no_path,             // no path around the agents planned before it and the starts and
+                       // goals of those not planned yet
+  timed_out,           // the time limit ran out, in its search or before it
+};
+
+/// One agent's outcome.
+struct AgentOutcome {
+  int id = 0;
+  AgentStatus status = AgentStatus::solved;
+  int other_id = -1;  // overlaps_endpoint: the agent whose start or goal it overlaps
+};
+
 struct PlanResult {
-  Plan plan;                      // the solved agents, in instance order
-  std::vector<int> unsolved_ids;  // in priority order
+  /// Every agent, in instance order; one without a path is one state at
+  /// its start, its id listed in plan.planner["without_path"], so that
+  /// validating the plan reports its goal unreached.
+  Plan plan;
+  std::vector<AgentOutcome> outcomes;  // in instance order
+  std::vector<int> unsolved_ids;       // in priority order
   PlanStats stats;
 };
 
@@ -93,5 +121,13 @@ PlanResult plan_instance(const Instance& instance, const PlannerOptions& options
 
 /// "h1", "h2", "h3".
 const char* heuristic_name(Heuristic heuristic);
+
+/// "solved", "start_does_not_fit", "goal_does_not_fit", "goal_unreachable",
+/// "overlaps_endpoint", "no_path", "timed_out": the plan's and --stats' words.
+const char* status_name(AgentStatus status);
+
+/// One line for the terminal, e.g. "its goal disk overlaps the start or
+/// goal of agent 4".
+std::string status_reason(const AgentOutcome& outcome);
 
 }  // namespace mapfkc::planner
