@@ -1,4 +1,5 @@
 add_library(mapfkc_generate
+  src/disk_placement.cpp
   src/instance_generator.cpp
   src/octile_search.cpp
   src/warehouse_map.cpp

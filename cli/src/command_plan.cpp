@@ -1,11 +1,16 @@
 // `mapfkc plan`: prioritized SIPP-MAPFKC (or the fixed-speed baseline) on an
 // instance; writes the plan and prints one summary line (formats.md, "Plan",
 // "Exit codes": 0 all solved, 1 some agents unsolved, 2 bad input).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -97,6 +102,28 @@ std::string summary_line(const planner::PlanStats& s) {
   return line.str();
 }
 
+// Why the unsolved agents have no path: one line per reason (the agents
+// in priority order), in the order of the reasons' first agents.
+std::string reasons_text(const planner::PlanResult& result) {
+  std::map<int, const planner::AgentOutcome*> by_id;
+  for (const planner::AgentOutcome& o : result.outcomes) by_id[o.id] = &o;
+  std::vector<std::pair<std::string, std::vector<int>>> lines;
+  for (int id : result.unsolved_ids) {
+    const std::string reason = planner::status_reason(*by_id.at(id));
+    auto it = std::find_if(lines.begin(), lines.end(),
+                           [&](const auto& line) { return line.first == reason; });
+    if (it == lines.end()) it = lines.insert(lines.end(), {reason, {}});
+    it->second.push_back(id);
+  }
+  std::ostringstream text;
+  for (const auto& [reason, ids] : lines) {
+    text << "  " << reason << ":";
+    for (int id : ids) text << " " << id;
+    text << "\n";
+  }
+  return text.str();
+}
+
 }  // namespace
 
 void add_plan_command(CLI::App& app, int& exit_code) {
@@ -106,7 +133,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       "Plan collision-free trajectories that respect the agents' speed, acceleration and\n"
       "turning limits: prioritized SIPP-MAPFKC (Ali and Yakovlev, ICR 2021), or with\n"
       "--fixed-speed the classical baseline (one speed, instant starts and stops).\n"
-      "Exit 0 all agents solved, 1 some unsolved (listed), 2 bad input.\n"
+      "Exit 0 all agents solved, 1 some unsolved (listed with why; each kept in the plan\n"
+      "as one state at its start, in planner.without_path), 2 bad input.\n"
       "  mapfkc plan --instance I.json -o plan.json [--speed-step 0.5] [--heuristic h2]");
   cmd->add_option("--instance", flags->instance,
                   "The instance: a mapfkc.instance JSON, or a MovingAI .scen (headings east,\n"
@@ -137,7 +165,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--time-limit", flags->time_limit,
                   "Seconds for the whole run; agents not planned by then are listed as\n"
-                  "unsolved and left out of the plan (0 = no limit)")
+                  "unsolved (timed out) and kept in the plan at their starts (0 = no limit)")
       ->check(non_negative_number())
       ->capture_default_str();
   add_arrival_resolution_option(*cmd, flags->arrival_resolution);
@@ -181,6 +209,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       report << "unsolved agents:";
       for (int id : result.unsolved_ids) report << " " << id;
       report << "\n";
+      report << reasons_text(result);
     }
     exit_code = result.unsolved_ids.empty() ? 0 : 1;
   });

@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <deque>
+#include <optional>
+#include <string>
 #include <utility>
 
+#include "disk_placement.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/random.hpp"
 
 namespace mapfkc::generate {
@@ -198,8 +202,59 @@ std::vector<std::size_t> ill_formed_agents(const Grid& grid,
   return bad;
 }
 
+namespace {
+
+// For disks above half a cell: the fitting cell nearest (in steps through
+// free cells, the lower index on a tie) to each pod and station.
+std::vector<int> fitting_task_cells(const Grid& grid, const DiskFit& fit,
+                                    const std::vector<int>& task_cells) {
+  std::vector<int> nearest(static_cast<std::size_t>(grid.cell_count()), -1);
+  std::deque<int> queue;
+  for (int i = 0; i < grid.cell_count(); ++i) {
+    if (!fit.rests(i)) continue;
+    nearest[static_cast<std::size_t>(i)] = i;
+    queue.push_back(i);
+  }
+  while (!queue.empty()) {
+    const int cell = queue.front();
+    queue.pop_front();
+    const Cell c = grid.cell(cell);
+    for (Cell d : kSteps) {
+      const Cell n{c.x + d.x, c.y + d.y};
+      if (!grid.passable(n) || nearest[static_cast<std::size_t>(grid.index(n))] >= 0) continue;
+      nearest[static_cast<std::size_t>(grid.index(n))] = nearest[static_cast<std::size_t>(cell)];
+      queue.push_back(grid.index(n));
+    }
+  }
+  std::vector<int> out;
+  for (int t : task_cells) {
+    const int n = nearest[static_cast<std::size_t>(t)];
+    if (n >= 0) out.push_back(n);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::string radius_text(double r) { return message_number(r, 6) + " m"; }
+
+}  // namespace
+
 Instance generate_instance(const MapRef& map, const InstanceSpec& spec) {
   const Grid& grid = map.grid;
+  const double radius = spec.model.radius_m;
+  const bool wide = radius > 0.5;
+  std::optional<DiskFit> fit;
+  if (wide) {
+    fit.emplace(grid, radius);
+    if (!fit->any()) {
+      throw InputError("instance", "",
+                       "no cell of the map fits a disk of radius " + radius_text(radius) +
+                           " clear of blocked cells and the map's edge; the widest radius the "
+                           "map admits is " +
+                           radius_text(widest_radius(grid, radius)));
+    }
+  }
   std::vector<int> free_cells;
   std::vector<int> task_cells;  // pods and stations
   for (int i = 0; i < grid.cell_count(); ++i) {
@@ -212,6 +267,10 @@ Instance generate_instance(const MapRef& map, const InstanceSpec& spec) {
       pod = pod || (grid.in_bounds(n) && !grid.passable(n));
     }
     if (c.x == 0 || pod) task_cells.push_back(i);
+  }
+  if (wide) {
+    task_cells = fitting_task_cells(grid, *fit, task_cells);
+    std::erase_if(free_cells, [&](int i) { return !fit->rests(i); });
   }
   if (spec.agents < 1) throw InputError("instance", "", "the number of agents must be at least 1");
   if (static_cast<std::size_t>(spec.agents) > limits::kMaxAgents) {
@@ -232,6 +291,11 @@ Instance generate_instance(const MapRef& map, const InstanceSpec& spec) {
   instance.model = spec.model;
   SplitMix64 rng(spec.seed);
   Placement placement(grid);
+  std::optional<DiskPlacement> disks;
+  if (wide) disks.emplace(grid, *fit, radius);
+  const auto used = [&](int cell) {
+    return wide ? !disks->free_for_endpoint(cell) : placement.used(cell);
+  };
   constexpr int kAttemptsPerAgent = 2000;
   for (int id = 0; id < spec.agents; ++id) {
     bool placed = false;
@@ -240,19 +304,32 @@ Instance generate_instance(const MapRef& map, const InstanceSpec& spec) {
       const int task = task_cells[rng.below(task_cells.size())];
       const int other = free_cells[rng.below(free_cells.size())];
       const int heading = 90 * static_cast<int>(rng.below(4));
-      if (task == other || placement.used(task) || placement.used(other)) continue;
+      if (task == other || used(task) || used(other)) continue;
       InstanceAgent a;
       a.id = id;
       a.start = grid.cell(task_at_start ? task : other);
       a.goal = grid.cell(task_at_start ? other : task);
       a.heading_deg = heading;
-      placed = placement.try_add(instance.agents, a);
+      // Disks: placements that cut no cycle of the free lanes first, then
+      // one, then any that keeps the instance well-formed.
+      const long lost = attempt < 1000 ? 0 : attempt < 1500 ? 1 : 1L << 40;
+      placed = wide ? disks->try_add(instance.agents, a, lost)
+                    : placement.try_add(instance.agents, a);
+    }
+    if (!placed && wide) {
+      throw InputError("instance", "",
+                       "could place " + std::to_string(id) + " of " +
+                           std::to_string(spec.agents) + " agents of radius " +
+                           radius_text(radius) +
+                           " (disks clear of the map, starts and goals 2R apart, well-formed); "
+                           "the map is too crowded");
     }
     if (!placed) {
       throw InputError("instance", "",
                        "could not place agent " + std::to_string(id) + " of " +
                            std::to_string(spec.agents) +
-                           " keeping the instance well-formed; the map is too crowded");
+                           " keeping the instance well-formed (placed " + std::to_string(id) +
+                           "); the map is too crowded");
     }
   }
   return instance;
