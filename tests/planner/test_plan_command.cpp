@@ -56,6 +56,39 @@ TEST_CASE("plan: exit 1 lists the unsolved agents, exit 2 for bad input and usag
   CHECK(run_mapfkc("plan", dir.path()).exit_code == 2);
 }
 
+TEST_CASE("plan: an agent without a path stays in the file; validate reports its goal (exit 1)") {
+  // Agent 1 is walled in; agent 0's disk of 0.75 would overlap the map's
+  // edge at its start. Both are kept at their starts, with their reasons.
+  ScratchDir dir;
+  mapfkc::test::write_file(dir / "boxed.map",
+                           "type octile\nheight 5\nwidth 7\nmap\n.......\n...@...\n..@.@..\n"
+                           "...@...\n.......\n");
+  mapfkc::test::write_file(dir / "boxed.json",
+                           R"({"format": "mapfkc.instance", "version": 1, "map": "boxed.map",
+          "model": {"radius": 0.5, "v_max": 2, "a_max": 1, "d_max": 1, "turn_time": 1},
+          "agents": [{"id": 0, "start": [0, 0], "goal": [6, 0],
+                      "model": {"radius": 0.75, "v_max": 2, "a_max": 1, "d_max": 1, "turn_time": 1}},
+                     {"id": 1, "start": [3, 2], "goal": [6, 4]},
+                     {"id": 2, "start": [0, 4], "goal": [2, 4]}]})");
+  const auto planned = run_mapfkc("plan --instance boxed.json -o plan.json", dir.path());
+  CHECK(planned.exit_code == 1);
+  CHECK(planned.out.find("solved 1/3 agents") != std::string::npos);
+  CHECK(planned.out.find("unsolved agents: 0 1\n") != std::string::npos);
+  CHECK(planned.out.find("  its disk at rest on its start overlaps a blocked cell or the map's "
+                         "edge: 0\n") != std::string::npos);
+  CHECK(planned.out.find("  the map walls its goal off from its start at its radius: 1\n") !=
+        std::string::npos);
+  const mapfkc::Plan plan = mapfkc::read_plan(dir / "plan.json");
+  REQUIRE(plan.agents.size() == 3);
+  CHECK(plan.agents[1].states.size() == 1);
+  CHECK(plan.planner["without_path"] == mapfkc::Json::array({0, 1}));
+  CHECK(plan.planner["without_path_status"][1]["status"] == "goal_unreachable");
+  const auto validated = run_mapfkc("validate plan.json", dir.path());
+  CHECK(validated.exit_code == 1);
+  CHECK(validated.out.find("goal") != std::string::npos);
+  CHECK(validated.out.find("3 agents") != std::string::npos);
+}
+
 TEST_CASE("plan: a search space beyond the address-space limit still plans (ulimit -v)") {
   // 1000 x 1000 cells, 4 headings, 21 speed levels: 84 M search states, whose
   // slots (64 bytes each, 5.4 GB) cannot be reserved under a 2 GB limit; the
