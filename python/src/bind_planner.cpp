@@ -66,8 +66,8 @@ const char* const kPlanDoc =
     "Plan collision-free trajectories that respect the agents' speed, acceleration and\n"
     "turning limits: prioritized SIPP-MAPFKC (Ali and Yakovlev, ICR 2021), or with\n"
     "fixed_speed the classical baseline (one speed, instant starts and stops)\n"
-    "(`mapfkc plan`). Returns a PlanResult: .plan (the solved agents), .unsolved_ids,\n"
-    ".stats.\n\n"
+    "(`mapfkc plan`). Returns a PlanResult: .plan (every agent; one without a path at\n"
+    "its start), .unsolved_ids, .statuses, .reasons, .stats.\n\n"
     "  instance     A path (a mapfkc.instance JSON, or a MovingAI .scen: headings east,\n"
     "               model from the model keywords), a dict of the same JSON, or an\n"
     "               Instance (generate_instance())\n"
@@ -81,7 +81,7 @@ const char* const kPlanDoc =
     "  order        Priority order: \"given\" (the instance's, first is highest) or \"random\"\n"
     "  seed         Seed of order=\"random\"\n"
     "  time_limit   Seconds for the whole run; agents not planned by then are unsolved\n"
-    "               and left out of the plan (0 = no limit)\n"
+    "               (timed out) and kept in the plan at their starts (0 = no limit)\n"
     "  arrival_resolution  Seconds: arrivals at a moving state this close to one already\n"
     "               reached are not searched again (0 = exact search)\n"
     "  heuristic_sees_endpoints  Not the paper's: the heuristic also routes around the\n"
@@ -143,9 +143,33 @@ void bind_planner(py::module_& m) {
       });
 
   py::class_<planner::PlanResult>(m, "PlanResult", "What plan() returns")
-      .def_readonly("plan", &planner::PlanResult::plan, "The solved agents, in instance order")
+      .def_readonly("plan", &planner::PlanResult::plan,
+                    "Every agent, in instance order; one without a path is one state at its\n"
+                    "start, listed in plan.planner[\"without_path\"]")
       .def_readonly("unsolved_ids", &planner::PlanResult::unsolved_ids,
                     "Agents without a path, in priority order")
+      .def_property_readonly(
+          "statuses",
+          [](const planner::PlanResult& r) {
+            py::dict out;
+            for (const planner::AgentOutcome& o : r.outcomes)
+              out[py::int_(o.id)] = planner::status_name(o.status);
+            return out;
+          },
+          "Each agent's status by id: \"solved\", \"start_does_not_fit\",\n"
+          "\"goal_does_not_fit\", \"goal_unreachable\", \"overlaps_endpoint\", \"no_path\"\n"
+          "or \"timed_out\" (planner.hpp, AgentStatus)")
+      .def_property_readonly(
+          "reasons",
+          [](const planner::PlanResult& r) {
+            py::dict out;
+            for (const planner::AgentOutcome& o : r.outcomes) {
+              if (o.status != planner::AgentStatus::solved)
+                out[py::int_(o.id)] = planner::status_reason(o);
+            }
+            return out;
+          },
+          "Why each unsolved agent has no path, by id, as `mapfkc plan` prints it")
       .def_property_readonly(
           "stats",
           [](const planner::PlanResult& r) {

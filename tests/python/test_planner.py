@@ -53,8 +53,15 @@ def test_a_time_limit_leaves_agents_unsolved_as_the_cli_lists_them(tmp_path, cli
     assert run.exit_code == 1
     assert result.unsolved_ids
     assert "unsolved agents: " + " ".join(map(str, result.unsolved_ids)) in run.out
-    assert len(result.plan) + len(result.unsolved_ids) == 60
-    checked(result.plan)
+    assert "  the time limit ran out: " in run.out
+    # Every agent stays in the plan; the unsolved ones at their starts, goals unreached.
+    assert len(result.plan) == 60
+    assert {result.statuses[i] for i in result.unsolved_ids} == {"timed_out"}
+    assert set(result.reasons) == set(result.unsolved_ids)
+    report = mapfkc.validate(result.plan)
+    assert not report.valid
+    assert {v.type for v in report.violations} == {"goal"}
+    assert {v.agents[0] for v in report.violations} == set(result.unsolved_ids)
 
 
 @pytest.mark.parametrize(
