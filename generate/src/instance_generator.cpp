@@ -296,7 +296,7 @@ Instance generate_instance(const MapRef& map, const InstanceSpec& spec) {
   const auto used = [&](int cell) {
     return wide ? !disks->free_for_endpoint(cell) : placement.used(cell);
   };
-  constexpr int kAttemptsPerAgent = 2000;
+  const int kAttemptsPerAgent = wide ? 6000 : 2000;
   for (int id = 0; id < spec.agents; ++id) {
     bool placed = false;
     for (int attempt = 0; attempt < kAttemptsPerAgent && !placed; ++attempt) {
@@ -312,7 +312,7 @@ Instance generate_instance(const MapRef& map, const InstanceSpec& spec) {
       a.heading_deg = heading;
       // Disks: placements that cut no cycle of the free lanes first, then
       // one, then any that keeps the instance well-formed.
-      const long lost = attempt < 1000 ? 0 : attempt < 1500 ? 1 : 1L << 40;
+      const long lost = attempt < 4000 ? 0 : attempt < 5000 ? 1 : 1L << 40;
       placed = wide ? disks->try_add(instance.agents, a, lost)
                     : placement.try_add(instance.agents, a);
     }

@@ -84,3 +84,28 @@ TEST_CASE("generate's messages: the map size asked for, an empty value that is n
   check_refused(r, "--agents: the value is empty (give a value or leave the option out)");
   CHECK(r.err.find("file name") == std::string::npos);
 }
+
+TEST_CASE("generate instance --radius above 0.5: fitting endpoints, or exit 2 saying why") {
+  ScratchDir dir;
+  REQUIRE(run_mapfkc("generate map --blocks 6x4 --block-size 4x2 --aisle 3 -o b3.map", dir.path())
+              .exit_code == 0);
+  REQUIRE(run_mapfkc("generate map --blocks 6x4 --block-size 4x2 --aisle 1 -o b1.map", dir.path())
+              .exit_code == 0);
+  auto r = run_mapfkc("generate instance --map b3.map --agents 30 --radius 0.7 --seed 4 -o i.json",
+                      dir.path());
+  REQUIRE(r.exit_code == 0);
+  const mapfkc::Instance i = mapfkc::read_instance(dir / "i.json");
+  CHECK(i.agents.size() == 30);
+  CHECK(i.model.radius_m == 0.7);
+  r = run_mapfkc("plan --instance i.json -o p.json", dir.path());
+  CHECK(r.exit_code == 0);
+  CHECK(run_mapfkc("validate p.json", dir.path()).exit_code == 0);
+
+  r = run_mapfkc("generate instance --map b3.map --agents 60 --radius 0.7 -o crowded.json",
+                 dir.path());
+  check_refused(r, "of 60 agents of radius 0.7 m", {dir / "crowded.json"});
+  CHECK(r.err.find("could place ") != std::string::npos);
+  r = run_mapfkc("generate instance --map b1.map --agents 5 --radius 0.8 -o narrow.json",
+                 dir.path());
+  check_refused(r, "the widest radius the map admits is 0.707107 m", {dir / "narrow.json"});
+}
