@@ -213,7 +213,9 @@ class EndpointIndex {
     for (const Cell c : {a.start, a.goal}) {
       for (int dy = -k; dy <= k; ++dy) {
         for (int dx = -k; dx <= k; ++dx) {
-          const auto [lo, hi] = by_cell_.equal_range(key({c.x + dx, c.y + dy}));
+          const Cell probe{c.x + dx, c.y + dy};
+          if (!instance_.map.grid.in_bounds(probe)) continue;  // endpoints are on the map
+          const auto [lo, hi] = by_cell_.equal_range(key(probe));
           for (auto it = lo; it != hi; ++it) {
             if (it->second == i || it->second >= first) continue;
             const double reach = r + instance_.model_of(instance_.agents[it->second]).radius_m;
@@ -227,7 +229,7 @@ class EndpointIndex {
   }
 
  private:
-  std::int64_t key(Cell c) const { return std::int64_t(c.y) * (width_ + 1) + c.x; }
+  std::int64_t key(Cell c) const { return std::int64_t(c.y) * width_ + c.x; }
 
   const Instance& instance_;
   int width_;

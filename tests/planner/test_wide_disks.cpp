@@ -121,3 +121,32 @@ TEST_CASE("open map, goals 2 apart on a lattice, radius 0.75: parked disks close
     }
   }
 }
+
+TEST_CASE("overlapping endpoints are the reason given, for wide disks and one-cell ones") {
+  Instance wide;
+  wide.map.grid = Grid(std::vector<std::string>(8, std::string(14, '.')));
+  wide.model.radius_m = 0.75;
+  wide.agents.push_back(InstanceAgent{0, {2, 2}, kHeadingEast, {11, 2}, std::nullopt});
+  wide.agents.push_back(InstanceAgent{1, {3, 2}, kHeadingEast, {11, 5}, std::nullopt});  // 1 m off
+  wide.agents.push_back(InstanceAgent{2, {2, 5}, kHeadingEast, {7, 5}, std::nullopt});
+  const PlanResult w = plan_instance(wide, kinematic());
+  test::check_plan(wide, w);
+  CHECK(w.unsolved_ids == std::vector<int>{0, 1});
+  CHECK(w.outcomes[0].status == AgentStatus::overlaps_endpoint);
+  CHECK(w.outcomes[0].other_id == 1);
+  CHECK(w.outcomes[1].other_id == 0);
+  CHECK(w.outcomes[2].status == AgentStatus::solved);
+
+  // r = 0.5: agent 0's goal is agent 1's start, held for all time while
+  // agent 0 is planned.
+  Instance cells;
+  cells.map.grid = Grid(std::vector<std::string>(3, std::string(8, '.')));
+  cells.agents.push_back(InstanceAgent{0, {0, 0}, kHeadingEast, {5, 1}, std::nullopt});
+  cells.agents.push_back(InstanceAgent{1, {5, 1}, kHeadingEast, {7, 2}, std::nullopt});
+  const PlanResult c = plan_instance(cells, fixed_speed());
+  test::check_plan(cells, c);
+  CHECK(c.outcomes[0].status == AgentStatus::overlaps_endpoint);
+  CHECK(c.outcomes[0].other_id == 1);
+  CHECK(status_reason(c.outcomes[0]) ==
+        "its start or goal disk overlaps the start or goal of agent 1");
+}
