@@ -184,8 +184,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1.0, planner::kMaxSuboptimality))
       ->capture_default_str();
   cmd->add_flag("--stats", flags->stats,
-                "Also record runtime and expansions in the plan's \"planner\" field (the plan's\n"
-                "bytes then depend on the machine)");
+                "Also record runtime, expansions and the count of agents of each status\n"
+                "(solved, no_path, ...) in the plan's \"planner\" field (the plan's bytes then\n"
+                "depend on the machine)");
   flags->model.add_to(*cmd);
   cmd->footer(
       "Model flags override the instance's model (and every agent's own). Defaults of a\n"

@@ -88,7 +88,8 @@ const char* const kPlanDoc =
     "               starts and goals held for agents not planned yet\n"
     "  suboptimality  Not the paper's: W >= 1 runs each agent's search as weighted A*;\n"
     "               each agent arrives at most W times as late as it could\n"
-    "  stats        Also record runtime and expansions in the plan's \"planner\" field\n"
+    "  stats        Also record runtime, expansions and the count of agents of each\n"
+    "               status in the plan's \"planner\" field\n"
     "  radius, v_max, a_max, d_max, turn_time  Override the instance's model (and every\n"
     "               agent's own)\n\n"
     "The GIL is released while planning. Raises InputError on a bad instance or setting.";

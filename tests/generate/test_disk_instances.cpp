@@ -86,7 +86,7 @@ TEST_CASE("30 generated disks of 0.7 on three-cell aisles: solved by both planne
   }
 }
 
-TEST_CASE("too many disks: exit 2 saying how many fit; one-cell aisles: the widest radius") {
+TEST_CASE("too many disks: exit 2 saying how many fit, and on one-cell aisles the widest radius") {
   const std::string crowded = refusal(block_layout(), 60, 0.7);
   CHECK(crowded.find("could place ") != std::string::npos);
   CHECK(crowded.find(" of 60 agents of radius 0.7 m") != std::string::npos);
