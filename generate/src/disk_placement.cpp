@@ -60,7 +60,8 @@ double widest_radius(const Grid& grid, double below) {
     double clearance = below;
     for (int by = c.y - k; by <= c.y + k; ++by) {
       for (int bx = c.x - k; bx <= c.x + k; ++bx) {
-        if (!grid.passable(bx, by)) clearance = std::min(clearance, segment_to_square(c, c, bx, by));
+        if (!grid.passable(bx, by))
+          clearance = std::min(clearance, segment_to_square(c, c, bx, by));
       }
     }
     widest = std::max(widest, clearance);
@@ -116,7 +117,7 @@ bool DiskPlacement::endpoints_fit(const std::vector<InstanceAgent>& agents, std:
 }
 
 bool DiskPlacement::try_add(std::vector<InstanceAgent>& agents, const InstanceAgent& a,
-                           long max_lost_cycles) {
+                            long max_lost_cycles) {
   if (!free_for_endpoint(grid_.index(a.start)) || !free_for_endpoint(grid_.index(a.goal)))
     return false;
   const std::vector<int> before = label_;

@@ -313,14 +313,13 @@ Instance generate_instance(const MapRef& map, const InstanceSpec& spec) {
       // Disks: placements that cut no cycle of the free lanes first, then
       // one, then any that keeps the instance well-formed.
       const long lost = attempt < 4000 ? 0 : attempt < 5000 ? 1 : 1L << 40;
-      placed = wide ? disks->try_add(instance.agents, a, lost)
-                    : placement.try_add(instance.agents, a);
+      placed =
+          wide ? disks->try_add(instance.agents, a, lost) : placement.try_add(instance.agents, a);
     }
     if (!placed && wide) {
       throw InputError("instance", "",
-                       "could place " + std::to_string(id) + " of " +
-                           std::to_string(spec.agents) + " agents of radius " +
-                           radius_text(radius) +
+                       "could place " + std::to_string(id) + " of " + std::to_string(spec.agents) +
+                           " agents of radius " + radius_text(radius) +
                            " (disks clear of the map, starts and goals 2R apart, well-formed); "
                            "the map is too crowded");
     }

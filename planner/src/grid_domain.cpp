@@ -173,8 +173,7 @@ std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32
     const int c = from.cell + s.offset;
     const auto passing = reservations_.passing(c);
     if (passing.empty()) continue;
-    keep_departures_between(passing, s.t_begin, s.t_end,
-                            found_pass_[static_cast<std::size_t>(c)]);
+    keep_departures_between(passing, s.t_begin, s.t_end, found_pass_[static_cast<std::size_t>(c)]);
     if (pieces_.empty()) return;
   }
 }

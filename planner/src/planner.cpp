@@ -431,7 +431,8 @@ class PrioritizedRun {
     const std::shared_ptr<ModelContext> context = context_of(instance_.model_of(agent));
     ModelContext& ctx = *context;
     // What the static map rules out, known without a search.
-    if (!ctx.free_space->rest_free(grid_.index(agent.start))) return AgentStatus::start_does_not_fit;
+    if (!ctx.free_space->rest_free(grid_.index(agent.start)))
+      return AgentStatus::start_does_not_fit;
     if (!ctx.free_space->rest_free(grid_.index(agent.goal))) return AgentStatus::goal_does_not_fit;
     if (!ctx.free_space->connected(grid_.index(agent.start), grid_.index(agent.goal))) {
       return AgentStatus::goal_unreachable;

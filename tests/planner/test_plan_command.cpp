@@ -56,7 +56,8 @@ TEST_CASE("plan: exit 1 lists the unsolved agents, exit 2 for bad input and usag
   CHECK(run_mapfkc("plan", dir.path()).exit_code == 2);
 }
 
-TEST_CASE("plan: an agent without a path stays in the file, and validate reports its goal (exit 1)") {
+TEST_CASE(
+    "plan: an agent without a path stays in the file, and validate reports its goal (exit 1)") {
   // Agent 1 is walled in; agent 0's disk of 0.75 would overlap the map's
   // edge at its start. Both are kept at their starts, with their reasons.
   ScratchDir dir;

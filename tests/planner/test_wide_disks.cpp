@@ -62,10 +62,9 @@ Instance open_lattice(int spacing, double radius) {
 }
 
 std::size_t count(const PlanResult& r, AgentStatus status) {
-  return static_cast<std::size_t>(std::count_if(r.outcomes.begin(), r.outcomes.end(),
-                                                [&](const AgentOutcome& o) {
-                                                  return o.status == status;
-                                                }));
+  return static_cast<std::size_t>(
+      std::count_if(r.outcomes.begin(), r.outcomes.end(),
+                    [&](const AgentOutcome& o) { return o.status == status; }));
 }
 
 }  // namespace

@@ -97,8 +97,8 @@ class GridDomain final : public SearchDomain {
   // Wide disks only: the same at reach + kPassReachM, checked against the
   // planned centres passing each cell (ReservationTable::passing).
   std::vector<std::vector<WorldSweep>> pass_sweeps_;
-  int sweep_reach_ = 0;  // the largest |dx| or |dy| in sweeps_ and pass_sweeps_
-  int step_[kDirs] = {};                         // a neighbour's cell index, from its own
+  int sweep_reach_ = 0;   // the largest |dx| or |dy| in sweeps_ and pass_sweeps_
+  int step_[kDirs] = {};  // a neighbour's cell index, from its own
   // Per cell, where the last search of its reservations ended: the moves
   // tried from one node sweep the same cells at nearly the same times, so
   // the next search starts there (any start gives the same answer).
