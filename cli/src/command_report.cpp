@@ -125,7 +125,9 @@ int run_report(const ReportFlags& f) {
   std::cout << "wrote " << index.string() << ": " << (report.valid ? "feasible" : "INFEASIBLE")
             << ", " << report.violation_total()
             << (report.violation_total() == 1 ? " violation" : " violations") << "; ";
-  if (drawer.draw) {
+  if (drawer.draw && plan.agents.empty()) {
+    std::cout << "no pictures: the plan has no agents\n";
+  } else if (drawer.draw) {
     std::cout << (pictures.video ? std::to_string(drawn.video_frames) + " frames of video"
                                  : std::string("no video"))
               << ", a chart of " << drawn.chart_agents << " agents\n";

@@ -32,8 +32,13 @@ ReviewPictureStats draw_review_pictures(const Plan& plan, const Report& report,
                                         const ReviewPictureSettings& settings,
                                         const std::filesystem::path& folder,
                                         review::ReviewPageAssets& assets) {
-  const render::VideoOptions video = video_options(settings);
   ReviewPictureStats stats;
+  if (plan.agents.empty()) {
+    // Nothing moves and nothing can be charted; the page says so.
+    assets.pictures_missing = "the plan has no agents";
+    return stats;
+  }
+  const render::VideoOptions video = video_options(settings);
   // The video first: its checks that need the plan (the frame count) come
   // before the other pictures' work.
   if (settings.video) {

@@ -337,3 +337,20 @@ TEST_CASE("mapfkc report writes the page with its canvas replay in any build") {
     CHECK(!std::filesystem::exists(dir / "other"));
   }
 }
+
+TEST_CASE("a valid plan without agents gets a page that says so") {
+  ScratchDir dir;
+  mapfkc::test::write_file(dir / "empty.json",
+                           R"({"format": "mapfkc.plan", "version": 1, "map": {"width": 3, )"
+                           R"("height": 2, "rows": ["...", "..."]}, "model": {"v_max": 1, )"
+                           R"("a_max": null, "d_max": null, "radius": 0.5, "turn_time": 1}, )"
+                           R"("agents": []})");
+  const auto r = run_mapfkc("report empty.json -o page", dir.path());
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("feasible, 0 violations") != std::string::npos);
+  const std::string page = slurp(dir / "page" / "index.html");
+  CHECK(page.find("FEASIBLE") != std::string::npos);
+  CHECK(page.find("<canvas") != std::string::npos);
+  if (MAPFKC_DRAWING) CHECK(page.find("the plan has no agents") != std::string::npos);
+}

@@ -271,8 +271,8 @@ TEST_CASE(
   CHECK(!r.unsolved_ids.empty());
   test::check_plan(instance, r);
   CHECK(r.plan.agents.size() == 30);  // every agent, the unsolved at their starts
-  for (const AgentOutcome& o : r.outcomes) {
-    CHECK((o.status == AgentStatus::solved || o.status == AgentStatus::timed_out));
+  for (const AgentOutcome& outcome : r.outcomes) {
+    CHECK((outcome.status == AgentStatus::solved || outcome.status == AgentStatus::timed_out));
   }
 }
 
