@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
@@ -58,12 +59,16 @@ int run_chart(const ChartFlags& f) {
   if (!f.agents.empty()) options.agents = parse_ids(f.agents);
   options.accel = f.accel;
   Plan plan = f.import.load(f.plan);
-  apply_model_flags(f.model, plan);
+  // The report judged the plan as its file has it, before any model flag.
   std::optional<Report> report;
   if (!f.report.empty()) {
     report = read_report(f.report);
-    check_report_of_plan(*report, f.report, plan, f.plan);
+    if (check_report_of_plan(*report, f.report, plan, f.plan) == ReportMatch::counts_only)
+      std::cerr << "mapfkc chart: warning: " << printable(f.report, 200)
+                << " not checked against the plan: it has no plan_digest (hand-made, or written "
+                   "before digests), only its counts and agent ids match\n";
   }
+  apply_model_flags(f.model, plan);
   const render::ChartInfo info =
       render::render_chart(plan, report ? &*report : nullptr, options, f.out);
   std::cout << "wrote " << f.out << ": " << (info.agents.size() == 1 ? "agent" : "agents");

@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "import_flags.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/plan_digest.hpp"
 #include "mapfkc/format/report.hpp"
@@ -122,12 +123,16 @@ std::string fixed(double value, int decimals) {
 int run_render(const RenderFlags& f) {
   const render::VideoOptions options = video_options(f);
   Plan plan = f.import.load(f.plan);
-  apply_model_flags(f.model, plan);
+  // The report judged the plan as its file has it, before any model flag.
   std::optional<Report> report;
   if (!f.report.empty()) {
     report = read_report(f.report);
-    check_report_of_plan(*report, f.report, plan, f.plan);
+    if (check_report_of_plan(*report, f.report, plan, f.plan) == ReportMatch::counts_only)
+      std::cerr << "mapfkc render: warning: " << printable(f.report, 200)
+                << " not checked against the plan: it has no plan_digest (hand-made, or written "
+                   "before digests), only its counts and agent ids match\n";
   }
+  apply_model_flags(f.model, plan);
   const Report* judged = report ? &*report : nullptr;
 
   if (!f.sheet.empty()) {

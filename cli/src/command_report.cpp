@@ -61,14 +61,22 @@ Json valid_utf8(const Json& value) {
   return value;
 }
 
-Report report_for(const Plan& plan, const ReportFlags& f) {
+/// The given report, or the plan judged here; `checked` false when a given
+/// report has no digest to tie it to the plan.
+Report report_for(const Plan& plan, const ReportFlags& f, bool& checked) {
+  checked = true;
   if (!f.report.empty()) {
     if (f.model.any()) {
       throw InputError("--report", "",
                        "the model flags judge the plan here; a given report has its own limits");
     }
     Report report = read_report(f.report);
-    check_report_of_plan(report, f.report, plan, f.plan);
+    if (check_report_of_plan(report, f.report, plan, f.plan) == ReportMatch::counts_only) {
+      checked = false;
+      std::cerr << "mapfkc report: warning: " << printable(f.report, 200)
+                << " not checked against the plan: it has no plan_digest (hand-made, or written "
+                   "before digests), only its counts and agent ids match\n";
+    }
     return report;
   }
   validator::ValidatorOptions o;
@@ -97,7 +105,9 @@ int run_report(const ReportFlags& f) {
     const std::string name = plan.map.file.filename().string();
     plan.map.file.replace_filename(printable(name, name.size() * 4 + 4));
   }
-  const Report report = report_for(plan, f);
+  bool checked = true;
+  const Report report = report_for(plan, f, checked);
+  if (!checked) options.title += " (report not checked against the plan)";
   options.write_video =
       f.video.empty() ? plan.agents.size() <= render::kVideoByDefaultMaxAgents : f.video == "on";
   const render::ReviewFiles files = render::write_review(plan, report, options, f.out);

@@ -268,8 +268,8 @@ Report parse_report(std::string_view text, const std::string& file) {
   r.states = count_field(summary["states"]);
   if (auto digest = summary.find("plan_digest")) {
     r.plan_digest = digest->string();
-    if (!is_plan_digest(*r.plan_digest))
-      digest->fail("expected \"fnv1a64:\" and 16 lowercase hex digits");
+    if (!is_plan_digest(*r.plan_digest) && !is_older_plan_digest(*r.plan_digest))
+      digest->fail("expected \"fnv1a64v2:\" and 16 lowercase hex digits");
   }
   read_counts(summary, r);
   const JsonCursor violations = root["violations"];

@@ -147,6 +147,50 @@ TEST_CASE("mapfkc report refuses the report of another plan, naming both files (
   CHECK(own.out.find("INFEASIBLE, 3 violations") != std::string::npos);
 }
 
+TEST_CASE("mapfkc report refuses the report of a plan with another model or map (issue 43.1)") {
+  ScratchDir dir;
+  const std::string plan = slurp(mapfkc::test::data("review/head_on_plan.json"));
+  std::filesystem::copy_file(mapfkc::test::data("review/open.map"), dir / "open.map");
+  mapfkc::test::write_file(dir / "a.json", plan);
+  std::string wide = plan;  // radius 0.9 where the report judged 0.4
+  wide.replace(wide.find("\"radius\": 0.4"), 13, "\"radius\": 0.9");
+  mapfkc::test::write_file(dir / "b.json", wide);
+  std::string spelled = plan;  // the same plan, its numbers spelled otherwise
+  spelled.replace(spelled.find("\"v_max\": 1.0"), 12, "\"v_max\": 1  ");
+  mapfkc::test::write_file(dir / "c.json", spelled);
+  REQUIRE(run_mapfkc("validate a.json --report ra.json", dir.path()).exit_code == 1);
+  const auto r =
+      run_mapfkc("report b.json --report ra.json -o page" + std::string(kSmall), dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("ra.json: /summary/plan_digest: a report of another plan than b.json") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "page"));
+  const auto chart = run_mapfkc("chart b.json --report ra.json -o c.png", dir.path());
+  CHECK(chart.exit_code == 2);
+  // Model flags given to chart do not change which plan the report judged.
+  CHECK(run_mapfkc("chart a.json --report ra.json --radius 0.9 -o c.png", dir.path()).exit_code ==
+        0);
+  const auto same =
+      run_mapfkc("report c.json --report ra.json -o page" + std::string(kSmall), dir.path());
+  INFO(same.err);
+  CHECK(same.exit_code == 1);
+  CHECK(same.err.empty());
+}
+
+TEST_CASE("mapfkc report shows a report without a digest, saying it was not checked (issue 43.1)") {
+  ScratchDir dir;
+  const std::string plan = quoted(mapfkc::test::data("render/small_plan.json"));
+  const std::string report = quoted(mapfkc::test::data("render/small_report.json"));
+  const auto r =
+      run_mapfkc("report " + plan + " --report " + report + " -o page" + kSmall, dir.path());
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("mapfkc report: warning: ") != std::string::npos);
+  CHECK(r.err.find("small_report.json not checked against the plan: it has no plan_digest") !=
+        std::string::npos);
+  CHECK(slurp(dir / "page" / "index.html").find("report not checked against the plan") !=
+        std::string::npos);
+}
+
 TEST_CASE("mapfkc report checks its options before writing anything (issue 26.6)") {
   ScratchDir dir;
   for (const char* options :

@@ -10,21 +10,32 @@
 
 namespace mapfkc {
 
-/// "fnv1a64:" and 16 lowercase hex digits: FNV-1a 64 over the plan's agents
-/// in file order, each as its id (int64), goal x, y, its state count
-/// (uint64) and every state's t, x, y, heading, v (IEEE-754 binary64, -0 as
-/// +0), all little-endian. The map, models and metadata are not part of it:
-/// the report carries the limits it used.
+/// "fnv1a64v2:" and 16 lowercase hex digits: FNV-1a 64 over everything the
+/// validator reads (formats.md, `summary.plan_digest`): the map's size and
+/// which cells are passable, the plan's model, then the agents in file order
+/// with id, goal, start and own model where present, and every state. The
+/// metadata (`planner`) and how numbers are spelled are not part of it.
 std::string plan_digest(const Plan& plan);
 
 /// Whether `text` is a digest as plan_digest writes it.
 bool is_plan_digest(const std::string& text);
+/// Whether `text` is a digest of the first rule ("fnv1a64:", the agents'
+/// states only), which reports read but check_report_of_plan refuses.
+bool is_older_plan_digest(const std::string& text);
+
+/// How far a report was tied to its plan.
+enum class ReportMatch {
+  digest,       // the digests are equal
+  counts_only,  // the report has no digest: only its counts and agent ids matched
+};
 
 /// Throws InputError (one line naming both files and what differs) unless
 /// `report` judged `plan`: the same agent and state counts, the same digest
-/// when the report has one (older reports have none and are accepted on the
-/// counts), and every agent id of a violation one of the plan's.
-void check_report_of_plan(const Report& report, const std::string& report_file, const Plan& plan,
-                          const std::string& plan_file);
+/// when the report has one, and every agent id of a violation one of the
+/// plan's. A digest of the older rule is refused by name; a report without a
+/// digest (hand-made, or written before digests) is accepted on its counts,
+/// and the caller says that it was not checked against the plan.
+ReportMatch check_report_of_plan(const Report& report, const std::string& report_file,
+                                 const Plan& plan, const std::string& plan_file);
 
 }  // namespace mapfkc
