@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -11,6 +12,7 @@
 #include "junit_report.hpp"
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
+#include "mapfkc/format/message_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/validator/report_text.hpp"
@@ -35,23 +37,13 @@ struct ValidateFlags {
 /// Which classes make the exit code 1 (and are <failure>s in --junit).
 JunitOptions junit_options(const ValidateFlags& f) {
   JunitOptions o;
-  if (f.fail_on.empty()) return o;
-  o.failing = ClassCounts{};
-  for (const std::string& name : f.fail_on) {
-    for (const ViolationClass klass : kViolationClasses)
-      if (name_of(klass) == name) o.failing[static_cast<std::size_t>(klass)] = 1;
-  }
+  o.failing = failing_classes(f.fail_on);
   return o;
 }
 
 /// 1 when the report has a violation of a failing class, else 0.
 int exit_code_of(const Report& report, const JunitOptions& o) {
-  const ClassCounts counts = report.counts_by_class();
-  for (const ViolationClass klass : kViolationClasses) {
-    const auto k = static_cast<std::size_t>(klass);
-    if (counts[k] > 0 && o.failing[k] != 0) return 1;
-  }
-  return 0;
+  return fails_gate(report, o.failing) ? 1 : 0;
 }
 
 void write_junit(const ValidateFlags& f, const std::vector<JunitCase>& cases) {
@@ -70,44 +62,82 @@ validator::ValidatorOptions options_from(const ValidateFlags& f) {
   return o;
 }
 
+/// Which classes fail the gate, for the verdict lines and the summary.
+std::string gate_name(const ValidateFlags& f) {
+  if (f.fail_on.empty()) return "every class";
+  std::string names = "--fail-on ";
+  for (std::size_t i = 0; i < f.fail_on.size(); ++i) names += (i ? "," : "") + f.fail_on[i];
+  return names;
+}
+
 int validate_one(const ValidateFlags& f) {
   if (!f.junit.empty()) check_output_path(f.junit);
-  const Plan plan = f.import.load(f.inputs.front());
-  const Report report = validator::validate(plan, options_from(f));
+  const std::string& input = f.inputs.front();
+  std::optional<Report> judged;
+  try {
+    judged = validator::validate(f.import.load(input), options_from(f));
+  } catch (const InputError& e) {
+    // CI reads the XML whatever happened: one plan or many, it is written.
+    write_junit(f, {JunitCase{input, std::nullopt, e.what()}});
+    throw;
+  }
+  const Report& report = *judged;
   if (!f.report.empty()) write_report(report, f.report);
-  write_junit(f, {JunitCase{f.inputs.front(), report, ""}});
+  write_junit(f, {JunitCase{input, report, ""}});
   if (f.format == "json") {
     std::cout << format_report(report);
   } else {
     std::cout << validator::report_text(report, {.summary_only = f.summary});
+    const int code = exit_code_of(report, junit_options(f));
+    if (!report.valid && !f.fail_on.empty())
+      std::cout << (code ? "fails" : "passes") << " the gate (" << gate_name(f) << ")\n";
   }
   return exit_code_of(report, junit_options(f));
 }
 
-/// Several plans: one verdict line each ("FILE: feasible: …"), a malformed
-/// one reported on stderr and the others still judged. Exit 2 if any is
-/// malformed, else 1 if any is infeasible.
+/// Several plans: one verdict line each ("FILE: feasible: …; passes the
+/// gate"), a malformed one reported on stderr and the others still judged,
+/// then a summary naming the plans that failed the gate. Exit 2 if any is
+/// malformed, else 1 if any fails the gate. With --import, each file is of
+/// that format (auto: recognised one by one).
 int validate_many(const ValidateFlags& f) {
   const std::string found = "takes one plan, found " + std::to_string(f.inputs.size());
   if (!f.report.empty()) throw InputError("--report", "", found);
-  if (f.import.importing()) throw InputError("--import", "", found);
   if (f.format == "json") throw InputError("--format json", "", found);
   if (!f.junit.empty()) check_output_path(f.junit);
   int exit_code = 0;
   std::vector<JunitCase> cases;
+  std::vector<std::string> failing;
+  std::vector<std::string> unreadable;
   for (const std::string& input : f.inputs) {
+    // A file name can hold a newline or a terminal escape: shown as the
+    // error messages show it, it cannot forge another plan's line.
+    const std::string name = printable(input, 200);
     try {
       const Report report = validator::validate(f.import.load(input), options_from(f));
-      std::cout << input << ": " << validator::verdict_line(report) << std::endl;
-      exit_code = std::max(exit_code, exit_code_of(report, junit_options(f)));
+      const int code = exit_code_of(report, junit_options(f));
+      std::cout << name << ": " << validator::verdict_line(report) << "; "
+                << (code ? "fails" : "passes") << " the gate" << std::endl;
+      if (code) failing.push_back(name);
+      exit_code = std::max(exit_code, code);
       cases.push_back({input, report, ""});
     } catch (const InputError& e) {
       std::cout << std::flush;
       std::cerr << "mapfkc: error: " << e.what() << std::endl;
       exit_code = 2;
+      unreadable.push_back(name);
       cases.push_back({input, std::nullopt, e.what()});
     }
   }
+  std::cout << f.inputs.size() << " plans; " << failing.size() << " "
+            << (failing.size() == 1 ? "fails" : "fail") << " the gate (" << gate_name(f) << ")";
+  for (std::size_t i = 0; i < failing.size(); ++i) std::cout << (i ? ", " : ": ") << failing[i];
+  if (!unreadable.empty()) {
+    std::cout << "; " << unreadable.size() << " could not be read";
+    for (std::size_t i = 0; i < unreadable.size(); ++i)
+      std::cout << (i ? ", " : ": ") << unreadable[i];
+  }
+  std::cout << "\n";
   write_junit(f, cases);
   return exit_code;
 }
@@ -124,12 +154,14 @@ void add_validate_command(CLI::App& app, int& exit_code) {
       "classes --fail-on names, when given), 2 bad input.\n"
       "  mapfkc validate PLAN.json [--report R.json] [--format text|json] [--summary]\n"
       "  mapfkc validate A.json B.json … --junit results.xml [--fail-on contact]\n"
-      "  mapfkc validate A.json B.json …   (one verdict line each; exit 2 if any is\n"
-      "                                     malformed, else 1 if any is infeasible)\n"
-      "  mapfkc validate --import KIND|auto FILE --map FILE.map [--dt S] [--a-max A …]");
+      "  mapfkc validate A.json B.json …   (one verdict line each, saying whether it\n"
+      "                                     fails the gate, then which plans did; exit 2\n"
+      "                                     if any is malformed, else 1 if any fails)\n"
+      "  mapfkc validate --import KIND|auto FILE… [--map FILE.map] [--dt S] [--a-max A …]");
   cmd->add_option("input", flags->inputs,
                   "The plan (mapfkc.plan JSON), or several: one verdict line each; with\n"
-                  "--import, the foreign solution file")
+                  "--import, the foreign solution files (each of that format; auto: each\n"
+                  "recognised)")
       ->required();
   flags->import.add_to(*cmd);
   cmd->add_option("--report", flags->report,

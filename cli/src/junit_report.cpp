@@ -10,13 +10,19 @@ namespace {
 // bounded length; markup_text() escapes it for XML.
 std::string xml_text(std::string_view raw) { return markup_text(printable(raw, 4000)); }
 
-bool fails(const Report& report, const JunitOptions& options) {
-  const ClassCounts counts = report.counts_by_class();
-  for (const ViolationClass klass : kViolationClasses) {
-    const auto k = static_cast<std::size_t>(klass);
-    if (counts[k] > 0 && options.failing[k] != 0) return true;
+// Text of several lines for an element's body: each line as xml_text makes
+// it, the line breaks kept as line breaks (printable() would show them as
+// the two characters \n).
+std::string xml_lines(std::string_view raw) {
+  std::string out;
+  while (!raw.empty()) {
+    const std::size_t end = raw.find('\n');
+    out += xml_text(raw.substr(0, end));
+    if (end == std::string_view::npos) break;
+    out += '\n';
+    raw.remove_prefix(end + 1);
   }
-  return false;
+  return out;
 }
 
 // "3 contact violations: collision 2, obstacle 1"
@@ -69,14 +75,33 @@ std::string testcase(const JunitCase& c, const JunitOptions& options) {
     }
     failures += "      <failure type=\"" + std::string(name_of(klass)) + "\" message=\"" +
                 xml_text(message) + "\">" +
-                xml_text(class_lines(r, klass, options.lines_per_failure)) + "</failure>\n";
+                xml_lines(class_lines(r, klass, options.lines_per_failure)) + "</failure>\n";
   }
   const std::string out = passed + validator::verdict_line(r) + "\n";
-  return xml + ">\n" + failures + "      <system-out>" + xml_text(out) + "</system-out>\n" +
+  return xml + ">\n" + failures + "      <system-out>" + xml_lines(out) + "</system-out>\n" +
          "    </testcase>\n";
 }
 
 }  // namespace
+
+ClassCounts failing_classes(const std::vector<std::string>& names) {
+  if (names.empty()) return ClassCounts{1, 1, 1};
+  ClassCounts failing{};
+  for (const std::string& name : names) {
+    for (const ViolationClass klass : kViolationClasses)
+      if (name_of(klass) == name) failing[static_cast<std::size_t>(klass)] = 1;
+  }
+  return failing;
+}
+
+bool fails_gate(const Report& report, const ClassCounts& failing) {
+  const ClassCounts counts = report.counts_by_class();
+  for (const ViolationClass klass : kViolationClasses) {
+    const auto k = static_cast<std::size_t>(klass);
+    if (counts[k] > 0 && failing[k] != 0) return true;
+  }
+  return false;
+}
 
 std::string format_junit(const std::vector<JunitCase>& cases, const JunitOptions& options) {
   std::size_t failures = 0;
@@ -84,7 +109,7 @@ std::string format_junit(const std::vector<JunitCase>& cases, const JunitOptions
   for (const JunitCase& c : cases) {
     if (!c.report)
       ++errors;
-    else if (fails(*c.report, options))
+    else if (fails_gate(*c.report, options.failing))
       ++failures;
   }
   const std::string counts = " tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +

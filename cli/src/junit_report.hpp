@@ -24,6 +24,13 @@ struct JunitOptions {
   std::size_t lines_per_failure = 50;  // violation lines in a failure's text
 };
 
+/// The classes `--fail-on` names (contact, limit, consistency) as
+/// JunitOptions::failing; every class when `names` is empty.
+ClassCounts failing_classes(const std::vector<std::string>& names);
+
+/// Whether `report` has a violation of a class `failing` marks.
+bool fails_gate(const Report& report, const ClassCounts& failing);
+
 /// Deterministic (no times or host names), valid UTF-8 and XML 1.0 whatever
 /// the file names hold.
 std::string format_junit(const std::vector<JunitCase>& cases, const JunitOptions& options);

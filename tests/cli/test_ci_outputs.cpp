@@ -140,6 +140,118 @@ TEST_CASE("validate --junit: a file name with invalid UTF-8 or control bytes giv
   CHECK(schema_check(dir / "out.xml", dir.path()) == 0);
 }
 
+TEST_CASE("validate --junit: one unreadable plan gives the XML too, exit 2 (issue 43.3)") {
+  ScratchDir dir;
+  mapfkc::test::write_file(dir / "bad.json", "{\"format\": \"mapfkc.plan\"");
+  const auto r = run_mapfkc("validate bad.json --junit j.xml --report r.json", dir.path());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("mapfkc: error: bad.json: ") == 0);
+  CHECK_FALSE(fs::exists(dir / "r.json"));
+  const std::string xml = slurp(dir / "j.xml");
+  INFO(xml);
+  CHECK(xml.find("tests=\"1\" failures=\"0\" errors=\"1\"") != std::string::npos);
+  CHECK(xml.find("<testcase name=\"bad.json\" classname=\"mapfkc.validate\">\n      <error "
+                 "type=\"input\" message=\"bad.json: ") != std::string::npos);
+  CHECK(schema_check(dir / "j.xml", dir.path()) == 0);
+}
+
+TEST_CASE("validate --junit: failure texts hold real line breaks, not \\n (issue 43.3)") {
+  ScratchDir dir;
+  REQUIRE(run_mapfkc("validate " + kHeadOn + " --junit j.xml", dir.path()).exit_code == 1);
+  const std::string xml = slurp(dir / "j.xml");
+  INFO(xml);
+  CHECK(xml.find("\\n") == std::string::npos);
+  const std::size_t body = xml.find("<failure type=\"limit\"");
+  REQUIRE(body != std::string::npos);
+  const std::string failure = xml.substr(body, xml.find("</failure>", body) - body);
+  CHECK(occurrences(failure, "\n") == 2);  // the two speed violations, one line each
+  CHECK(xml.find("<system-out>infeasible: 3 agents") != std::string::npos);
+  CHECK(schema_check(dir / "j.xml", dir.path()) == 0);
+}
+
+TEST_CASE("validate: a file name cannot forge another verdict line (issue 43.4)") {
+  ScratchDir dir;
+  fs::copy_file(mapfkc::test::data("review/head_on_plan.json"), dir / "h.json");
+  fs::copy_file(mapfkc::test::data("review/open.map"), dir / "open.map");
+  const std::string evil = "x\nevil.json: feasible: 1 agent, 1 state, 0 violations\x1b[8m";
+  fs::copy_file(dir / "h.json", dir / evil);
+  const auto r = run_mapfkc(
+      "validate h.json \"$(printf 'x\\nevil.json: feasible: 1 agent, 1 state, 0 "
+      "violations\\033[8m')\"",
+      dir.path());
+  INFO(r.out);
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("\nevil.json") == std::string::npos);
+  CHECK(r.out.find('\x1b') == std::string::npos);
+  CHECK(
+      r.out.find("x\\nevil.json: feasible: 1 agent, 1 state, 0 violations\\x1b[8m: infeasible: ") !=
+      std::string::npos);
+  CHECK(occurrences(r.out, "\n") == 3);  // two verdicts and the summary
+}
+
+TEST_CASE("validate --fail-on: each verdict line says whether it fails the gate (issue 43.9)") {
+  ScratchDir dir;
+  const auto r =
+      run_mapfkc("validate " + kFeasible + " " + kHeadOn + " " + kGolden + " --fail-on consistency",
+                 dir.path());
+  INFO(r.out);
+  CHECK(r.exit_code == 1);  // the golden plan has consistency violations, head_on none
+  CHECK(r.out.find(
+            "spec_example.json: feasible: 1 agent, 4 states, 0 violations; passes the gate\n") !=
+        std::string::npos);
+  CHECK(r.out.find("head_on_plan.json: infeasible: 3 agents, 13 states, 3 violations; passes the "
+                   "gate\n") != std::string::npos);
+  CHECK(r.out.find("golden_plan.json: infeasible: 9 agents, 25 states, 13 violations; fails the "
+                   "gate\n") != std::string::npos);
+  CHECK(r.out.ends_with("3 plans; 1 fails the gate (--fail-on consistency): " +
+                        (fs::path(MAPFKC_TEST_DATA) / "validator" / "golden_plan.json").string() +
+                        "\n"));
+  const auto limits =
+      run_mapfkc("validate " + kHeadOn + " --fail-on contact,consistency", dir.path());
+  CHECK(limits.exit_code == 1);  // the collision
+  const auto only_limits = run_mapfkc("validate " + kHeadOn + " --fail-on consistency", dir.path());
+  CHECK(only_limits.exit_code == 0);
+  CHECK(only_limits.out.ends_with(
+      "infeasible: 3 agents, 13 states, 3 violations\npasses the gate (--fail-on consistency)\n"));
+  const auto every = run_mapfkc("validate " + kFeasible + " " + kHeadOn, dir.path());
+  CHECK(every.out.ends_with("2 plans; 1 fails the gate (every class): " +
+                            (fs::path(MAPFKC_TEST_DATA) / "review" / "head_on_plan.json").string() +
+                            "\n"));
+}
+
+TEST_CASE("validate --import KIND with several files judges each (issue 43.8)") {
+  ScratchDir dir;
+  const auto import_data = [](const char* name) {
+    return quoted(fs::path(MAPFKC_TEST_DATA) / "import" / name);
+  };
+  const std::string map = " --map " + import_data("lorr.map");
+  mapfkc::test::write_file(dir / "broken.json", "{\"actionModel\": ");
+  const auto r =
+      run_mapfkc("validate --import lorr " + import_data("lorr_2023.json") + " " +
+                     import_data("lorr_collide.json") + " broken.json" + map + " --junit j.xml",
+                 dir.path());
+  INFO(r.out);
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.find("lorr_2023.json: feasible: ") != std::string::npos);
+  CHECK(r.out.find("lorr_collide.json: infeasible: ") != std::string::npos);
+  CHECK(r.err.find("mapfkc: error: broken.json: ") == 0);
+  const std::string xml = slurp(dir / "j.xml");
+  CHECK(occurrences(xml, "<testcase ") == 3);
+  CHECK(xml.find("tests=\"3\" failures=\"1\" errors=\"1\"") != std::string::npos);
+  CHECK(schema_check(dir / "j.xml", dir.path()) == 0);
+  // auto: each file recognised on its own.
+  const auto mixed = run_mapfkc("validate --import auto " + import_data("lorr_2026.json") + " " +
+                                    import_data("lacam_oriented.txt") + map,
+                                dir.path());
+  INFO(mixed.err);
+  CHECK(occurrences(mixed.err, "--import auto: reading ") == 2);
+  CHECK(mixed.err.find("as lorr") != std::string::npos);
+  CHECK(mixed.err.find("as lacam") != std::string::npos);
+  CHECK(occurrences(mixed.out, "\n") == 3);
+}
+
 TEST_CASE("validate --junit: the schema check itself refuses what CI servers would not read") {
   ScratchDir dir;
   mapfkc::test::write_file(

@@ -87,10 +87,11 @@ TEST_CASE("fast start: validate takes several plans, one verdict line each") {
   CHECK(both.exit_code == 1);
   CHECK(both.out.find("spec_example.json: feasible: 1 agent") != std::string::npos);
   CHECK(both.out.find("golden_plan.json: infeasible: ") != std::string::npos);
-  CHECK(std::count(both.out.begin(), both.out.end(), '\n') == 2);
+  CHECK(std::count(both.out.begin(), both.out.end(), '\n') == 3);  // and the summary
   const auto malformed = run_mapfkc("validate " + good + " broken.json " + bad, dir.path());
   CHECK(malformed.exit_code == 2);
-  CHECK(std::count(malformed.out.begin(), malformed.out.end(), '\n') == 2);
+  CHECK(std::count(malformed.out.begin(), malformed.out.end(), '\n') == 3);
+  CHECK(malformed.out.ends_with("; 1 could not be read: broken.json\n"));
   CHECK(malformed.err.find("mapfkc: error: broken.json: line 1") == 0);
   const auto feasible = run_mapfkc("validate " + good + " " + good, dir.path());
   CHECK(feasible.exit_code == 0);
