@@ -79,7 +79,14 @@ Plan ImportFlags::load(const std::string& input) const {
                         : scen_agents         ? "--scen-agents"
                                               : nullptr;
     if (stray) throw InputError(stray, "", "only for an imported plan (with --import KIND)");
-    return read_plan(input);
+    try {
+      return read_plan(input);
+    } catch (const InputError&) {
+      // "not valid JSON: 'a'" does not say what to do with a lacam solution.
+      if (const std::optional<std::string> hint = foreign_file_hint(input))
+        throw InputError(input, "", *hint);
+      throw;
+    }
   }
   const Importer& importer = kind == "auto" ? detect_importer(input) : find_importer(kind);
   if (kind == "auto") {
@@ -87,7 +94,11 @@ Plan ImportFlags::load(const std::string& input) const {
     std::cerr << "mapfkc: --import auto: reading " << printable(input, 1024) << " as "
               << importer.name << "\n";
   }
-  return importer.read(input, options_from(*this, importer.name));
+  ImportOptions options = options_from(*this, importer.name);
+  options.warn = [](const std::string& warning) {
+    std::cerr << "mapfkc: warning: " << warning << "\n";
+  };
+  return importer.read(input, options);
 }
 
 std::string import_formats_help() {

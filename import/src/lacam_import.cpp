@@ -303,6 +303,26 @@ Plan parse_lacam_solution(std::string_view text, const std::string& file, const 
   return plan;
 }
 
+std::optional<std::string> lacam_map_file(std::string_view text) {
+  while (!text.empty()) {
+    const std::size_t end = text.find('\n');
+    const std::string_view line = trim(text.substr(0, end));
+    const std::size_t eq = line.find('=');
+    if (eq != std::string_view::npos) {
+      const std::string_view key = trim(line.substr(0, eq));
+      if (key == "solution") break;
+      if (key == "map_file") {
+        const std::string_view value = trim(line.substr(eq + 1));
+        if (value.empty()) return std::nullopt;
+        return std::string(value);
+      }
+    }
+    if (end == std::string_view::npos) break;
+    text.remove_prefix(end + 1);
+  }
+  return std::nullopt;
+}
+
 Plan read_lacam_solution(const std::filesystem::path& path, const MapRef& map, double dt_s) {
   return parse_lacam_solution(read_text_file(path), path.string(), map, dt_s);
 }

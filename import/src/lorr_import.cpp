@@ -289,15 +289,17 @@ Plan parse_lorr_output(std::string_view text, const std::string& file, const Map
   const JsonCursor root(document, file);
   const Header h = read_header(root);
   const char* field = paths == LorrPaths::actual ? "actualPaths" : "plannerPaths";
-  // Every agent of the file or none: a path or start beyond teamSize is not
-  // dropped, the file is refused.
+  // Every agent of the file or none: a path beyond teamSize is not dropped,
+  // the file is refused. Starts beyond teamSize are not agents: the start
+  // kit lists a start per task in MAPF files (PlanViz's 2023 example has 300
+  // agents and 409 starts), and its tools read the first teamSize.
   const std::string team = "teamSize says " + std::to_string(h.agents) + " agents, ";
   const JsonCursor path_list = root[field];
   if (const std::size_t n = path_list.array_size(h.agents); n != h.agents)
     path_list.fail(team + "the file has " + std::to_string(n) + " paths");
   const JsonCursor starts = root["start"];
-  if (const std::size_t n = starts.array_size(h.agents); n != h.agents)
-    starts.fail(team + "the file has " + std::to_string(n) + " starts");
+  if (const std::size_t n = starts.array_size(); n < h.agents)
+    starts.fail(team + "the file has only " + std::to_string(n) + " starts");
 
   Plan plan;
   plan.map = map;

@@ -24,6 +24,14 @@ MapRef read_map_file(const std::filesystem::path& path) {
   // YAML obstacle list, about a dozen bytes an obstacle) is smaller than this.
   constexpr std::size_t kMaxMapSourceBytes = static_cast<std::size_t>(limits::kMaxMapCells) * 16;
   const std::string text = read_text_file(path, kMaxMapSourceBytes);
+  // A scenario is the file most often given for its map: say where each goes.
+  const std::string_view head = without_utf8_bom(text).substr(0, 256);
+  if (const std::vector<std::string_view> first = split_words(head.substr(0, head.find('\n')));
+      first.size() == 2 && first.front() == "version" && path.extension() == ".scen") {
+    throw InputError(path.string(), "",
+                     "a MovingAI scenario (.scen), not a map: give the .map its lines name as "
+                     "--map, the .scen as --scen (MAPF Tracker) or as `plan --instance`");
+  }
   MapRef map;
   switch (map_file_kind(text)) {
     case MapFileKind::movingai:

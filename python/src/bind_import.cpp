@@ -45,31 +45,41 @@ void bind_import(py::module_& m) {
       [](const std::string& kind, const fs::path& path, std::optional<fs::path> map,
          std::optional<double> dt, const std::string& lorr_paths, std::optional<fs::path> scen,
          std::optional<int> scen_agents) {
-        py::gil_scoped_release release;
-        const Importer& importer =
-            kind == "auto" ? detect_importer(path) : find_importer(kind, "kind");
-        // As the CLI refuses flags its format does not read.
-        refuse_unless(lorr_paths == "actual" || importer.name == "lorr", "lorr_paths",
-                      "kind \"lorr\"");
-        refuse_unless(!scen || importer.name == "tracker", "scen", "kind \"tracker\"");
-        refuse_unless(!scen_agents || importer.name == "tracker", "scen_agents",
-                      "kind \"tracker\"");
-        if (lorr_paths != "actual" && lorr_paths != "planner")
-          throw InputError("lorr_paths", "",
-                           "expected \"actual\" or \"planner\", found \"" + lorr_paths + "\"");
-        if (scen_agents && *scen_agents < 1)
-          throw InputError("scen_agents", "",
-                           "must be a positive number, found " + std::to_string(*scen_agents));
-        ImportOptions options;
-        options.map = map;
-        if (dt) {
-          check_timestep(*dt, "dt");
-          options.dt_s = dt;
+        std::vector<std::string> warnings;
+        std::optional<Plan> plan;
+        {
+          py::gil_scoped_release release;
+          const Importer& importer =
+              kind == "auto" ? detect_importer(path) : find_importer(kind, "kind");
+          // As the CLI refuses flags its format does not read.
+          refuse_unless(lorr_paths == "actual" || importer.name == "lorr", "lorr_paths",
+                        "kind \"lorr\"");
+          refuse_unless(!scen || importer.name == "tracker", "scen", "kind \"tracker\"");
+          refuse_unless(!scen_agents || importer.name == "tracker", "scen_agents",
+                        "kind \"tracker\"");
+          if (lorr_paths != "actual" && lorr_paths != "planner")
+            throw InputError("lorr_paths", "",
+                             "expected \"actual\" or \"planner\", found \"" + lorr_paths + "\"");
+          if (scen_agents && *scen_agents < 1)
+            throw InputError("scen_agents", "",
+                             "must be a positive number, found " + std::to_string(*scen_agents));
+          ImportOptions options;
+          options.map = map;
+          if (dt) {
+            check_timestep(*dt, "dt");
+            options.dt_s = dt;
+          }
+          options.lorr_paths = lorr_paths == "planner" ? LorrPaths::planner : LorrPaths::actual;
+          options.scen = scen;
+          options.scen_agents = scen_agents;
+          options.keyword_names = true;
+          options.warn = [&warnings](const std::string& w) { warnings.push_back(w); };
+          plan = importer.read(path, options);
         }
-        options.lorr_paths = lorr_paths == "planner" ? LorrPaths::planner : LorrPaths::actual;
-        options.scen = scen;
-        options.scen_agents = scen_agents;
-        return importer.read(path, options);
+        // Python's warnings (UserWarning), once the GIL is held again.
+        for (const std::string& w : warnings)
+          if (PyErr_WarnEx(PyExc_UserWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+        return std::move(*plan);
       },
       py::arg("kind"), py::arg("path"), py::kw_only(), py::arg("map") = py::none(),
       py::arg("dt") = py::none(), py::arg("lorr_paths") = "actual", py::arg("scen") = py::none(),

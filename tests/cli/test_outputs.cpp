@@ -130,9 +130,11 @@ TEST_CASE("bytes that are not UTF-8 in a lacam header or a file name are no inte
   ScratchDir dir;
   plan_demo(dir);
   write_file(dir / "s.txt",
-             "agents=1\nmap_file=map\xff.map\nsolver=lac\xffm\nsolution=\n0:(0,0),\n1:(1,0),\n");
+             "agents=1\nmap_file=m\xff.map\nsolver=lac\xffm\nsolution=\n0:(0,0),\n1:(1,0),\n");
   auto r = run_mapfkc("convert s.txt --import lacam --map map1.map --dt 1 -o p2.json", dir.path());
   CHECK(r.exit_code != 3);
+  // The map named is not the one given: said with the name escaped.
+  CHECK(r.err.find("names map_file=m\\xff.map, the map given is map1.map") != std::string::npos);
   if (r.exit_code == 0) CHECK(run_mapfkc("validate p2.json", dir.path()).exit_code != 3);
   fs::copy_file(dir / "map1.map", dir / "m\xff.map");
   r = run_mapfkc("convert s.txt --import lacam --map 'm\xff.map' --dt 1 -o p3.json", dir.path());

@@ -44,3 +44,26 @@ TEST_CASE("aasipp import: a head-on pair collides, malformed numbers name the el
       contains(input_error([&] { parse_aasipp_log("<root><log/></root>", "l.xml", std::nullopt); }),
                "give the map with --map"));
 }
+
+TEST_CASE("aasipp import: its own example log is judged right, and the log is what is wrong") {
+  // Instances/Examples/task_example_log.xml of PathPlanning/AA-SIPP-m
+  // (commit 487a237): written on 2019-03-29 by the version whose
+  // calcHeading added 180 degrees for a move down the rows, fixed on
+  // 2019-04-08 ("Heading bug fix", c1c5094: 360 minus the angle). Agent 6
+  // starts facing west (180) and first moves 7 columns east and 1 row down:
+  // its true heading is 351.87, the log's 188.13, so the planner budgeted an
+  // 8.13-degree turn (0.226 s at 36 deg/s) for a 171.87-degree one.
+  const std::string folder = import_data("aasipp/example/");
+  const Plan plan = read_aasipp_log(folder + "task_example_log.xml", folder + "map_example.xml");
+  REQUIRE(plan.agents.size() == 7);
+  const Report report = validator::validate(plan, {});
+  REQUIRE(report.violations.size() == 1);
+  const Violation& v = report.violations[0];
+  CHECK(v.type == ViolationType::turn_rate);
+  CHECK(v.agents == std::vector<int>{6});
+  REQUIRE(v.limit.has_value());
+  REQUIRE(v.value.has_value());
+  CHECK(*v.limit == doctest::Approx(36.0));
+  CHECK(*v.value == doctest::Approx(171.8699 / 0.22583617).epsilon(1e-4));
+  // No other agent breaks a limit of its own.
+}

@@ -28,17 +28,26 @@ std::string lorr_error(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("26.1 lorr: paths or starts beyond teamSize, and teamSize 0, are refused") {
+TEST_CASE("26.1 lorr: paths beyond teamSize, fewer starts, and teamSize 0, are refused") {
   // The start-kit's 2023 layout; teamSize 1 but two (colliding) paths.
   const std::string two_paths =
       "{\"actionModel\":\"MAPF_T\",\"teamSize\":1,\"start\":[[2,0,\"E\"]],"
       "\"actualPaths\":[\"F\",\"F\"]}";
   CHECK(contains(lorr_error(two_paths),
                  "/actualPaths: teamSize says 1 agents, the file has 2 paths"));
+  // Starts beyond teamSize are read as the start kit does: the first
+  // teamSize (issue 43, item 2); fewer are refused.
   const std::string two_starts =
       "{\"actionModel\":\"MAPF_T\",\"teamSize\":1,\"start\":[[2,0,\"E\"],[2,1,\"E\"]],"
       "\"actualPaths\":[\"F\"]}";
-  CHECK(contains(lorr_error(two_starts), "/start: teamSize says 1 agents, the file has 2 starts"));
+  const Plan first = parse_lorr_output(two_starts, "out.json", lorr_map(), 1.0, LorrPaths::actual);
+  REQUIRE(first.agents.size() == 1);
+  CHECK(first.agents[0].start == Point{0, 2});
+  const std::string no_start =
+      "{\"actionModel\":\"MAPF_T\",\"teamSize\":2,\"start\":[[2,0,\"E\"]],"
+      "\"actualPaths\":[\"F\",\"F\"]}";
+  CHECK(
+      contains(lorr_error(no_start), "/start: teamSize says 2 agents, the file has only 1 starts"));
   const std::string none =
       "{\"actionModel\":\"MAPF_T\",\"teamSize\":0,\"start\":[],\"actualPaths\":[]}";
   CHECK(contains(lorr_error(none), "/teamSize: must be between 1 and"));

@@ -121,7 +121,8 @@ TEST_CASE("import lorr: malformed files name the JSON path and the character") {
   CHECK(error_of(minimal("MAPF", "F")).find("U, D, L, R, W or T") != std::string::npos);
   CHECK(error_of("{\"actionModel\":\"MAPF_T\",\"teamSize\":2,\"start\":[[2,0,\"E\"]],"
                  "\"actualPaths\":[\"F\",\"F\"]}")
-            .find("/start: expected an array of at least 2") != std::string::npos);
+            .find("/start: teamSize says 2 agents, the file has only 1 starts") !=
+        std::string::npos);
   CHECK(error_of("{\"actionModel\":\"MAPF_T\",\"teamSize\":1,\"start\":[[9,0,\"E\"]],"
                  "\"actualPaths\":[\"F\"]}")
             .find("/start/0: start (row 9, column 0) is outside") != std::string::npos);

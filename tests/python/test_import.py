@@ -63,7 +63,7 @@ def test_auto_recognises_what_the_cli_recognises(cli, kind, path, keywords):
 @pytest.mark.parametrize(
     "args, keywords",
     [
-        (["validate", "--import", "lacam", V / "lacam_small.txt"], {"kind": "lacam", "path": V / "lacam_small.txt"}),
+        (["validate", "--import", "lacam", F / "lacam_oriented.txt"], {"kind": "lacam", "path": F / "lacam_oriented.txt"}),
         (
             ["validate", "--import", "tracker", F / "tracker.txt", "--map", F / "lorr.map"],
             {"kind": "tracker", "path": F / "tracker.txt", "map": F / "lorr.map"},
@@ -81,8 +81,27 @@ def test_bad_imports_raise_the_cli_message(cli, args, keywords):
     with pytest.raises(mapfkc.InputError) as error:
         mapfkc.import_plan(**keywords)
     message = str(error.value)
-    # The CLI names its flags (--dt), Python its keywords (dt).
-    assert message == expected or message == expected.replace("--dt", "dt"), (message, expected)
+    # The CLI names its flags (--dt, --map FILE), Python its keywords (dt, map=FILE).
+    as_keywords = expected
+    for flag in ("map", "scen"):
+        as_keywords = as_keywords.replace(f"--{flag} FILE", f"{flag}=FILE").replace(f"--{flag}: ", f"{flag}: ")
+    as_keywords = as_keywords.replace("--dt", "dt")
+    assert message == as_keywords, (message, expected)
+    assert "--" not in message.split(": ")[0]
+
+
+def test_lacam_map_file_is_the_map_without_map_and_a_mismatch_warns(tmp_path, cli):
+    # The header's map_file= names small.map beside the solution (issue 43, item 6).
+    plan = mapfkc.import_plan("lacam", V / "lacam_small.txt")
+    assert plan.map_file == (V / "small.map").resolve()
+    assert plan.to_json() == mapfkc.import_plan("lacam", V / "lacam_small.txt", map=V / "small.map").to_json()
+    other = tmp_path / "other.map"
+    other.write_bytes((V / "small.map").read_bytes())
+    with pytest.warns(UserWarning, match=r"names map_file=small.map, the map given is .*other.map: the plan may not be of this map"):
+        mapfkc.import_plan("lacam", V / "lacam_small.txt", map=other)
+    # The CLI says the same on stderr.
+    warned = cli("validate", "--import", "lacam", V / "lacam_small.txt", "--map", other)
+    assert "mapfkc: warning: " in warned.err and "the plan may not be of this map" in warned.err
 
 
 def test_an_unknown_kind_and_a_stray_keyword_are_refused():

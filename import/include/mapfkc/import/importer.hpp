@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -37,6 +38,12 @@ struct ImportOptions {
   LorrPaths lorr_paths = LorrPaths::actual;   // --lorr-paths
   std::optional<std::filesystem::path> scen;  // --scen: MovingAI scenario (MAPF Tracker)
   std::optional<int> scen_agents;             // --scen-agents: how many of its agents
+  /// Told, one line each, what the file says that is doubtful but not wrong
+  /// (a map of another name than the one the file names); may be empty.
+  std::function<void(const std::string&)> warn;
+  /// Messages name the options as Python's keywords (`map=FILE`) rather
+  /// than as the command line's flags (`--map FILE`).
+  bool keyword_names = false;
   double dt_or_default() const { return dt_s.value_or(import_defaults::kDt); }
 };
 
@@ -61,5 +68,11 @@ const Importer& find_importer(std::string_view name, const std::string& flag = "
 /// The first importer that recognises `file`'s content; InputError naming the
 /// file when none does.
 const Importer& detect_importer(const std::filesystem::path& file);
+
+/// For a file given where a mapfkc plan was expected and not read as one:
+/// what it looks like and where it goes ("a lacam solution: read it with
+/// --import lacam"; "a MovingAI map: give it with --map"); nothing when it
+/// looks like none of the files mapfkc knows.
+std::optional<std::string> foreign_file_hint(const std::filesystem::path& file);
 
 }  // namespace mapfkc

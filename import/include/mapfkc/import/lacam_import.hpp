@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -30,5 +31,10 @@ namespace mapfkc {
 Plan parse_lacam_solution(std::string_view text, const std::string& file, const MapRef& map,
                           double dt_s);
 Plan read_lacam_solution(const std::filesystem::path& path, const MapRef& map, double dt_s);
+
+/// The value of the header's `map_file=` line (before `solution=`), as
+/// written: lacam writes the map's path as it was given to it. Nothing when
+/// the header has none or the text is not a lacam header.
+std::optional<std::string> lacam_map_file(std::string_view text);
 
 }  // namespace mapfkc
