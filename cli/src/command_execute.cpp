@@ -179,8 +179,11 @@ int run_execute(const ExecuteFlags& f) {
   try {
     result = execute::execute_plan(source, options);
   } catch (const InputError& e) {
-    // The library names the plan generically; name the file given.
+    // The library names the plan and the model generically; name the file
+    // given (the model is the plan's own unless --model gave one).
     if (e.file() == "plan") throw InputError(f.input, e.where(), e.message());
+    if (e.file() == "model")
+      throw InputError(f.model_file.empty() ? f.input : f.model_file, e.where(), e.message());
     throw;
   }
   // Wall and processor time of the execution alone (not reading or writing):

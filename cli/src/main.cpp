@@ -1,6 +1,7 @@
 // The `mapfkc` command line: one binary, one subcommand per job. Errors in
 // input become one line on stderr and exit code 2 (formats.md, "Exit codes").
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -8,6 +9,8 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "commands.hpp"
 #include "draw_module.hpp"
@@ -23,12 +26,23 @@ namespace {
 
 // An empty argument is never a valid value ("-o ''" would mean stdout, "--map ''"
 // no map): refused before any work, naming the flag before it.
+// A value of commas only ("--fail-on ,") is empty as a list: CLI11 would
+// drop its empty items and take the next argument as the value instead.
+bool only_commas(std::string_view text) {
+  return !text.empty() && text.find_first_not_of(',') == std::string_view::npos;
+}
+
 std::optional<std::string> empty_argument(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const std::size_t equals = arg.find('=');
     if (arg.rfind("--", 0) == 0 && equals != std::string::npos && equals + 1 == arg.size())
       return arg.substr(0, equals) + ": the value is empty";
+    if (arg.rfind("--", 0) == 0 && equals != std::string::npos &&
+        only_commas(std::string_view(arg).substr(equals + 1)))
+      return arg.substr(0, equals) + ": the value '" + arg.substr(equals + 1) + "' names nothing";
+    if (only_commas(arg) && i > 1 && argv[i - 1][0] == '-')
+      return std::string(argv[i - 1]) + ": the value '" + arg + "' names nothing";
     if (arg.empty()) {
       if (i > 1 && argv[i - 1][0] == '-') return std::string(argv[i - 1]) + ": the value is empty";
       return "argument " + std::to_string(i) + " is empty";
@@ -59,6 +73,55 @@ std::string file_arguments(int argc, char** argv) {
     files += (files.empty() ? " on " : ", ") + mapfkc::quoted_for_message(argv[i]);
   }
   return files;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// For a flag the command does not have, the nearest it has ("--vmax" ->
+// "--v-max"), when one is near enough to be what was meant.
+std::string nearest_flag_hint(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* command = nullptr;
+  try {
+    if (argc > 1) command = app.get_subcommand(argv[1]);
+  } catch (const CLI::OptionNotFound&) {
+    return "";
+  }
+  if (command == nullptr) return "";
+  std::vector<std::string> known;
+  for (const CLI::Option* option : command->get_options())
+    for (const std::string& name : option->get_lnames()) known.push_back("--" + name);
+  for (int i = 2; i < argc; ++i) {
+    std::string arg = argv[i];
+    if (!arg.starts_with("--")) continue;
+    arg = arg.substr(0, arg.find('='));
+    if (std::find(known.begin(), known.end(), arg) != known.end()) continue;
+    std::string best;
+    std::size_t best_distance = std::max<std::size_t>(2, arg.size() / 3) + 1;
+    for (const std::string& name : known) {
+      const std::size_t d = edit_distance(arg, name);
+      if (d < best_distance) {
+        best_distance = d;
+        best = name;
+      }
+    }
+    if (!best.empty())
+      return "; " + mapfkc::printable(arg, 100) + " is not a flag of " + argv[1] +
+             ", did you mean " + best + "?";
+  }
+  return "";
 }
 
 int run(int argc, char** argv) {
@@ -108,7 +171,9 @@ int run(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // One line, like every other input error; the usage is one --help away.
-    std::cerr << "mapfkc: error: " << e.what() << " (see --help)\n";
+    const std::string hint =
+        dynamic_cast<const CLI::ExtrasError*>(&e) ? nearest_flag_hint(app, argc, argv) : "";
+    std::cerr << "mapfkc: error: " << e.what() << hint << " (see --help)\n";
     return 2;
   } catch (const mapfkc::InputError& e) {
     std::cerr << "mapfkc: error: " << e.what() << "\n";

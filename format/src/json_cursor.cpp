@@ -93,9 +93,12 @@ std::optional<double> JsonCursor::positive_number_or_null() const {
 
 int JsonCursor::integer() const {
   const double v = number();
-  if (v != std::floor(v) || v < std::numeric_limits<int>::min() ||
-      v > std::numeric_limits<int>::max()) {
-    fail("expected an integer, found " + value_->dump());
+  if (v != std::floor(v)) fail("expected an integer, found " + value_->dump());
+  // A whole number too large is an integer: say what is wrong with it.
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+    fail(value_->dump() + " is out of range (integers here lie between " +
+         std::to_string(std::numeric_limits<int>::min()) + " and " +
+         std::to_string(std::numeric_limits<int>::max()) + ")");
   }
   return static_cast<int>(v);
 }

@@ -94,7 +94,7 @@ void bind_plan(py::module_& m) {
       .def_static(
           "from_dict",
           [](const py::handle& document, const fs::path& path) {
-            const std::string text = json_text(document);
+            const std::string text = json_text(document, path.string());
             py::gil_scoped_release release;
             return parse_plan(text, path);
           },

@@ -111,7 +111,7 @@ void bind_planner(py::module_& m) {
       .def_static(
           "from_dict",
           [](const py::dict& document, const fs::path& path) {
-            return parse_instance(json_text(document), path);
+            return parse_instance(json_text(document, path.string()), path);
           },
           py::arg("document"), py::arg("path") = fs::path("<dict>"),
           "An instance from a dict shaped as the mapfkc.instance JSON, read by the file\n"

@@ -29,7 +29,9 @@ void bind_execute(py::module_& m);
 
 /// A dict (or list) as JSON text, through Python's json module, for the
 /// library's readers: a dict is read exactly as the same file would be.
-std::string json_text(const py::handle& value);
+/// InputError naming `name` and the JSON pointer of a float that is not
+/// finite (NaN, infinity), which no mapfkc format allows.
+std::string json_text(const py::handle& value, const std::string& name = "<dict>");
 /// JSON text as Python objects (json.loads).
 py::object from_json_text(const std::string& text);
 

@@ -2,6 +2,7 @@
 // and the executor in-process (docs/python.md). mapfkc::InputError becomes
 // mapfkc.InputError (a ValueError) with the CLI's one-line message.
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "bindings.hpp"
@@ -13,7 +14,40 @@
 
 namespace mapfkc::python {
 
-std::string json_text(const py::handle& value) {
+namespace {
+
+/// The JSON pointer of the first float in `value` that is not finite, "" if
+/// there is none at all (json.dumps refused it for another reason).
+std::optional<std::string> non_finite_at(const py::handle& value, const std::string& pointer,
+                                         std::string& what) {
+  if (py::isinstance<py::float_>(value)) {
+    const double v = value.cast<double>();
+    if (std::isfinite(v)) return std::nullopt;
+    what = std::isnan(v) ? "NaN" : v > 0 ? "infinity" : "-infinity";
+    return pointer;
+  }
+  if (py::isinstance<py::dict>(value)) {
+    for (const auto& [key, item] : value.cast<py::dict>()) {
+      const std::string name = py::str(key).cast<std::string>();
+      if (auto at = non_finite_at(item, pointer + "/" + name, what)) return at;
+    }
+  } else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
+    std::size_t i = 0;
+    for (const py::handle item : value) {
+      if (auto at = non_finite_at(item, pointer + "/" + std::to_string(i++), what)) return at;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string json_text(const py::handle& value, const std::string& name) {
+  // json.dumps would write NaN, which the readers then refuse quoting a JSON
+  // column the caller never saw: say which value it is instead.
+  std::string what;
+  if (const std::optional<std::string> at = non_finite_at(value, "", what))
+    throw InputError(name, *at, what + " is not a number the format allows (numbers are finite)");
   return py::module_::import("json").attr("dumps")(value).cast<std::string>();
 }
 

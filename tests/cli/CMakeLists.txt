@@ -1,7 +1,7 @@
 mapfkc_test(test_cli
   SOURCES test_bench_command.cpp test_usage.cpp test_generate_command.cpp test_golden_plan.cpp
     test_outputs.cpp test_import_command.cpp test_fast_start.cpp test_report_command.cpp
-    test_execute_command.cpp test_ci_outputs.cpp
+    test_execute_command.cpp test_ci_outputs.cpp test_messages.cpp
   LIBS mapfkc::format
   # The cases that run a drawing command (left out without MAPFKC_RENDER).
   DRAWING_CASES
@@ -18,6 +18,8 @@ mapfkc_test(test_cli
     "mapfkc report refuses bad input with one line, exit 2 and no page"
     "mapfkc report --import judges a classical plan against the given limits"
     "mapfkc report refuses the report of another plan, naming both files (issue 24.5)"
+    "mapfkc report refuses the report of a plan with another model or map (issue 43.1)"
+    "mapfkc report shows a report without a digest, saying it was not checked (issue 43.1)"
     "mapfkc report checks its options before writing anything (issue 26.6)"
     "mapfkc report replaces a review folder whole or not at all (issue 26.6)"
     "mapfkc report never replaces a folder that is not a review"

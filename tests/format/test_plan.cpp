@@ -103,3 +103,21 @@ TEST_CASE("a well-formed but physically wrong plan is read, for the validator to
                             "plan.json");
   CHECK(p.agents[0].states.size() == 2);
 }
+
+TEST_CASE(
+    "an id too large for an integer is out of range, not 'expected an integer' (issue 43.7)") {
+  expect_input_error(
+      [&] {
+        parse_plan(
+            with_agents(R"([{"id": 1099511627776, "goal": [0, 0], "states": [[0, 0, 0, 0, 0]]}])"),
+            "p.json");
+      },
+      "p.json: /agents/0/id: 1099511627776 is out of range (integers here lie between -2147483648 "
+      "and 2147483647)");
+  expect_input_error(
+      [&] {
+        parse_plan(with_agents(R"([{"id": 1.5, "goal": [0, 0], "states": [[0, 0, 0, 0, 0]]}])"),
+                   "p.json");
+      },
+      "p.json: /agents/0/id: expected an integer, found 1.5");
+}

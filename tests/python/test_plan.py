@@ -80,3 +80,15 @@ def test_agent_accessors():
     with pytest.raises(IndexError):
         plan.states(1)
     assert repr(plan) == "<mapfkc.Plan: 1 agents, 4 states>"
+
+
+def test_from_dict_with_nan_names_the_value_not_a_json_column():
+    document = json.loads(SPEC.read_text())
+    document["map"] = str((SPEC.parent / document["map"]).resolve())
+    document["agents"][0]["states"][1][2] = float("nan")
+    with pytest.raises(mapfkc.InputError) as error:
+        mapfkc.Plan.from_dict(document, path="mine")
+    assert str(error.value) == "mine: /agents/0/states/1/2: NaN is not a number the format allows (numbers are finite)"
+    document["agents"][0]["states"][1][2] = float("-inf")
+    with pytest.raises(mapfkc.InputError, match="/agents/0/states/1/2: -infinity is not a number"):
+        mapfkc.Plan.from_dict(document)
