@@ -15,6 +15,7 @@ add_executable(mapfkc
   src/cli_common.cpp
   src/command_bench.cpp
   src/command_convert.cpp
+  src/command_diff.cpp
   src/command_execute.cpp
   src/command_generate.cpp
   src/command_plan.cpp

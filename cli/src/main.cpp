@@ -144,6 +144,7 @@ int run(int argc, char** argv) {
   int exit_code = 0;
   mapfkc::cli::add_plan_command(app, exit_code);
   mapfkc::cli::add_validate_command(app, exit_code);
+  mapfkc::cli::add_diff_command(app, exit_code);
   mapfkc::cli::add_execute_command(app, exit_code);
   mapfkc::cli::add_convert_command(app, exit_code);
   mapfkc::cli::add_generate_command(app, exit_code);

@@ -163,6 +163,8 @@ namespace {
 Json summary_json(const Report& r) {
   Json summary{{"agents", r.agents}, {"states", r.states}};
   if (r.plan_digest) summary["plan_digest"] = *r.plan_digest;
+  if (r.sum_of_costs_s) summary["sum_of_costs"] = *r.sum_of_costs_s;
+  if (r.makespan_s) summary["makespan"] = *r.makespan_s;
   summary["violations"] = r.violation_total();
   if (r.violation_total() > r.violations.size()) {
     Json by_type = Json::object();
@@ -270,6 +272,14 @@ Report parse_report(std::string_view text, const std::string& file) {
     r.plan_digest = digest->string();
     if (!is_plan_digest(*r.plan_digest) && !is_older_plan_digest(*r.plan_digest))
       digest->fail("expected \"fnv1a64v2:\" and 16 lowercase hex digits");
+  }
+  // A sum of costs may exceed the bound of one time: only finite and >= 0.
+  for (const auto& [key, field] :
+       {std::pair{"sum_of_costs", &r.sum_of_costs_s}, std::pair{"makespan", &r.makespan_s}}) {
+    if (auto c = summary.find(key)) {
+      *field = c->number();
+      if (**field < 0) c->fail("must not be negative, found " + message_number(**field));
+    }
   }
   read_counts(summary, r);
   const JsonCursor violations = root["violations"];

@@ -114,6 +114,15 @@ Report validate(const Plan& plan, const ValidatorOptions& options) {
   report.agents = plan.agents.size();
   report.states = plan.state_count();
   report.plan_digest = plan_digest(plan);
+  double sum_of_costs = 0.0;
+  double makespan = 0.0;
+  for (const PlanAgent& agent : plan.agents) {
+    const double cost = arrival_time(agent);
+    sum_of_costs += cost;
+    makespan = std::max(makespan, cost);
+  }
+  report.sum_of_costs_s = reported(sum_of_costs);
+  report.makespan_s = reported(makespan);
 
   std::vector<AgentLimits> limits;
   limits.reserve(plan.agents.size());

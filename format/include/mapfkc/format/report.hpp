@@ -53,6 +53,11 @@ struct Report {
   /// plan_digest() of the plan judged (plan_digest.hpp); absent in reports
   /// written before it existed, which are then matched by their counts only.
   std::optional<std::string> plan_digest;
+  /// The plan's sum of its agents' costs and its makespan, s (arrival_time,
+  /// plan.hpp): what `mapfkc diff` compares beside the violations. Absent
+  /// in reports written before them.
+  std::optional<double> sum_of_costs_s;
+  std::optional<double> makespan_s;
   std::vector<Violation> violations;  // sorted; the validator lists the first ones of each type
   /// How many violations of each type were found: all of them, also those
   /// beyond the first ones that `violations` lists. Empty means `violations`
