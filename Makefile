@@ -77,10 +77,14 @@ build: deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(TEST_CONFIG) $(LAUNCHER) >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS)
 
-# Only what the demo runs: the binary and its drawing module, no tests.
+# Only what the demo runs: the binary and its drawing module, no tests; and
+# the Python module where its packages are installed (python3-dev,
+# pybind11-dev), so that PYTHONPATH=$(BUILD)/python finds a whole package.
 build-demo: demo-deps
 	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DMAPFKC_TESTS=OFF $(LAUNCHER) >/dev/null
 	@cmake --build $(BUILD) -j$(JOBS) --target mapfkc
+	@if grep -q '^MAPFKC_PYTHON:BOOL=ON' $(BUILD)/CMakeCache.txt; then \
+	  cmake --build $(BUILD) -j$(JOBS) --target mapfkc_python; fi
 
 demo: build-demo
 	./$(BUILD)/mapfkc demo --out $(OUT)

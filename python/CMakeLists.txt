@@ -27,8 +27,10 @@ set(package_files __init__.py __init__.pyi py.typed)
 foreach(file ${package_files})
   configure_file(mapfkc/${file} ${package_dir}/${file} COPYONLY)
 endforeach()
+configure_file(mapfkc/_built_for.py.in ${package_dir}/_built_for.py @ONLY)
 
 install(TARGETS mapfkc_python LIBRARY DESTINATION ${MAPFKC_PYTHON_INSTALL_DIR}/mapfkc
   COMPONENT python)
 list(TRANSFORM package_files PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/mapfkc/)
-install(FILES ${package_files} DESTINATION ${MAPFKC_PYTHON_INSTALL_DIR}/mapfkc COMPONENT python)
+install(FILES ${package_files} ${package_dir}/_built_for.py
+  DESTINATION ${MAPFKC_PYTHON_INSTALL_DIR}/mapfkc COMPONENT python)

@@ -32,51 +32,62 @@ py::dict counts_by_class(const Report& report) {
   return counts;
 }
 
-/// The columns of Report.to_pandas(), one list per field.
-py::dict violation_columns(const Report& report) {
-  py::list type, klass, agent, other, state, t, t_end, t_worst, value, limit, min_distance,
-      required, at_x, at_y, cell_x, cell_y, detail;
-  const py::float_ nan(std::numeric_limits<double>::quiet_NaN());
-  const auto number = [&](const std::optional<double>& v) {
-    return v ? py::object(py::float_(*v)) : py::object(nan);
+/// The columns of Report.to_pandas(): one per Violation attribute of a
+/// single value, under the attribute's name, each of one dtype — float64
+/// with NaN where a number is absent, pandas' nullable Int64 for ids,
+/// indices and cells, its "string" dtype for text.
+py::dict violation_columns(const Report& report, const py::module_& pandas) {
+  const std::size_t n = report.violations.size();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::string> float_names = {
+      "t", "t_end", "t_worst", "value", "limit", "min_distance", "required", "at_x", "at_y"};
+  std::vector<std::vector<double>> floats(float_names.size(), std::vector<double>(n, nan));
+  const std::vector<std::string> int_names = {"agent", "other_agent", "state", "cell_x", "cell_y"};
+  std::vector<py::list> ints(int_names.size());
+  py::list type, klass, detail;
+  const auto maybe = [](bool present, long long value) {
+    return present ? py::object(py::int_(value)) : py::object(py::none());
   };
-  for (const Violation& v : report.violations) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const Violation& v = report.violations[i];
     type.append(std::string(name_of(v.type)));
     klass.append(std::string(name_of(class_of(v.type))));
-    agent.append(v.agents.empty() ? py::object(py::none()) : py::object(py::int_(v.agents[0])));
-    other.append(v.agents.size() > 1 ? py::object(py::int_(v.agents[1])) : py::object(py::none()));
-    state.append(v.state ? py::object(py::int_(*v.state)) : py::object(py::none()));
-    t.append(v.t);
-    t_end.append(number(v.t_end));
-    t_worst.append(number(v.t_worst));
-    value.append(number(v.value));
-    limit.append(number(v.limit));
-    min_distance.append(number(v.min_distance));
-    required.append(number(v.required));
-    at_x.append(v.at ? py::object(py::float_(v.at->x)) : py::object(nan));
-    at_y.append(v.at ? py::object(py::float_(v.at->y)) : py::object(nan));
-    cell_x.append(v.cell ? py::object(py::int_(v.cell->x)) : py::object(py::none()));
-    cell_y.append(v.cell ? py::object(py::int_(v.cell->y)) : py::object(py::none()));
     detail.append(v.detail);
+    const std::optional<double> numbers[] = {v.t,
+                                             v.t_end,
+                                             v.t_worst,
+                                             v.value,
+                                             v.limit,
+                                             v.min_distance,
+                                             v.required,
+                                             v.at ? std::optional(v.at->x) : std::nullopt,
+                                             v.at ? std::optional(v.at->y) : std::nullopt};
+    for (std::size_t k = 0; k < float_names.size(); ++k)
+      if (numbers[k]) floats[k][i] = *numbers[k];
+    ints[0].append(maybe(!v.agents.empty(), v.agents.empty() ? 0 : v.agents[0]));
+    ints[1].append(maybe(v.agents.size() > 1, v.agents.size() > 1 ? v.agents[1] : 0));
+    ints[2].append(maybe(v.state.has_value(), v.state.value_or(0)));
+    ints[3].append(maybe(v.cell.has_value(), v.cell ? v.cell->x : 0));
+    ints[4].append(maybe(v.cell.has_value(), v.cell ? v.cell->y : 0));
   }
+  const auto text = [&](const py::list& values) {
+    return pandas.attr("array")(values, py::arg("dtype") = "string");
+  };
+  const auto integers = [&](const py::list& values) {
+    return pandas.attr("array")(values, py::arg("dtype") = "Int64");
+  };
   py::dict columns;
-  columns["type"] = type;
-  columns["class"] = klass;
-  columns["agent"] = agent;
-  columns["other_agent"] = other;
-  columns["state"] = state;
-  columns["t"] = t;
-  columns["t_end"] = t_end;
-  columns["t_worst"] = t_worst;
-  columns["value"] = value;
-  columns["limit"] = limit;
-  columns["min_distance"] = min_distance;
-  columns["required"] = required;
-  columns["at_x"] = at_x;
-  columns["at_y"] = at_y;
-  columns["cell_x"] = cell_x;
-  columns["cell_y"] = cell_y;
-  columns["detail"] = detail;
+  columns["type"] = text(type);
+  columns["violation_class"] = text(klass);
+  columns["agent"] = integers(ints[0]);
+  columns["other_agent"] = integers(ints[1]);
+  columns["state"] = integers(ints[2]);
+  for (std::size_t k = 0; k < float_names.size(); ++k)  // copied into float64 arrays
+    columns[py::str(float_names[k])] =
+        py::array_t<double>(static_cast<py::ssize_t>(n), floats[k].data());
+  columns["cell_x"] = integers(ints[3]);
+  columns["cell_y"] = integers(ints[4]);
+  columns["detail"] = text(detail);
   return columns;
 }
 
@@ -90,7 +101,7 @@ py::object to_pandas(const Report& report) {
         "Report.to_pandas() needs pandas, which is not installed (Debian: apt install "
         "python3-pandas); Report.violations gives the same records without it");
   }
-  return pandas.attr("DataFrame")(violation_columns(report));
+  return pandas.attr("DataFrame")(violation_columns(report, pandas));
 }
 
 const char* const kValidateDoc =
@@ -125,6 +136,20 @@ void bind_report(py::module_& m) {
       .def_property_readonly(
           "agents", [](const Violation& v) { return py::tuple(py::cast(v.agents)); },
           "The agent id, or the pair of a collision")
+      .def_property_readonly(
+          "agent",
+          [](const Violation& v) -> py::object {
+            if (v.agents.empty()) return py::none();
+            return py::int_(v.agents[0]);
+          },
+          "agents[0]: the agent, or the lower id of a collision (a to_pandas() column)")
+      .def_property_readonly(
+          "other_agent",
+          [](const Violation& v) -> py::object {
+            if (v.agents.size() < 2) return py::none();
+            return py::int_(v.agents[1]);
+          },
+          "agents[1], the other agent of a collision, or None (a to_pandas() column)")
       .def_readonly("state", &Violation::state, "Index of the state that begins the faulty segment")
       .def_readonly("t", &Violation::t, "When it happens, s (a collision: when contact begins)")
       .def_readonly("t_end", &Violation::t_end, "When contact ends, s")
@@ -141,12 +166,36 @@ void bind_report(py::module_& m) {
           },
           "Where (x, y) in metres, or None")
       .def_property_readonly(
+          "at_x",
+          [](const Violation& v) -> std::optional<double> {
+            return v.at ? std::optional(v.at->x) : std::nullopt;
+          },
+          "at[0], or None (a to_pandas() column)")
+      .def_property_readonly(
+          "at_y",
+          [](const Violation& v) -> std::optional<double> {
+            return v.at ? std::optional(v.at->y) : std::nullopt;
+          },
+          "at[1], or None (a to_pandas() column)")
+      .def_property_readonly(
           "cell",
           [](const Violation& v) -> py::object {
             if (!v.cell) return py::none();
             return py::make_tuple(v.cell->x, v.cell->y);
           },
           "The blocked cell hit (x, y), or None")
+      .def_property_readonly(
+          "cell_x",
+          [](const Violation& v) -> std::optional<int> {
+            return v.cell ? std::optional(v.cell->x) : std::nullopt;
+          },
+          "cell[0], or None (a to_pandas() column)")
+      .def_property_readonly(
+          "cell_y",
+          [](const Violation& v) -> std::optional<int> {
+            return v.cell ? std::optional(v.cell->y) : std::nullopt;
+          },
+          "cell[1], or None (a to_pandas() column)")
       .def_readonly("detail", &Violation::detail, "One line for people")
       .def("__str__", &validator::violation_line)
       .def("__repr__", [](const Violation& v) {

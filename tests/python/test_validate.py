@@ -116,9 +116,15 @@ def test_to_pandas_without_pandas_says_so(monkeypatch):
 
 
 def test_to_pandas_with_a_stand_in_pandas_gets_the_columns(monkeypatch):
-    """A stand-in module named pandas: to_pandas hands DataFrame one column per field."""
+    """A stand-in module named pandas: to_pandas hands DataFrame one typed column per
+    Violation attribute, under the attribute's name (issue 43, item 12)."""
+    import numpy as np
 
     class FakePandas:
+        @staticmethod
+        def array(values, dtype):
+            return (dtype, list(values))
+
         @staticmethod
         def DataFrame(columns):
             return columns
@@ -126,11 +132,25 @@ def test_to_pandas_with_a_stand_in_pandas_gets_the_columns(monkeypatch):
     monkeypatch.setitem(sys.modules, "pandas", FakePandas)
     report = mapfkc.validate(mapfkc.read_plan(GOLDEN))
     columns = report.to_pandas()
-    assert columns["type"] == [v.type for v in report.violations]
-    assert columns["class"] == [v.violation_class for v in report.violations]
-    assert columns["agent"] == [v.agents[0] for v in report.violations]
-    assert columns["t"] == [v.t for v in report.violations]
-    assert all(len(c) == len(report.violations) for c in columns.values())
+    n = len(report.violations)
+    assert list(columns) == ["type", "violation_class", "agent", "other_agent", "state", "t", "t_end",
+                             "t_worst", "value", "limit", "min_distance", "required", "at_x", "at_y",
+                             "cell_x", "cell_y", "detail"]
+    for name, column in columns.items():
+        expected = [getattr(v, name) for v in report.violations]
+        if isinstance(column, tuple):  # pandas.array(values, dtype)
+            dtype, values = column
+            assert dtype == ("string" if name in ("type", "violation_class", "detail") else "Int64"), name
+            assert values == expected, name
+        else:
+            assert isinstance(column, np.ndarray) and column.dtype == np.float64, name
+            assert [None if np.isnan(x) else x for x in column] == expected, name
+        assert len(column[1] if isinstance(column, tuple) else column) == n
+    # Every kind of value appears: a pair, a cell, an absent number.
+    assert any(v.other_agent is not None for v in report.violations)
+    assert any(v.cell_x is not None for v in report.violations)
+    assert any(v.t_end is None for v in report.violations)
+    assert report.violations[0].agent == report.violations[0].agents[0]
 
 
 def test_help_reads_like_the_cli_help(cli):
