@@ -1,6 +1,7 @@
-# libFuzzer targets, one per reader (clang only: make fuzz).
+# libFuzzer targets, one per reader, and two of the judge and the executor
+# (clang only: make fuzz).
 set(MAPFKC_FUZZERS map scen instance plan plan_stream report libmrp ccbs aasipp paths)
-list(APPEND MAPFKC_FUZZERS lacam lorr tracker)
+list(APPEND MAPFKC_FUZZERS lacam lorr tracker validate execute)
 add_custom_target(fuzz_targets)
 foreach(name ${MAPFKC_FUZZERS})
   add_executable(fuzz_${name} fuzz_${name}.cpp)
@@ -9,3 +10,5 @@ foreach(name ${MAPFKC_FUZZERS})
   mapfkc_warnings(fuzz_${name})
   add_dependencies(fuzz_targets fuzz_${name})
 endforeach()
+target_link_libraries(fuzz_validate PRIVATE mapfkc::validator)
+target_link_libraries(fuzz_execute PRIVATE mapfkc::execute mapfkc::validator)

@@ -28,6 +28,8 @@ seed libmrp '*.yaml'
 seed ccbs '*.xml'
 seed aasipp '*.xml'
 seed paths '*.txt'
+seed validate '*plan*.json' 'validate_*.json'
+seed execute 'execute_*.bin'
 
 status=0
 for target in "$build"/fuzz/fuzz_*; do
