@@ -49,6 +49,10 @@ endforeach()
 add_test(NAME test_case_names COMMAND ${CMAKE_COMMAND} -D DIR=${CMAKE_CURRENT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case_names.cmake)
 
+# The .deb names README.md and docs/ give, against what cpack writes.
+add_test(NAME readme_deb_names COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${PROJECT_BINARY_DIR}
+  -D SOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deb_names.cmake)
+
 # The installed package, used from outside: tests/consumer built against a
 # tree installed into the build folder, with this build's compiler and flags
 # (a sanitizer build's libraries need the sanitizer at link time too).
