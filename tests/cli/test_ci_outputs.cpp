@@ -155,7 +155,7 @@ TEST_CASE("validate --junit: one unreadable plan gives the XML too, exit 2 (issu
   CHECK(schema_check(dir / "j.xml", dir.path()) == 0);
 }
 
-TEST_CASE("validate --junit: failure texts hold real line breaks, not \\n (issue 43.3)") {
+TEST_CASE("validate --junit: failure texts hold real line breaks, not an escaped n (issue 43.3)") {
   ScratchDir dir;
   REQUIRE(run_mapfkc("validate " + kHeadOn + " --junit j.xml", dir.path()).exit_code == 1);
   const std::string xml = slurp(dir / "j.xml");

@@ -88,7 +88,7 @@ TEST_CASE("diff: --junit has one testcase whose failures are what appeared") {
         std::string::npos);
 }
 
-TEST_CASE("diff: a report without costs says so; bad input exits 2 writing nothing") {
+TEST_CASE("diff: a report without costs says so, bad input exits 2 writing nothing") {
   ScratchDir dir;
   write_plans(dir);
   const std::string old = "'" + mapfkc::test::data("render/small_report.json").string() + "'";

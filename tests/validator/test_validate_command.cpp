@@ -63,6 +63,8 @@ TEST_CASE("validator CLI: validate: bad input exits 2 and writes no report") {
   ScratchDir dir;
   mapfkc::test::write_file(dir / "broken.json", "{\"format\": \"mapfkc.plan\", ");
   mapfkc::test::write_file(dir / "newer.json", "{\"format\": \"mapfkc.plan\", \"version\": 9}");
+  // A lacam solution whose header names no map_file=, so it needs --map.
+  mapfkc::test::write_file(dir / "bare.txt", "solution=\n0:(0,0),\n1:(1,0),\n");
   for (const std::string& args :
        {std::string("validate missing.json --report r.json"),
         std::string("validate broken.json --report r.json"),
@@ -70,7 +72,7 @@ TEST_CASE("validator CLI: validate: bad input exits 2 and writes no report") {
         "validate " + fixture("spec_example.json") + " --format yaml --report r.json",
         "validate " + fixture("spec_example.json") + " --tolerance -1 --report r.json",
         "validate " + fixture("spec_example.json") + " --dt 1 --report r.json",
-        "validate --import lacam " + fixture("lacam_small.txt") + " --dt 1 --report r.json",
+        std::string("validate --import lacam bare.txt --dt 1 --report r.json"),
         "validate --import csv " + fixture("lacam_small.txt") + " --map " + fixture("small.map") +
             " --dt 1 --report r.json",
         "validate --import lacam " + fixture("golden_plan.json") + " --map " +
