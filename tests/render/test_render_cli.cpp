@@ -33,7 +33,11 @@ TEST_CASE("mapfkc render writes a video and says what it wrote") {
   CHECK(std::filesystem::file_size(dir / "v.mp4") > 0);
   CHECK(r.out.find("11 frames") != std::string::npos);
   CHECK(r.out.find("H.264") != std::string::npos);
-  CHECK(r.err.empty());  // no terminal: no progress bar
+  // No terminal: no progress bar. The fixture's report has no digest,
+  // which is the one line said.
+  CHECK(r.err.find("not checked against the plan") != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.err.find('\r') == std::string::npos);
 }
 
 TEST_CASE("mapfkc render --at writes one frame") {
