@@ -82,10 +82,11 @@ TEST_CASE("messages: --fail-on , is refused itself, the next flag not taken as a
       "'" + (fs::path(MAPFKC_TEST_DATA) / "validator" / "spec_example.json").string() + "'";
   const auto r = run_mapfkc("validate " + plan + " --fail-on , --summary", dir.path());
   CHECK(r.exit_code == 2);
-  CHECK(r.err == "mapfkc: error: --fail-on: the value ',' names nothing (give a value or leave "
-                 "the option out)\n");
-  CHECK(run_mapfkc("validate " + plan + " --fail-on=,, --summary", dir.path()).err.find(
-            "--fail-on: the value ',,' names nothing") != std::string::npos);
+  CHECK(r.err ==
+        "mapfkc: error: --fail-on: the value ',' names nothing (give a value or leave "
+        "the option out)\n");
+  CHECK(run_mapfkc("validate " + plan + " --fail-on=,, --summary", dir.path())
+            .err.find("--fail-on: the value ',,' names nothing") != std::string::npos);
   // Given twice, or comma-separated, both count.
   CHECK(run_mapfkc("validate " + plan + " --fail-on contact --fail-on limit --summary", dir.path())
             .exit_code == 0);
