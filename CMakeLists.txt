@@ -41,11 +41,15 @@ function(mapfkc_warnings target)
 endfunction()
 
 if(MAPFKC_FUZZ)
-  # Only the readers are fuzzed; everything they link is instrumented.
+  # The readers, the validator and the executor are fuzzed; everything
+  # they link is instrumented.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(format)
   add_subdirectory(import)
+  add_subdirectory(planner)
+  add_subdirectory(execute)
+  add_subdirectory(validator)
   add_subdirectory(fuzz)
   return()
 endif()
