@@ -41,14 +41,13 @@ function(mapfkc_warnings target)
 endfunction()
 
 if(MAPFKC_FUZZ)
-  # The readers, the validator and the executor are fuzzed; everything
-  # they link is instrumented.
+  # The readers and the validator are fuzzed; everything they link is
+  # instrumented. (The executor's property fuzzer needs the planner, which
+  # clang 14 does not compile: tests/ replays it under g++.)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(format)
   add_subdirectory(import)
-  add_subdirectory(planner)
-  add_subdirectory(execute)
   add_subdirectory(validator)
   add_subdirectory(fuzz)
   return()

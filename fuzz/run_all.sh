@@ -29,7 +29,6 @@ seed ccbs '*.xml'
 seed aasipp '*.xml'
 seed paths '*.txt'
 seed validate '*plan*.json' 'validate_*.json'
-seed execute 'execute_*.bin'
 
 status=0
 for target in "$build"/fuzz/fuzz_*; do

@@ -49,6 +49,15 @@ endforeach()
 add_test(NAME test_case_names COMMAND ${CMAKE_COMMAND} -D DIR=${CMAKE_CURRENT_SOURCE_DIR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_case_names.cmake)
 
+# The executor's property fuzzer (fuzz/fuzz_execute.cpp: random grid plans
+# driven and judged) replayed on its seeds and 200000 fixed random inputs; a
+# fault traps, so the test fails.
+add_executable(fuzz_execute_replay ${PROJECT_SOURCE_DIR}/fuzz/fuzz_execute.cpp fuzz_replay_main.cpp)
+target_link_libraries(fuzz_execute_replay PRIVATE mapfkc::import mapfkc::execute mapfkc::validator)
+mapfkc_warnings(fuzz_execute_replay)
+add_test(NAME fuzz_execute_replay COMMAND fuzz_execute_replay 200000
+  ${PROJECT_SOURCE_DIR}/fuzz/seeds/execute_swap.bin ${PROJECT_SOURCE_DIR}/fuzz/seeds/execute_follow.bin)
+
 # The .deb names README.md and docs/ give, against what cpack writes.
 add_test(NAME readme_deb_names COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${PROJECT_BINARY_DIR}
   -D SOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deb_names.cmake)
