@@ -47,11 +47,14 @@ if(MAPFKC_SANITIZE_THREAD)
 endif()
 
 if(MAPFKC_FUZZ)
-  # Only the readers are fuzzed; everything they link is instrumented.
+  # The readers and the validator are fuzzed; everything they link is
+  # instrumented. (The executor's property fuzzer needs the planner, which
+  # clang 14 does not compile: tests/ replays it under g++.)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   add_subdirectory(format)
   add_subdirectory(import)
+  add_subdirectory(validator)
   add_subdirectory(fuzz)
   return()
 endif()

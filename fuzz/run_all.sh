@@ -28,6 +28,7 @@ seed libmrp '*.yaml'
 seed ccbs '*.xml'
 seed aasipp '*.xml'
 seed paths '*.txt'
+seed validate '*plan*.json' 'validate_*.json'
 
 status=0
 for target in "$build"/fuzz/fuzz_*; do
