@@ -18,6 +18,7 @@
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/json_cursor.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/plan.hpp"
 
 namespace mapfkc::cli {
@@ -74,15 +75,13 @@ execute::Delays parse_delay(const std::string& text, std::uint64_t seed) {
   d.seed = seed;
   if (text.empty()) return d;
   const std::size_t comma = text.find(',');
-  char* end = nullptr;
   bool ok = comma != std::string::npos;
   if (ok) {
-    const std::string p = text.substr(0, comma);
-    const std::string s = text.substr(comma + 1);
-    d.probability = std::strtod(p.c_str(), &end);
-    ok = !p.empty() && end == p.c_str() + p.size();
-    d.max_s = std::strtod(s.c_str(), &end);
-    ok = ok && !s.empty() && end == s.c_str() + s.size();
+    const std::optional<double> p = read_number(std::string_view(text).substr(0, comma));
+    const std::optional<double> s = read_number(std::string_view(text).substr(comma + 1));
+    ok = p && s;
+    d.probability = p.value_or(0.0);
+    d.max_s = s.value_or(0.0);
   }
   // SECONDS is bounded so that the executed times stay within the plan
   // bound of 1e9 s (the library refuses the same).
@@ -166,6 +165,7 @@ std::string stats_json(const execute::ExecuteResult& r, std::size_t agents, cons
                   {"stuck", s.stuck_ids},
                   {"stuck_source_sum_of_costs", s.stuck_source_sum_of_costs},
                   {"stuck_at_goal", s.stuck_at_goal_ids},
+                  {"parked", s.parked_ids},
                   {"deadlocks", deadlocks},
                   {"repaired", repaired},
                   {"moves", s.moves},
@@ -230,6 +230,13 @@ int run_execute(const ExecuteFlags& f) {
       for (std::size_t i = 0; i < result.stats.stuck_ids.size(); ++i)
         detail += (i ? ", " : "") + std::to_string(result.stats.stuck_ids[i]);
       detail += ": --repair found no way home";
+    }
+    if (!result.stats.parked_ids.empty()) {
+      std::string ids;
+      for (std::size_t i = 0; i < result.stats.parked_ids.size(); ++i)
+        ids += (i ? ", " : "") + std::to_string(result.stats.parked_ids[i]);
+      detail += std::string(detail.empty() ? "" : "; ") + "the source has no path for " + ids +
+                " (planner.without_path): parked at the start";
     }
     if (!result.stats.stuck_at_goal_ids.empty()) {
       detail += std::string(detail.empty() ? "" : "; ") +

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the hostile inputs of issue 17 timed in docs/performance.md into a folder:
+"""Writes the hostile inputs timed in docs/performance.md into a folder:
 park1000.json (1000 agents parked on one point), blocked.map + diag.json (one
 diagonal move on a 4096x4096 blocked map) and open.map (8192x2048, all free)."""
 import json

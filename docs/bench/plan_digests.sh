@@ -1,5 +1,5 @@
 #!/bin/sh
-# Plan digests of the large runs (issue 25): the planner's data layout may
+# Plan digests of the large runs: the planner's data layout may
 # change, its plans may not. Run it with the binary before and after and
 # compare the outputs (`diff`): one line per run, "name sha256 expansions".
 # The digest covers the plan's bytes except the machine-dependent

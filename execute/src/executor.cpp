@@ -519,12 +519,14 @@ ExecuteResult Execution::run() {
     const SourcePath& p = paths_[a];
     const Runner& r = runners_[a];
     stats_.moves += static_cast<std::size_t>(p.moves());
-    if (r.mode != Mode::done) {
-      // Before and after count the same agents; the stuck ones apart.
+    if (r.mode != Mode::done || p.parked) {
+      // Before and after count the same agents; the stuck ones apart (an
+      // agent the source has no path for among them: it stays parked).
       stats_.stuck_ids.push_back(ids[a]);
       stats_.stuck_source_sum_of_costs += p.cost;
+      if (p.parked) stats_.parked_ids.push_back(ids[a]);
       const State& last = r.states.back();
-      if (last.x == p.cells.back().x && last.y == p.cells.back().y)
+      if (!p.parked && last.x == p.cells.back().x && last.y == p.cells.back().y)
         stats_.stuck_at_goal_ids.push_back(ids[a]);
       continue;
     }
@@ -546,6 +548,7 @@ ExecuteResult Execution::run() {
   stats_.held_longest = std::move(held);
   std::sort(stats_.stuck_ids.begin(), stats_.stuck_ids.end());
   std::sort(stats_.stuck_at_goal_ids.begin(), stats_.stuck_at_goal_ids.end());
+  std::sort(stats_.parked_ids.begin(), stats_.parked_ids.end());
 
   result.complete = stats_.stuck_ids.empty() && (result.deadlocks.empty() || options_.repair);
   result.plan.map = source_.map;

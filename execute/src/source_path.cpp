@@ -69,7 +69,9 @@ class PathReader {
     if (fraction_ > 0.0) fail(states.size() - 1, "the last state is between cell centres");
     const Point goal = plan_.agents[agent_].goal;
     const Cell last = path_.cells.back();
-    if (std::abs(goal.x - last.x) > kTolerance || std::abs(goal.y - last.y) > kTolerance)
+    path_.parked = states.size() == 1 && listed_without_path();
+    if (!path_.parked &&
+        (std::abs(goal.x - last.x) > kTolerance || std::abs(goal.y - last.y) > kTolerance))
       fail(states.size() - 1,
            "the last state " + cell_text(last) + " is not at the goal " + point_text(goal));
     path_.cost = path_.arrive_t.back();
@@ -77,6 +79,18 @@ class PathReader {
   }
 
  private:
+  /// Whether the source's planner says it has no path for this agent.
+  bool listed_without_path() const {
+    const Json& planner = plan_.planner;
+    if (!planner.is_object() || !planner.contains("without_path")) return false;
+    const Json& ids = planner["without_path"];
+    if (!ids.is_array()) return false;
+    const int id = plan_.agents[agent_].id;
+    for (const Json& listed : ids)
+      if (listed.is_number_integer() && listed.get<long long>() == id) return true;
+    return false;
+  }
+
   [[noreturn]] void fail(std::size_t state, const std::string& message) const {
     throw InputError("plan", pointer(agent_, state),
                      "agent " + std::to_string(plan_.agents[agent_].id) + ": " + message);

@@ -76,19 +76,19 @@ int column_of(const TextLine& line, std::string_view word) {
 }  // namespace
 
 int parse_int(const TextLine& line, std::string_view word, const std::string& field) {
-  int value = 0;
-  const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
-  if (ec == std::errc::result_out_of_range && ptr == word.data() + word.size()) {
+  IntegerError error = IntegerError::none;
+  const std::optional<int> value = read_integer<int>(word, &error);
+  if (error == IntegerError::out_of_range) {
     line.fail(column_of(line, word), field + ": " + std::string(word.substr(0, 40)) +
                                          " is out of range (integers here lie between " +
                                          std::to_string(std::numeric_limits<int>::min()) + " and " +
                                          std::to_string(std::numeric_limits<int>::max()) + ")");
   }
-  if (ec != std::errc() || ptr != word.data() + word.size()) {
+  if (!value) {
     line.fail(column_of(line, word),
               field + ": expected an integer, found '" + std::string(word) + "'");
   }
-  return value;
+  return *value;
 }
 
 double parse_double(const TextLine& line, std::string_view word, const std::string& field) {

@@ -7,6 +7,7 @@
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/text_lines.hpp"
 #include "mapfkc/import/map_file.hpp"
 #include "xml_sections.hpp"
@@ -37,12 +38,9 @@ struct OldTask {
 
 double element_number(const xml::Document& document, const pugi::xml_node& node) {
   const std::string text(trim(node.child_value()));
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) {
-    xml::fail(document, node, "expected a finite number, found '" + text + "'");
-  }
-  return value;
+  const std::optional<double> value = read_number(text);
+  if (!value) xml::fail(document, node, "expected a finite number, found '" + text + "'");
+  return *value;
 }
 
 std::vector<OldTask> read_old_task(const xml::Document& document, const pugi::xml_node& map) {

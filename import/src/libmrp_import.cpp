@@ -10,6 +10,7 @@
 #include "mapfkc/format/file_io.hpp"
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/import/classical_path.hpp"
 #include "mapfkc/import/importer.hpp"
 #include "mapfkc/import/map_file.hpp"
@@ -53,12 +54,9 @@ class YamlReader {
   int integer(const YAML::Node& node, const std::string& what) const {
     if (!node.IsScalar()) fail(node, what + " must be an integer");
     const std::string& text = node.Scalar();
-    int value = 0;
-    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || ptr != text.data() + text.size()) {
-      fail(node, what + " must be an integer, found '" + text + "'");
-    }
-    return value;
+    const std::optional<int> value = read_integer<int>(text);
+    if (!value) fail(node, what + " must be an integer, found '" + text + "'");
+    return *value;
   }
 
   Cell pair(const YAML::Node& node, const std::string& what) const {
@@ -108,9 +106,7 @@ int agent_number(const YamlReader& yaml, const YAML::Node& node, const std::stri
   constexpr std::string_view prefix = "agent";
   int id = -1;
   if (name.size() > prefix.size() && name.compare(0, prefix.size(), prefix) == 0) {
-    const char* begin = name.data() + prefix.size();
-    const auto [ptr, ec] = std::from_chars(begin, name.data() + name.size(), id);
-    if (ec != std::errc() || ptr != name.data() + name.size() || id < 0) id = -1;
+    id = read_integer<int>(std::string_view(name).substr(prefix.size())).value_or(-1);
   }
   if (id < 0) yaml.fail(node, "agent name '" + name + "' is not of the form agentN");
   return id;

@@ -9,6 +9,7 @@
 
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/text_lines.hpp"
 
 namespace mapfkc::xml {
@@ -128,14 +129,13 @@ std::optional<double> number_attribute(const Document& document, const pugi::xml
   const pugi::xml_attribute attribute = node.attribute(name);
   if (!attribute) return std::nullopt;
   const std::string text(trim(attribute.value()));
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) {
+  const std::optional<double> value = read_number(text);
+  if (!value) {
     fail(document, node,
          std::string("attribute ") + name + ": expected a finite number, found '" +
              attribute.value() + "'");
   }
-  return value;
+  return *value;
 }
 
 double required_number(const Document& document, const pugi::xml_node& node, const char* name) {
@@ -160,12 +160,14 @@ std::optional<int> size_field(const Document& document, const pugi::xml_node& ma
   const pugi::xml_node child = map.child(name);
   if (!child) return std::nullopt;
   const std::string text(trim(child.child_value()));
-  char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size()) {
+  IntegerError error = IntegerError::none;
+  const std::optional<long long> value = read_integer<long long>(text, &error);
+  if (error == IntegerError::not_an_integer) {
     fail(document, child, std::string("expected an integer ") + name);
   }
-  return static_cast<int>(std::clamp<long>(value, -1, limits::kMaxMapSide + 1L));
+  // Out of range either way: past the limit, refused with the map's size.
+  const long long bounded = value.value_or(text.front() == '-' ? -1 : limits::kMaxMapSide + 1LL);
+  return static_cast<int>(std::clamp<long long>(bounded, -1, limits::kMaxMapSide + 1LL));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "mapfkc/format/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/number_text.hpp"
 
 namespace mapfkc::xml {
 namespace {
@@ -109,11 +110,8 @@ SectionList read_sections(const Document& document, const pugi::xml_node& path) 
 int agent_id(const pugi::xml_node& agent, int index) {
   for (const char* name : {"number", "id"}) {
     const std::string_view text = agent.attribute(name).value();
-    int value = -1;
-    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (!text.empty() && ec == std::errc() && ptr == text.data() + text.size() && value >= 0) {
-      return value;
-    }
+    const std::optional<int> value = read_integer<int>(text);
+    if (value && *value >= 0) return *value;
   }
   return index;
 }

@@ -4,8 +4,7 @@
 // probe costs more than the compare. Same result as std::lower_bound.
 // Forced inline: GCC kept the galloping search out of line in the push's
 // search of a state's windows, a call for every push, whose cost was the
-// call's more than the search's (3.7 % of the instructions on Map3 at 100
-// agents; 3 % faster at 300).
+// call's more than the search's (docs/performance-history.md, tenth pass).
 #pragma once
 
 #include <algorithm>

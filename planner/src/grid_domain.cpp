@@ -146,7 +146,8 @@ std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32
 }
 
 // Inlined into expand_move, its one caller (and keep_departures_between
-// into it): 2 % fewer instructions and fewer mispredicted branches.
+// into it): fewer instructions and fewer mispredicted branches
+// (docs/performance-history.md).
 [[gnu::always_inline]] inline void GridDomain::feasible_departures(const Source& from, int dir,
                                                                    int transition, double lo,
                                                                    double hi) {
@@ -241,7 +242,7 @@ std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32
 
 // Inlined into successors(), its one caller: as a call, each of the four
 // or so moves per expansion saved and restored six registers and passed
-// its arguments again (2 % of the search's instructions on Map3, 100 agents).
+// its arguments again (docs/performance-history.md).
 [[gnu::always_inline]] inline void GridDomain::expand_move(const Source& from, int dir,
                                                            int transition, double lo, double hi,
                                                            const Sipp& search,
@@ -250,11 +251,10 @@ std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32
   const Transition& t = table_.all()[static_cast<std::size_t>(transition)];
   if (t.to == 0 && (!free_.rest_free(target) || reservations_.rest_held(target))) return;
   // A stop whose every arrival (departing in [lo, hi]) is reached already:
-  // its sweep need not be searched (a fifth of the moves tried with
-  // --fixed-speed 2 at a thousand agents on Map3). Not asked of a move into
-  // a moving state: there the answer waits for the slot the loop has just
-  // begun to fetch, and that cost more than the sweeps saved (7 % slower
-  // at 300 agents), where the sweep hid the fetch before.
+  // its sweep need not be searched (many of the moves tried at fixed speed
+  // in a crowded map). Not asked of a move into a moving state: there the
+  // answer waits for the slot the loop has just begun to fetch, and that
+  // cost more than the sweeps saved, where the sweep hid the fetch before.
   const std::uint32_t state = state_id(target, dir, t.to);
   if (t.to == 0 && search.covers_rest(state, lo + t.duration_s, hi + t.duration_s)) return;
   feasible_departures(from, dir, transition, lo, hi);
@@ -264,7 +264,7 @@ std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32
     for (const TimeInterval& p : pieces_) {
       const double a = p.begin + t.duration_s;
       const double b = p.end + t.duration_s;
-      out.emplace_back(a, b, b, t.duration_s, -1, state, action, false);  // in place (see Sipp)
+      out.push_back({a, b, b, t.duration_s, -1, state, action, false});  // in place (see Sipp)
     }
     return;
   }
@@ -285,7 +285,7 @@ std::size_t GridDomain::likely_states(std::uint32_t state, std::span<std::uint32
       if (gap_begin > b + kTimeEps || gap_begin == kInfinity) break;
       const double g = std::clamp(gap_begin, a, b);
       if (gap_end < g - kTimeEps) continue;
-      out.emplace_back(g, gap_end, gap_end, t.duration_s, -1, state, action, true);
+      out.push_back({g, gap_end, gap_end, t.duration_s, -1, state, action, true});
     }
   }
 }

@@ -29,12 +29,10 @@ constexpr std::uint64_t kDeadlineCheckEvery = 256;
 // The small steps of push() (slot, slot_for_search, windows_of (in the header),
 // near_range, superseded, open_first) and prefetch_windows are forced
 // inline: each runs for every successor, and as calls they cost
-// more than their bodies (3.6 % of the search's instructions under
-// cachegrind on Map3, 100 agents). So are the steps that take a Near
+// more than their bodies (docs/performance-history.md). So are the steps that take a Near
 // (cut_reached, single_superseded, merge_windows): passed in memory, its
 // fields, just stored one by one, were loaded as a pair, which waits for
-// the stores (store forwarding fails): half of cut_reached's time at 600
-// agents.
+// the stores (store forwarding fails).
 
 [[gnu::always_inline]] inline void Sipp::prefetch_windows(std::uint32_t state) const {
   const Slot* s = slots_.find(state);
@@ -65,7 +63,7 @@ void Sipp::reset(std::size_t state_count) {
 // state's first window (the slot keeps it). A successor it rules out
 // (kInfinity) changes nothing: cutting only reads the windows. Inlined
 // into the loop, all but the cutting, which push_few() leaves to a few in
-// a hundred pushes (2 % fewer instructions, 1 to 3 % faster).
+// a hundred pushes.
 [[gnu::always_inline]] inline void Sipp::push(const SearchDomain& domain, const SearchNode& s,
                                               std::int32_t parent) {
   if (!std::isfinite(s.lo)) return;
@@ -87,8 +85,8 @@ void Sipp::reset(std::size_t state_count) {
 }
 
 [[gnu::noinline]] void Sipp::push_cut(const SearchNode& s, std::int32_t parent, Slot& slot,
-                                      std::span<const Window> list, WindowIt first,
-                                      WindowIt last, const Near& near) {
+                                      std::span<const Window> list, WindowIt first, WindowIt last,
+                                      const Near& near) {
   cut_reached(first, last, near);
   if (pieces_.empty()) return;
   const double h = slot.h;  // finite: the state has a window
@@ -100,8 +98,7 @@ void Sipp::reset(std::size_t state_count) {
 }
 
 // What push() does for a state not reached yet: open_apart() without the
-// tests of where its window goes (a quarter of the pushes; 1 % more
-// instructions through open_apart()).
+// tests of where its window goes (about a quarter of the pushes take it).
 [[gnu::always_inline]] inline void Sipp::open_first(const SearchNode& s, double h,
                                                     std::int32_t parent, Slot& slot) {
   const auto index = static_cast<std::int32_t>(nodes_.size());
@@ -136,7 +133,7 @@ void Sipp::reset(std::size_t state_count) {
     if (hi < w->lo - reach || lo > w->hi + reach) continue;  // disjoint
     const bool below = lo < w->lo - reach;
     const bool above = hi > w->hi + reach;
-    if (below && above) return false;  // cut in two
+    if (below && above) return false;   // cut in two
     if (!below && !above) return true;  // reached whole
     if (below) {
       hi = w->lo - n.gap;

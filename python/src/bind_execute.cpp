@@ -87,6 +87,7 @@ void bind_execute(py::module_& m) {
             stats["stuck"] = s.stuck_ids;
             stats["stuck_source_sum_of_costs"] = s.stuck_source_sum_of_costs;
             stats["stuck_at_goal"] = s.stuck_at_goal_ids;
+            stats["parked"] = s.parked_ids;
             stats["moves"] = s.moves;
             stats["events"] = s.events;
             stats["states"] = s.states;

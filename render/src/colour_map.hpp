@@ -38,18 +38,18 @@ Rgb series_colour(std::size_t index);
 double luminance(Rgb c);
 
 namespace palette {
-inline constexpr Rgb kOutside{52, 56, 64};         // frame around the map
-inline constexpr Rgb kFree{246, 246, 242};         // passable cell
-inline constexpr Rgb kBlocked{112, 118, 128};      // blocked cell
-inline constexpr Rgb kStation{206, 226, 247};      // passable cell of the station column x = 0
-inline constexpr Rgb kGridLine{222, 222, 216};     // cell borders, when cells are large
-inline constexpr Rgb kGoal{120, 120, 120};         // goal marks
-inline constexpr Rgb kGoalText{70, 70, 76};        // the agent ids beside them
-inline constexpr Rgb kTrail{60, 90, 140};          // trails behind agents
+inline constexpr Rgb kOutside{52, 56, 64};      // frame around the map
+inline constexpr Rgb kFree{246, 246, 242};      // passable cell
+inline constexpr Rgb kBlocked{112, 118, 128};   // blocked cell
+inline constexpr Rgb kStation{206, 226, 247};   // passable cell of the station column x = 0
+inline constexpr Rgb kGridLine{222, 222, 216};  // cell borders, when cells are large
+inline constexpr Rgb kGoal{120, 120, 120};      // goal marks
+inline constexpr Rgb kGoalText{70, 70, 76};     // the agent ids beside them
+inline constexpr Rgb kTrail{60, 90, 140};       // trails behind agents
 inline constexpr Rgb kViolation{kClassColours[0].ring.r, kClassColours[0].ring.g,
                                 kClassColours[0].ring.b};  // contact: the chart's marks
-inline constexpr Rgb kPanel{28, 30, 36};           // the notes panel
-inline constexpr Rgb kBar{36, 39, 46};             // status bar
+inline constexpr Rgb kPanel{28, 30, 36};                   // the notes panel
+inline constexpr Rgb kBar{36, 39, 46};                     // status bar
 inline constexpr Rgb kBarText{236, 236, 236};
 inline constexpr Rgb kChartText{30, 30, 30};
 inline constexpr Rgb kChartGrid{226, 226, 226};

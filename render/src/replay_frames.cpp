@@ -43,7 +43,7 @@ double top_speed(const Plan& plan) {
 }
 
 /// The notes panel is there only when it has something to say: a feasible
-/// plan's frame is all map and status bar (issue 24, item 7).
+/// plan's frame is all map and status bar.
 bool has_notes(const Report* report) { return report != nullptr && report->violation_total() > 0; }
 
 FrameLayout initial_layout(const Plan& plan, const Report* report, const VideoOptions& options,
@@ -169,7 +169,7 @@ void ReplayFrames::draw(double t, const std::vector<AgentPose>& poses, cv::Mat& 
 
 // Labels inside the disks where they fit; beside the disk for the agents
 // that must be named whatever their size: selected, followed, or in a
-// violation showing (issue 24.3: a culprit is always labelled).
+// violation showing (a culprit is always labelled).
 void ReplayFrames::draw_labels(const std::vector<AgentPose>& poses, cv::Mat& out) const {
   cv::Mat view =
       out(cv::Rect(drawn_.view_left, drawn_.view_top, drawn_.view_width, drawn_.view_height));

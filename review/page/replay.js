@@ -1,4 +1,4 @@
-// The review page's replay (issue 24): every agent drawn on a canvas at any
+// The review page's replay: every agent drawn on a canvas at any
 // time, where replay_motion.js puts it; play, scrub, zoom, pan, hover and
 // follow. No libraries, nothing fetched: the data is the page's
 // <script id="replay-data">.

@@ -202,8 +202,8 @@ std::string class_colour_css() {
   std::string out = ":root {";
   for (const ClassColours& c : kClassColours) {
     const std::string name(name_of(c.klass));
-    out += " --" + name + ": " + hex_colour(c.ink) + "; --" + name + "-ring: " + hex_colour(c.ring) +
-           ";";
+    out += " --" + name + ": " + hex_colour(c.ink) + "; --" + name +
+           "-ring: " + hex_colour(c.ring) + ";";
   }
   return out + " }\n";
 }

@@ -1,4 +1,4 @@
-// The review page's replay (issue 24) in a real browser: Debian's chromium,
+// The review page's replay in a real browser: Debian's chromium,
 // headless, through puppeteer-core, over the page of a large Map3 plan (1000
 // agents in the Release build, 250 in the others: tests/browser/CMakeLists.txt).
 //   node replay.test.mjs --page DIR/index.html --plan PLAN.json

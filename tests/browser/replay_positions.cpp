@@ -1,5 +1,5 @@
 // The reference positions for the browser test of the review page's replay
-// (issue 24): every agent's centre at the given times from the validator's
+//: every agent's centre at the given times from the validator's
 // own motion model (validator/sample.hpp, over the pieces of motion.hpp), as
 // JSON the test compares with the page's. Test-only; not installed.
 //   replay_positions PLAN.json T1 [T2 ...]

@@ -42,8 +42,8 @@ fi
 
 rm -rf "$work/run"
 mkdir -p "$work/run"
-# A long multi-byte map name and a planner object of long values (issue 24,
-# item 2; issue 26, items 21 and 22).
+# A long multi-byte map name and a planner object of long values: the page
+# cuts them and keeps the rest on hover.
 map_name="map3-$(printf 'é%.0s' $(seq 1 60))-warehouse.map"
 cp "$cache/map3.map" "$work/run/$map_name"
 node -e '

@@ -1,4 +1,4 @@
-// `validate` for CI (issue 24, items 4 and 6): the summary at the end of the
+// `validate` for CI: the summary at the end of the
 // text and alone with --summary, --fail-on, JUnit XML checked against
 // tests/data/cli/junit.xsd with xmllint, and the README's CI script run as
 // a CI job would run it.
@@ -140,7 +140,7 @@ TEST_CASE("validate --junit: a file name with invalid UTF-8 or control bytes giv
   CHECK(schema_check(dir / "out.xml", dir.path()) == 0);
 }
 
-TEST_CASE("validate --junit: one unreadable plan gives the XML too, exit 2 (issue 43.3)") {
+TEST_CASE("validate --junit: one unreadable plan gives the XML too, exit 2") {
   ScratchDir dir;
   mapfkc::test::write_file(dir / "bad.json", "{\"format\": \"mapfkc.plan\"");
   const auto r = run_mapfkc("validate bad.json --junit j.xml --report r.json", dir.path());
@@ -155,7 +155,7 @@ TEST_CASE("validate --junit: one unreadable plan gives the XML too, exit 2 (issu
   CHECK(schema_check(dir / "j.xml", dir.path()) == 0);
 }
 
-TEST_CASE("validate --junit: failure texts hold real line breaks, not an escaped n (issue 43.3)") {
+TEST_CASE("validate --junit: failure texts hold real line breaks, not an escaped n") {
   ScratchDir dir;
   REQUIRE(run_mapfkc("validate " + kHeadOn + " --junit j.xml", dir.path()).exit_code == 1);
   const std::string xml = slurp(dir / "j.xml");
@@ -169,7 +169,7 @@ TEST_CASE("validate --junit: failure texts hold real line breaks, not an escaped
   CHECK(schema_check(dir / "j.xml", dir.path()) == 0);
 }
 
-TEST_CASE("validate: a file name cannot forge another verdict line (issue 43.4)") {
+TEST_CASE("validate: a file name cannot forge another verdict line") {
   ScratchDir dir;
   fs::copy_file(mapfkc::test::data("review/head_on_plan.json"), dir / "h.json");
   fs::copy_file(mapfkc::test::data("review/open.map"), dir / "open.map");
@@ -190,7 +190,7 @@ TEST_CASE("validate: a file name cannot forge another verdict line (issue 43.4)"
   CHECK(occurrences(r.out, "\n") == 3);  // two verdicts and the summary
 }
 
-TEST_CASE("validate --fail-on: each verdict line says whether it fails the gate (issue 43.9)") {
+TEST_CASE("validate --fail-on: each verdict line says whether it fails the gate") {
   ScratchDir dir;
   const auto r =
       run_mapfkc("validate " + kFeasible + " " + kHeadOn + " " + kGolden + " --fail-on consistency",
@@ -220,7 +220,7 @@ TEST_CASE("validate --fail-on: each verdict line says whether it fails the gate 
                             "\n"));
 }
 
-TEST_CASE("validate --import KIND with several files judges each (issue 43.8)") {
+TEST_CASE("validate --import KIND with several files judges each") {
   ScratchDir dir;
   const auto import_data = [](const char* name) {
     return quoted(fs::path(MAPFKC_TEST_DATA) / "import" / name);

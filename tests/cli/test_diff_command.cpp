@@ -1,4 +1,4 @@
-// `mapfkc diff GOLDEN NEW` (issue 43, item 16): the violations that appeared
+// `mapfkc diff GOLDEN NEW`: the violations that appeared
 // and disappeared, the change in counts, sum of costs and makespan, the
 // gate on what appeared, and the JUnit XML of it.
 #include <doctest/doctest.h>

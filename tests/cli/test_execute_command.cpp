@@ -179,3 +179,32 @@ TEST_CASE("cli execute --repair: rotations and swaps arrive, the repaired agents
   CHECK(has(r.err, "deadlock: agents 0, 1, 2, 3"));
   CHECK(has(r.err, "repaired: agent"));
 }
+
+TEST_CASE("cli execute: an agent the plan has no path for stays parked and counts as stuck") {
+  // `plan` keeps an agent without a path as one state at its start, listed
+  // in planner.without_path: the executor parks it there, exit 1.
+  ScratchDir dir;
+  mapfkc::test::write_file(dir / "m.map",
+                           "type octile\nheight 3\nwidth 5\nmap\n...@.\n...@.\n...@.\n");
+  mapfkc::test::write_file(
+      dir / "i.json",
+      R"({"format": "mapfkc.instance", "version": 1, "map": "m.map", "model": {"radius": 0.5,)"
+      R"( "v_max": 1, "a_max": 1, "d_max": 1, "turn_time": 1}, "agents": [{"id": 0, "start":)"
+      R"( [0, 0], "goal": [2, 0]}, {"id": 1, "start": [0, 2], "goal": [4, 2]}]})");
+  REQUIRE(run_mapfkc("plan --instance i.json --fixed-speed 1 -o p.json", dir.path()).exit_code ==
+          1);
+  const auto r = run_mapfkc("execute p.json --a-max 1 --d-max 1 -o e.json", dir.path());
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(has(r.err, "the source has no path for 1 (planner.without_path): parked at the start"));
+  CHECK(!std::filesystem::exists(dir / "e.json"));
+  const auto json =
+      run_mapfkc("execute p.json --a-max 1 --d-max 1 --stats json -o e.json --partial", dir.path());
+  CHECK(json.exit_code == 1);
+  CHECK(has(json.out, "\"parked\": [\n    1\n  ]"));
+  // The partial plan: agent 0 arrives, agent 1's goal is its one violation.
+  const auto v = run_mapfkc("validate e.json", dir.path());
+  CHECK(v.exit_code == 1);
+  CHECK(has(v.out, "infeasible: 2 agents"));
+  CHECK(has(v.out, "by type: goal 1"));
+}

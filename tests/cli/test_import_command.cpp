@@ -166,7 +166,7 @@ TEST_CASE("cli import: generate instance --format scen writes MovingAI's tab-sep
   }
 }
 
-TEST_CASE("cli import: --dt on an XML log is refused, the log times every section (26.20)") {
+TEST_CASE("cli import: --dt on an XML log is refused, the log times every section") {
   ScratchDir dir;
   const auto r =
       run_mapfkc("validate --import ccbs " + data("ccbs/log.xml") + " --dt 2", dir.path());
@@ -176,7 +176,7 @@ TEST_CASE("cli import: --dt on an XML log is refused, the log times every sectio
   check_refused(a, "--dt: only for the grid formats");
 }
 
-TEST_CASE("cli import: the auto line escapes the file name as error messages do (26.25)") {
+TEST_CASE("cli import: the auto line escapes the file name as error messages do") {
   ScratchDir dir;
   const std::string name = "p\x1b[31m.json";
   fs::copy_file(fs::path(MAPFKC_TEST_DATA) / "import" / "lorr_2026.json", dir / name);
@@ -186,7 +186,7 @@ TEST_CASE("cli import: the auto line escapes the file name as error messages do 
   CHECK_FALSE(has(r.err, "\x1b"));
 }
 
-TEST_CASE("cli import: a plan beyond a plan's bounds is refused and nothing is written (26.7)") {
+TEST_CASE("cli import: a plan beyond a plan's bounds is refused and nothing is written") {
   ScratchDir dir;
   // 1100 moves at --dt 1e6 end after 1.1e9 s, past the 1e9 a plan may hold.
   mapfkc::test::write_file(dir / "long.txt", "550r550l\n");
@@ -205,8 +205,7 @@ TEST_CASE("cli import: a plan beyond a plan's bounds is refused and nothing is w
   CHECK(run_mapfkc("validate p.json", dir.path()).exit_code == 0);
 }
 
-TEST_CASE(
-    "cli generate: a .scen for a map named with a space reads back; a tab is refused (26.13)") {
+TEST_CASE("cli generate: a .scen for a map named with a space reads back, a tab is refused") {
   ScratchDir dir;
   mapfkc::test::write_file(
       dir / "my map.map",

@@ -1,4 +1,4 @@
-// Messages that say what to do (issue 43, item 7): a file given where
+// Messages that say what to do: a file given where
 // another kind belongs is named as what it is and sent where it goes, an
 // unknown flag suggests the nearest, a number too large is out of range.
 #include <doctest/doctest.h>

@@ -124,7 +124,7 @@ std::size_t leftovers(const std::filesystem::path& dir) {
 
 }  // namespace
 
-TEST_CASE("mapfkc report refuses the report of another plan, naming both files (issue 24.5)") {
+TEST_CASE("mapfkc report refuses the report of another plan, naming both files") {
   ScratchDir dir;
   const std::string other = quoted(mapfkc::test::data("validator/golden_plan.json"));
   REQUIRE(run_mapfkc("validate " + other + " --report other.json", dir.path()).exit_code == 1);
@@ -147,7 +147,7 @@ TEST_CASE("mapfkc report refuses the report of another plan, naming both files (
   CHECK(own.out.find("INFEASIBLE, 3 violations") != std::string::npos);
 }
 
-TEST_CASE("mapfkc report refuses the report of a plan with another model or map (issue 43.1)") {
+TEST_CASE("mapfkc report refuses the report of a plan with another model or map") {
   ScratchDir dir;
   const std::string plan = slurp(mapfkc::test::data("review/head_on_plan.json"));
   std::filesystem::copy_file(mapfkc::test::data("review/open.map"), dir / "open.map");
@@ -177,7 +177,7 @@ TEST_CASE("mapfkc report refuses the report of a plan with another model or map 
   CHECK(same.err.empty());
 }
 
-TEST_CASE("mapfkc report shows a report without a digest, saying it was not checked (issue 43.1)") {
+TEST_CASE("mapfkc report shows a report without a digest, saying it was not checked") {
   ScratchDir dir;
   const std::string plan = quoted(mapfkc::test::data("render/small_plan.json"));
   const std::string report = quoted(mapfkc::test::data("render/small_report.json"));
@@ -191,7 +191,7 @@ TEST_CASE("mapfkc report shows a report without a digest, saying it was not chec
         std::string::npos);
 }
 
-TEST_CASE("mapfkc report checks its options before writing anything (issue 26.6)") {
+TEST_CASE("mapfkc report checks its options before writing anything") {
   ScratchDir dir;
   for (const char* options :
        {" --size 100000x100000", " --speed 1e-9 --size 320x180", " --fps 5000 --size 320x180"}) {
@@ -207,18 +207,20 @@ TEST_CASE("mapfkc report checks its options before writing anything (issue 26.6)
   CHECK_FALSE(std::filesystem::exists(dir / "a"));
 }
 
-TEST_CASE("mapfkc report replaces a review folder whole or not at all (issue 26.6)") {
+TEST_CASE("mapfkc report replaces a review folder whole or not at all") {
   ScratchDir dir;
   REQUIRE(run_mapfkc("report " + kPlan + " -o page" + kSmall, dir.path()).exit_code == 1);
   const std::string index = slurp(dir / "page" / "index.html");
   const std::string report = slurp(dir / "page" / "report.json");
-  // A plan that fails (no agents to chart) changes nothing in the folder.
-  mapfkc::test::write_file(dir / "empty.json",
+  // A plan that fails while its pictures are drawn (a video of more frames
+  // than any video may have) changes nothing in the folder.
+  mapfkc::test::write_file(dir / "long.json",
                            R"({"format": "mapfkc.plan", "version": 1, "map": ")" +
                                mapfkc::test::data("review/open.map").string() +
                                R"(", "model": {"radius": 0.5, "v_max": 2, "a_max": 1, "d_max": 1,
-                                 "turn_time": 1}, "agents": []})");
-  const auto failed = run_mapfkc("report empty.json -o page" + std::string(kSmall), dir.path());
+                                 "turn_time": 1}, "agents": [{"id": 0, "goal": [0, 0], "states":
+                                 [[0, 0, 0, 0, 0], [100000000, 0, 0, 0, 0]]}]})");
+  const auto failed = run_mapfkc("report long.json -o page" + std::string(kSmall), dir.path());
   INFO(failed.err);
   CHECK(failed.exit_code == 2);
   CHECK(slurp(dir / "page" / "index.html") == index);
@@ -253,7 +255,7 @@ TEST_CASE("mapfkc report never replaces a folder that is not a review") {
   CHECK(slurp(dir / "page" / "index.html") == index);
 }
 
-TEST_CASE("mapfkc report --import with a file name that is not UTF-8 writes a whole page (26.5)") {
+TEST_CASE("mapfkc report --import with a file name that is not UTF-8 writes a whole page") {
   ScratchDir dir;
   std::filesystem::copy_file(mapfkc::test::data("validator/lacam_small.txt"),
                              dir / "bad\xff\xfe\x07.txt");
@@ -276,7 +278,7 @@ TEST_CASE("mapfkc report --import with a file name that is not UTF-8 writes a wh
 
 TEST_CASE("mapfkc report --video off writes no video, the count said is the count found") {
   ScratchDir dir;
-  // One violation per type listed: the report knows 3, lists 2 (issue 26, item 12).
+  // One violation per type listed: the report knows 3, lists 2.
   REQUIRE(run_mapfkc("validate " + kPlan + " --violations-per-type 1 --report r.json", dir.path())
               .exit_code == 1);
   const mapfkc::Report listed = mapfkc::read_report(dir / "r.json");

@@ -90,7 +90,7 @@ TEST_CASE("a .scen round-trips a map name with spaces, a tab in it is refused wh
   CHECK_THROWS_AS(format_scen({e}), InputError);
 }
 
-TEST_CASE("a map size too large for an integer is out of range (issue 43.7)") {
+TEST_CASE("a map size too large for an integer is out of range") {
   expect_input_error(
       [] { parse_movingai_map("type octile\nheight 1099511627776\nwidth 1\nmap\n.\n", "m.map"); },
       "m.map: line 2, column 8: height: 1099511627776 is out of range (integers "

@@ -104,8 +104,7 @@ TEST_CASE("a well-formed but physically wrong plan is read, for the validator to
   CHECK(p.agents[0].states.size() == 2);
 }
 
-TEST_CASE(
-    "an id too large for an integer is out of range, not 'expected an integer' (issue 43.7)") {
+TEST_CASE("an id too large for an integer is out of range, not 'expected an integer'") {
   expect_input_error(
       [&] {
         parse_plan(

@@ -1,5 +1,5 @@
 // The digest that ties a report to its plan (plan_digest.hpp) and the
-// refusal of a report of another plan (issue 24, item 5).
+// refusal of a report of another plan.
 #include <doctest/doctest.h>
 
 #include <bit>
@@ -90,7 +90,7 @@ TEST_CASE(
   CHECK(plan_digest(signed_zero) == digest);
 }
 
-TEST_CASE("plan digest: whatever the validator reads changes it (issue 43, item 1)") {
+TEST_CASE("plan digest: whatever the validator reads changes it") {
   const Plan plan = two_agent_plan();
   const std::string digest = plan_digest(plan);
   Plan remodelled = two_agent_plan();
@@ -177,8 +177,7 @@ TEST_CASE("plan digest: a report without a digest is matched by its counts, and 
                      "602 states against the plan's 2 agents, 3 states");
 }
 
-TEST_CASE(
-    "plan digest: a report of the older rule is refused, naming the rule (issue 43, item 1)") {
+TEST_CASE("plan digest: a report of the older rule is refused, naming the rule") {
   const Plan plan = two_agent_plan();
   Report old = report_of(plan);
   old.plan_digest = "fnv1a64:5d1e0c2b7a9f3e41";

@@ -106,7 +106,7 @@ void expect_refused(const std::string& from, const std::string& to, const std::s
 
 }  // namespace
 
-TEST_CASE("a report whose verdict contradicts its violations is refused (issue 26, item 9)") {
+TEST_CASE("a report whose verdict contradicts its violations is refused") {
   expect_refused(R"("valid": false)", R"("valid": true)", "r.json: /valid: true with 2 violations");
   // No violations listed nor counted, yet infeasible.
   std::string text = format_report(sample_report());

@@ -36,7 +36,7 @@ TEST_CASE("26.1 lorr: paths beyond teamSize, fewer starts, and teamSize 0, are r
   CHECK(contains(lorr_error(two_paths),
                  "/actualPaths: teamSize says 1 agents, the file has 2 paths"));
   // Starts beyond teamSize are read as the start kit does: the first
-  // teamSize (issue 43, item 2); fewer are refused.
+  // teamSize; fewer are refused.
   const std::string two_starts =
       "{\"actionModel\":\"MAPF_T\",\"teamSize\":1,\"start\":[[2,0,\"E\"],[2,1,\"E\"]],"
       "\"actualPaths\":[\"F\"]}";

@@ -1,4 +1,4 @@
-// The map a foreign file names (issue 43, item 6): lacam's `map_file=` is
+// The map a foreign file names: lacam's `map_file=` is
 // read when no map is given, relative to the solution; a given map of
 // another name than the one lacam's header or a Tracker scenario names is
 // warned about, through ImportOptions::warn (libraries never print).

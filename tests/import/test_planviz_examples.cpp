@@ -1,7 +1,7 @@
 // Real files of the League of Robot Runners' PlanViz (its example folder at
 // commit c03a1d6, MIT licence, tests/data/import/planviz/): the importer
 // checks added to refuse incomplete files must let these through, and
-// each is feasible under its source's own model (issue 43, item 2).
+// each is feasible under its source's own model.
 #include <algorithm>
 #include <string>
 

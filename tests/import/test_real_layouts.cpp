@@ -1,4 +1,4 @@
-// The layouts real tools write (issue 22), each on a small file written for
+// The layouts real tools write, each on a small file written for
 // the test in the tool's own layout: the file names the tool, branch and
 // writer it follows. A solution its source calls valid is feasible here
 // under the source's own assumptions.

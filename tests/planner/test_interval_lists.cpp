@@ -98,8 +98,9 @@ TEST_CASE("interval lists: touching intervals merge, a hold does not change the 
   lists.prefetch(1);
 }
 
-TEST_CASE("interval lists: a share whose room lies at the far end of the block still gives the "
-          "growing cell its place") {
+TEST_CASE(
+    "interval lists: a share whose room lies at the far end of the block still gives the "
+    "growing cell its place") {
   // 128 lists of one interval each, all full but the last, which keeps 100
   // places free after its intervals merged into one. The first cell's
   // second interval finds no room among its 64 neighbours, so the block

@@ -1,7 +1,6 @@
-// Plans are byte-stable across changes of the search's data layout (issue
-// 25): each line of plan_digests.txt names a small run and the FNV-1a
-// digest of its plan's bytes; the run is planned again, validated, and its
-// digest compared. A line whose digest differs is printed with the new one.
+// Plans are byte-stable across changes of the search's data layout: each line of plan_digests.txt
+// names a small run and the FNV-1a digest of its plan's bytes; the run is planned again, validated,
+// and its digest compared. A line whose digest differs is printed with the new one.
 #include <cstdint>
 #include <fstream>
 #include <sstream>

@@ -91,7 +91,7 @@ def test_bad_imports_raise_the_cli_message(cli, args, keywords):
 
 
 def test_lacam_map_file_is_the_map_without_map_and_a_mismatch_warns(tmp_path, cli):
-    # The header's map_file= names small.map beside the solution (issue 43, item 6).
+    # The header's map_file= names small.map beside the solution.
     plan = mapfkc.import_plan("lacam", V / "lacam_small.txt")
     assert plan.map_file == (V / "small.map").resolve()
     assert plan.to_json() == mapfkc.import_plan("lacam", V / "lacam_small.txt", map=V / "small.map").to_json()

@@ -1,4 +1,4 @@
-"""Loading the package (issue 43, item 11): a package folder without its
+"""Loading the package: a package folder without its
 compiled module, or an interpreter without numpy or of another version, says
 in one line what to do instead of "No module named 'mapfkc._mapfkc'"."""
 import pathlib

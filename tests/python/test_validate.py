@@ -117,7 +117,7 @@ def test_to_pandas_without_pandas_says_so(monkeypatch):
 
 def test_to_pandas_with_a_stand_in_pandas_gets_the_columns(monkeypatch):
     """A stand-in module named pandas: to_pandas hands DataFrame one typed column per
-    Violation attribute, under the attribute's name (issue 43, item 12)."""
+    Violation attribute, under the attribute's name."""
     import numpy as np
 
     class FakePandas:

@@ -182,7 +182,7 @@ double lab_distance(Rgb a, Rgb b) {
 
 }  // namespace
 
-TEST_CASE("chart line colours are far from every violation class colour (issue 24.3)") {
+TEST_CASE("chart line colours are far from every violation class colour") {
   for (std::size_t i = 0; i < 12; ++i) {
     for (const ViolationClass klass : kViolationClasses) {
       INFO("series " << i << " against " << name_of(klass));

@@ -1,4 +1,4 @@
-// Culprits named (issue 24, item 3): an agent in a violation is labelled in
+// Culprits named: an agent in a violation is labelled in
 // frames even where its label does not fit inside the disk; the followed
 // agent is marked; goal marks can name their agents; a sheet's thumbnail
 // rings its episode's agents alone.

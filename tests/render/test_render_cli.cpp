@@ -124,7 +124,7 @@ TEST_CASE("mapfkc chart writes a chart, and refuses unknown agents") {
   CHECK_FALSE(std::filesystem::exists(dir / "d.png"));
 }
 
-TEST_CASE("mapfkc render, render --sheet and chart refuse the report of another plan (24.5)") {
+TEST_CASE("mapfkc render, render --sheet and chart refuse the report of another plan") {
   ScratchDir dir;
   const std::string other = quoted(mapfkc::test::data("validator/golden_plan.json"));
   REQUIRE(run(dir, "validate " + other + " --report " + quoted(dir / "other.json")).exit_code == 1);

@@ -173,7 +173,7 @@ bool valid_utf8(const std::string& text) {
 TEST_CASE("the summary lists the planner's metadata as keys and values, long ones cut") {
   mapfkc::Plan plan = small_plan();
   plan.planner = mapfkc::Json::object();
-  plan.planner["algorithm"] = std::string(5000, 'A');  // issue 26, item 21
+  plan.planner["algorithm"] = std::string(5000, 'A');
   plan.planner["seed"] = 7;
   plan.planner["notes"] = std::string(300, 'n');
   plan.map.file = std::string(400, 'm') + ".map";
@@ -289,9 +289,9 @@ TEST_CASE("the class colours come from the one table, and the page's files hold 
     CHECK(page.find("--" + name + "-ring: " + mapfkc::hex_colour(c.ring) + ";") !=
           std::string::npos);
     // The style and the scripts name the variables, never the values.
-    for (const std::string_view file : {mapfkc::review::page::kReviewCss,
-                                        mapfkc::review::page::kReplayJs,
-                                        mapfkc::review::page::kReviewJs}) {
+    for (const std::string_view file :
+         {mapfkc::review::page::kReviewCss, mapfkc::review::page::kReplayJs,
+          mapfkc::review::page::kReviewJs}) {
       CHECK(file.find(mapfkc::hex_colour(c.ink)) == std::string_view::npos);
       CHECK(file.find(mapfkc::hex_colour(c.ring)) == std::string_view::npos);
     }

@@ -66,6 +66,9 @@ struct ExecuteStats {
   /// stuck, though a --partial plan ends them at their goal (validate then
   /// counts them as arrived: its goal violations are the other stuck ones).
   std::vector<int> stuck_at_goal_ids;
+  /// The stuck agents the source has no path for (planner.without_path):
+  /// parked at their start throughout.
+  std::vector<int> parked_ids;
   std::vector<int> stuck_ids;  // agents that never reach their goal (deadlock; after a repair,
                                // those it could not bring home)
   std::size_t moves = 0;       // cell-to-cell moves of all paths

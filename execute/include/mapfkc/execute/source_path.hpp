@@ -27,6 +27,9 @@ struct SourcePath {
   double start_heading_deg = 0.0;
   double start_t = 0.0;
   double cost = 0.0;  // s, when the source reaches the goal for good
+  /// The source has no path for it (its planner lists it in
+  /// `planner.without_path`): it stays parked at its start, and counts as stuck.
+  bool parked = false;
 
   int moves() const { return static_cast<int>(cells.size()) - 1; }
   /// When the source moves on from arc s (0 <= s < moves()): at a centre
@@ -36,7 +39,8 @@ struct SourcePath {
 
 /// The cell sequence of every agent. InputError (file "plan", the agent's
 /// JSON pointer) for states off the cell centres' lines, moves that are not
-/// between 4-neighbours, a last state off the goal.
+/// between 4-neighbours, a last state off the goal (unless the agent is one
+/// the source has no path for: one state, listed in `planner.without_path`).
 std::vector<SourcePath> read_source_paths(const Plan& plan);
 
 /// InputError naming both agents, the cell and the time if two agents'

@@ -64,15 +64,14 @@ class OpenList {
  private:
   // The width of a bucket in f: a fraction of the shortest moves and turns
   // (0.25 s and up), so that a bucket holds few entries; the last bucket
-  // takes every f beyond the calendar. Any width gives the same pops. On
-  // Map3 at 300 agents 2 to 8 buckets a second ran alike; 32 and 128 had
-  // fewer instructions but ran 5 and 12 % slower (more buffers, colder).
+  // takes every f beyond the calendar. Any width gives the same pops; much
+  // finer buckets mean more, colder buffers (docs/performance-history.md).
   static constexpr double kBucketsPerS = 8.0;
   static constexpr std::size_t kLastBucket = std::size_t{1} << 16;
   // A later bucket's entries live in chunks of kChunk, the newest first:
   // memory follows the entries held at once, not what each bucket ever
-  // held (a buffer per bucket, kept between searches, added 77 MB at a
-  // thousand agents; freed instead, regrowing them cost 13 %).
+  // held (a buffer per bucket kept between searches grew with the largest
+  // search; freed instead, regrowing them cost time).
   static constexpr std::uint32_t kChunk = 16;
   static std::size_t bucket_of(double f) {
     return static_cast<std::size_t>(std::clamp(f * kBucketsPerS, 0.0, double(kLastBucket)));

@@ -66,8 +66,7 @@ class Sipp {
   // Copied field by field, not as a block: a window is mostly copied just
   // after its fields were written one by one (cut_reached, open_pieces,
   // merge_windows), and a block copy's wider loads wait for those stores
-  // to retire (store forwarding fails), a stall on every copy; as memmove
-  // in splice it was 7 % of the search.
+  // to retire (store forwarding fails), a stall on every copy.
   struct Window {
     double lo, hi;
     std::int32_t node;  // the node that reached it
@@ -149,7 +148,7 @@ class Sipp {
   std::vector<SearchNode> successors_;
   std::array<std::uint32_t, 64> likely_{};  // the domain's hint of the next successors
   // A slot per state, found by its index alone (finding it in pages made
-  // on first use was 5 % of the search's instructions); the OS backs the
+  // on first use cost more than the rest of a push); the OS backs the
   // slots with memory as the searches first write them.
   Slot& slot(std::uint32_t state) { return slots_[state]; }
   void prefetch_slot(std::uint32_t state) const {
@@ -160,11 +159,11 @@ class Sipp {
   // The lists' places, taken in order from blocks kept between searches:
   // a new list goes where the last one ended, beside lines just written,
   // not into storage an earlier search last touched (a vector per list,
-  // whose first store missed the cache: 3.5 % of a thousand-agent run),
-  // and the blocks hold what one search needs, where each vector kept the
-  // largest capacity any search gave it (peak RSS at a thousand agents
-  // 267 -> 132 MiB). A list that grows takes new places, or extends in
-  // place when it is the last taken.
+  // whose first store missed the cache), and the blocks hold what one
+  // search needs, where each vector kept the largest capacity any search
+  // gave it (docs/performance-history.md, tenth pass: half the peak RSS).
+  // A list that grows takes new places, or extends in place when it is the
+  // last taken.
   struct WindowBlock {
     std::unique_ptr<Window[]> windows;
     std::size_t size;
