@@ -89,6 +89,9 @@ Report report_for(const Plan& plan, const ReportFlags& f, bool& checked) {
   o.d_max = f.model.d_max;
   o.turn_time_s = f.model.turn_time;
   o.tolerance = f.tolerance;
+  // Every violation listed, so that the page's rows and timeline cover the
+  // whole plan; the folder's report.json lists as many as `validate` would.
+  o.listed_per_type = 0;
   return validator::validate(plan, o);
 }
 
@@ -105,6 +108,8 @@ int run_report(const ReportFlags& f) {
   }
   review::ReviewOptions options;
   options.lead_s = f.lead;
+  if (f.report.empty())
+    options.report_file_per_type = validator::ValidatorOptions{}.listed_per_type;
   // The page and its JSON need valid UTF-8; a file name need not be one.
   options.title = printable(std::filesystem::path(f.plan).filename().string(), 200);
   Plan plan = f.import.load(f.plan);

@@ -293,4 +293,15 @@ Report read_report(const std::filesystem::path& path) {
   return parse_report(read_text_file(path), path.string());
 }
 
+Report first_listed(const Report& report, std::size_t per_type) {
+  if (per_type == 0) return report;
+  Report out = report;
+  out.violation_counts = report.counts_by_type();
+  out.violations.clear();
+  std::map<ViolationType, std::size_t> taken;
+  for (const Violation& v : report.violations)
+    if (++taken[v.type] <= per_type) out.violations.push_back(v);
+  return out;
+}
+
 }  // namespace mapfkc

@@ -99,6 +99,22 @@
     });
   });
 
+  // The timeline of violations: a click on a span seeks the replay and the
+  // video to where it begins.
+  var timeline = document.getElementById("timeline");
+  if (timeline) {
+    timeline.addEventListener("click", function (event) {
+      var span = event.target.closest("[data-t]");
+      if (!span) return;
+      var t = parseFloat(span.dataset.t);
+      seekVideo(t);
+      if (window.mapfkcReplay) {
+        window.mapfkcReplay.seek(t);
+        document.getElementById("replay-section").scrollIntoView({ block: "start" });
+      }
+    });
+  }
+
   // Filters: a checkbox per class, a type, an agent id.
   var filters = Array.prototype.slice.call(document.querySelectorAll("input.class-filter"));
   function wantedAgent() {

@@ -12,8 +12,9 @@ fs::path write_review(const Plan& plan, const Report& report, const ReviewOption
   // anywhere below leaves out_dir as it was.
   TemporaryFolder folder(out_dir, {kIndexFile, kReportFile});
   const fs::path& dir = folder.path();
-  write_report(report, dir / kReportFile);
+  write_report(first_listed(report, options.report_file_per_type), dir / kReportFile);
   ReviewPageAssets assets;
+  assets.report_file_per_type = options.report_file_per_type;
   if (draw) draw(dir, assets);
   assets.title = options.title;
   assets.lead_s = options.lead_s;

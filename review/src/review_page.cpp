@@ -197,6 +197,14 @@ std::string figures_section(const ReviewPageAssets& assets) {
   return "<section>\n<h2>Figures</h2>\n<div class=\"figures\">\n" + inner + "</div>\n</section>\n";
 }
 
+/// The latest time of any agent's states: where the plan ends.
+double plan_end_s(const Plan& plan) {
+  double end = 0.0;
+  for (const PlanAgent& agent : plan.agents)
+    if (!agent.states.empty()) end = std::max(end, agent.states.back().t);
+  return end;
+}
+
 /// The class colours as CSS variables: --contact (text) and --contact-ring, …
 std::string class_colour_css() {
   std::string out = ":root {";
@@ -224,8 +232,8 @@ std::string format_review_page(const Plan& plan, const Report& report,
       "<div class=\"top\">\n<section class=\"summary-section\">\n<h2>Summary</h2>\n" +
       summary_table(plan, report, counts, assets) + "<h2>Model</h2>\n" + model_table(plan, report) +
       "</section>\n" + replay_section(plan, assets) + "</div>\n" +
-      violation_section(report, assets) + video_section(assets) + sheet_section(report, assets) +
-      figures_section(assets);
+      violation_section(report, assets, plan_end_s(plan)) + video_section(assets) +
+      sheet_section(report, assets) + figures_section(assets);
   out += "<footer>Written by <code>mapfkc report</code>";
   if (!assets.report_file.empty()) {
     out += " from the validation report <a href=\"" + escape(assets.report_file) + "\">" +

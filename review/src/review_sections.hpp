@@ -28,10 +28,12 @@ std::string replay_data_json(const Plan& plan, double lead_s);
 std::string replay_section(const Plan& plan, const ReviewPageAssets& assets);
 
 /// The section with the filters and the table; row i is `<tr id="v{i}">` for
-/// report.violations[i]. Only the first `assets.rows_per_type` violations of
-/// each type get a row (0: all); a note then gives the counts per type and
-/// points to the report for the rest.
-std::string violation_section(const Report& report, const ReviewPageAssets& assets);
+/// report.violations[i]. At most `assets.rows_per_type` violations of each
+/// type get a row (0: all), spread over the type's violations in time; a
+/// note then gives the counts per type and points to the report for the rest.
+/// Above the table, a timeline of the listed violations' counts per class
+/// over [0, end_s] (the plan's last time) whose spans seek the replay.
+std::string violation_section(const Report& report, const ReviewPageAssets& assets, double end_s);
 
 /// The sheet's picture with a link over each thumbnail to its row
 /// (`assets.sheet_tiles`, positioned in percent so they follow the picture

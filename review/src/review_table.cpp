@@ -120,26 +120,94 @@ std::string filters(const Report& report) {
   return out + "<span class=\"shown\" id=\"shown\"></span></div>\n";
 }
 
-/// Which violations get a row: the first `rows_per_type` of each type.
+/// Which violations get a row: all of a type with at most `rows_per_type`;
+/// of a type with more, `rows_per_type` spread evenly over its violations in
+/// the report's (time) order, its first and its last among them.
 std::vector<bool> listed_rows(const Report& report, std::size_t rows_per_type) {
   std::vector<bool> listed(report.violations.size(), true);
   if (rows_per_type == 0) return listed;
-  std::map<ViolationType, std::size_t> seen;
+  std::map<ViolationType, std::vector<std::size_t>> of_type;
   for (std::size_t i = 0; i < report.violations.size(); ++i)
-    listed[i] = ++seen[report.violations[i].type] <= rows_per_type;
+    of_type[report.violations[i].type].push_back(i);
+  for (const auto& [type, indices] : of_type) {
+    const std::size_t n = indices.size();
+    if (n <= rows_per_type) continue;
+    for (const std::size_t i : indices) listed[i] = false;
+    for (std::size_t k = 0; k < rows_per_type; ++k) {
+      const std::size_t pick = rows_per_type == 1 ? 0 : k * (n - 1) / (rows_per_type - 1);
+      listed[indices[pick]] = true;
+    }
+  }
   return listed;
+}
+
+/// The violations the report file lists: all of `report`'s, or the first
+/// `per_type` of each type.
+std::size_t listed_in_file(const Report& report, std::size_t per_type) {
+  if (per_type == 0) return report.violations.size();
+  std::size_t listed = 0;
+  std::map<ViolationType, std::size_t> seen;
+  for (const Violation& v : report.violations)
+    if (++seen[v.type] <= per_type) ++listed;
+  return listed;
+}
+
+constexpr std::size_t kTimelineBins = 120;
+
+/// Counts per class of the listed violations in kTimelineBins equal spans
+/// of [0, end_s], drawn as stacked bars; a click on a span seeks the replay
+/// (and the video) to its start.
+std::string timeline(const Report& report, double end_s) {
+  const double span = std::max(end_s, 1e-9) / kTimelineBins;
+  std::vector<ClassCounts> bins(kTimelineBins, ClassCounts{});
+  for (const Violation& v : report.violations) {
+    const auto bin = static_cast<std::size_t>(std::clamp(v.t / span, 0.0, kTimelineBins - 1.0));
+    ++bins[bin][static_cast<std::size_t>(class_of(v.type))];
+  }
+  std::size_t most = 1;
+  for (const ClassCounts& c : bins) {
+    std::size_t sum = 0;
+    for (const std::size_t n : c) sum += n;
+    most = std::max(most, sum);
+  }
+  constexpr double kHeight = 40.0;
+  std::string out = "<svg class=\"timeline\" id=\"timeline\" viewBox=\"0 0 " +
+                    std::to_string(kTimelineBins) + " " + fixed(kHeight, 0) +
+                    "\" preserveAspectRatio=\"none\" role=\"img\" "
+                    "aria-label=\"violations over time\">";
+  for (std::size_t b = 0; b < kTimelineBins; ++b) {
+    const double t0 = static_cast<double>(b) * span;
+    std::string title = fixed(t0, 1) + "&ndash;" + fixed(t0 + span, 1) + " s:";
+    double y = kHeight;
+    std::string bars;
+    for (std::size_t k = 0; k < kViolationClasses.size(); ++k) {
+      const std::string name(name_of(kViolationClasses[k]));
+      title += " " + std::to_string(bins[b][k]) + " " + name;
+      if (bins[b][k] == 0) continue;
+      const double h = kHeight * static_cast<double>(bins[b][k]) / static_cast<double>(most);
+      y -= h;
+      bars += "<rect x=\"" + std::to_string(b) + "\" y=\"" + fixed(y, 3) +
+              "\" width=\"1\" height=\"" + fixed(h, 3) + "\" style=\"fill: var(--" + name +
+              "-ring)\"/>";
+    }
+    // The whole span takes the click, bars or not.
+    out += "<g data-t=\"" + exact(t0) + "\"><title>" + title + "</title><rect x=\"" +
+           std::to_string(b) + "\" y=\"0\" width=\"1\" height=\"" + fixed(kHeight, 0) +
+           "\" class=\"span\"/>" + bars + "</g>";
+  }
+  return out + "</svg>\n";
 }
 
 /// Said above a table that does not list everything: how many of each type
 /// the page, the report and the validator have.
-std::string cap_note(const Report& report, std::size_t shown, const std::string& report_file) {
+std::string cap_note(const Report& report, std::size_t shown, const std::string& report_file,
+                     std::size_t file_listed) {
   const std::size_t total = report.violation_total();
   if (shown == total) return {};
   std::string out = "<p class=\"note cap\" id=\"cap-note\">This page lists " +
                     std::to_string(shown) + " of the " + std::to_string(total) +
-                    " violations found";
-  if (report.violations.size() < total)
-    out += " (the report lists " + std::to_string(report.violations.size()) + ")";
+                    " violations found, spread over the plan's time";
+  if (file_listed < total) out += " (the report lists " + std::to_string(file_listed) + ")";
   out += "; by type:";
   const auto counts = report.counts_by_type();
   bool first = true;
@@ -156,13 +224,18 @@ std::string cap_note(const Report& report, std::size_t shown, const std::string&
 
 }  // namespace
 
-std::string violation_section(const Report& report, const ReviewPageAssets& assets) {
+std::string violation_section(const Report& report, const ReviewPageAssets& assets, double end_s) {
   std::string out = "<section id=\"violations-section\">\n<h2>Violations</h2>\n";
   if (report.violations.empty()) return out + "<p>The validator found none.</p>\n</section>\n";
   const std::vector<bool> listed = listed_rows(report, assets.rows_per_type);
   const auto shown = static_cast<std::size_t>(std::count(listed.begin(), listed.end(), true));
   out += filters(report);
-  out += cap_note(report, shown, assets.report_file);
+  out += "<div class=\"timeline-box\"><p class=\"note\">Violations over time, per class";
+  if (report.violations.size() < report.violation_total())
+    out += " (of the " + std::to_string(report.violations.size()) + " the report lists)";
+  out += "; a click seeks the replay.</p>\n" + timeline(report, end_s) + "</div>\n";
+  out += cap_note(report, shown, assets.report_file,
+                  listed_in_file(report, assets.report_file_per_type));
   out +=
       "<table class=\"violations\" id=\"violations\">\n<thead><tr>"
       "<th data-kind=\"num\"><button type=\"button\">#</button></th>"

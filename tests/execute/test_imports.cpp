@@ -1,10 +1,11 @@
 // Every importer's samples (tests/data/import, and tests/data/execute for a
 // complete libMultiRobotPlanning schedule) driven by a real robot: a grid
 // plan executes and validates, a swap is a deadlock, a plan that is not on
-// the grid's centres (any-angle planners) or never reaches its goal is
-// refused with its place named.
+// the grid's centres (any-angle planners) is refused with its place named,
+// and an agent the source has no path for stays parked.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "execute_checks.hpp"
@@ -82,7 +83,8 @@ TEST_CASE("execute imports: grid plans of every grid format execute and validate
   }
 }
 
-TEST_CASE("execute imports: a LoRR swap deadlocks, off-grid and unfinished plans are refused") {
+TEST_CASE(
+    "execute imports: a LoRR swap deadlocks, off-grid plans are refused, pathless agents park") {
   const execute::ExecuteResult swap =
       execute::execute_plan(imported("lorr", "lorr_collide.json", "lorr.map"), robot(0.5));
   CHECK_FALSE(swap.complete);
@@ -91,6 +93,13 @@ TEST_CASE("execute imports: a LoRR swap deadlocks, off-grid and unfinished plans
   CHECK(contains(refusal(imported("ccbs", "ccbs/log.xml", "")),
                  "/agents/1/states/3: agent 1: moves diagonally from (0, 3) to (2, 2)"));
   CHECK(contains(refusal(imported("aasipp", "aasipp/log.xml", "")), "moves diagonally"));
-  CHECK(contains(refusal(imported("libmrp", "libmrp/schedule.yaml", "libmrp/input.yaml")),
-                 "agent 2: the last state (2, 1) is not at the goal (2, 2)"));
+  // libMRP's schedule has no path for agent 2: the importer keeps it as one
+  // state at its start (planner.without_path), and the executor parks it
+  // there, stuck, while the others drive.
+  const Plan unfinished = imported("libmrp", "libmrp/schedule.yaml", "libmrp/input.yaml");
+  const execute::ExecuteResult parked = execute::execute_plan(unfinished, robot(0.5));
+  CHECK_FALSE(parked.complete);
+  CHECK(parked.stats.parked_ids == std::vector<int>{2});
+  CHECK(std::find(parked.stats.stuck_ids.begin(), parked.stats.stuck_ids.end(), 2) !=
+        parked.stats.stuck_ids.end());
 }

@@ -157,3 +157,21 @@ TEST_CASE("a report with impossible agents, limits or times is refused with its 
   expect_refused(R"("states": 9)", R"("states": -9)",
                  "r.json: /summary/states: must not be negative");
 }
+
+TEST_CASE("first_listed keeps the first violations of each type and every count") {
+  mapfkc::Report report;
+  report.valid = false;
+  for (int i = 0; i < 5; ++i) {
+    mapfkc::Violation v;
+    v.type = i % 2 == 0 ? mapfkc::ViolationType::speed : mapfkc::ViolationType::collision;
+    v.agents = {0, 1};
+    v.t = i;
+    report.violations.push_back(v);
+  }
+  const mapfkc::Report two = mapfkc::first_listed(report, 2);
+  REQUIRE(two.violations.size() == 4);
+  CHECK(two.violations[3].t == 3.0);  // speed 0, 2 and collision 1, 3
+  CHECK(two.violation_total() == 5);
+  CHECK(two.counts_by_type().at(mapfkc::ViolationType::speed) == 3);
+  CHECK(mapfkc::first_listed(report, 0).violations.size() == 5);
+}

@@ -227,7 +227,7 @@ TEST_CASE("a cut never splits a UTF-8 character, control bytes are shown, not wr
 }
 
 TEST_CASE("a huge report gives a page of capped rows with the counts per type") {
-  // Issue 26, item 12: 499 500 rows made a 241 MB page no browser opened.
+  // 499 500 rows made a 241 MB page no browser opened.
   Report report = small_report();
   const mapfkc::Violation speed = report.violations[0];
   report.violations.clear();
@@ -237,9 +237,9 @@ TEST_CASE("a huge report gives a page of capped rows with the counts per type") 
   a.rows_per_type = 500;
   const std::string page = format_review_page(small_plan(), report, a);
   CHECK(count(page, "<tr id=\"v") == 500);
-  CHECK(page.find("This page lists 500 of the 499500 violations found (the report lists 1200); "
-                  "by type: speed 499500. The rest are in <a href=\"report.json\">") !=
-        std::string::npos);
+  CHECK(page.find("This page lists 500 of the 499500 violations found, spread over the plan's "
+                  "time (the report lists 1200); by type: speed 499500. The rest are in <a "
+                  "href=\"report.json\">") != std::string::npos);
   CHECK(page.find("<th>violations</th><td class=\"num\">499500</td>") != std::string::npos);
   a.rows_per_type = 0;
   CHECK(count(format_review_page(small_plan(), report, a), "<tr id=\"v") == 1200);
@@ -296,4 +296,38 @@ TEST_CASE("the class colours come from the one table, and the page's files hold 
       CHECK(file.find(mapfkc::hex_colour(c.ring)) == std::string_view::npos);
     }
   }
+}
+
+TEST_CASE("capped rows cover the whole plan, and a timeline counts every listed violation") {
+  // lacam3's 1000-agent plan: the first 500 collisions of a 380 s plan all
+  // lay in its first 17 s. The rows are spread over the listed ones in time.
+  Report report = small_report();
+  const mapfkc::Violation speed = report.violations[0];
+  report.violations.clear();
+  for (int i = 0; i < 2000; ++i) {
+    mapfkc::Violation v = speed;
+    v.t = 0.005 * i;  // the small plan's 10 s
+    report.violations.push_back(v);
+  }
+  report.violation_counts = {{mapfkc::ViolationType::speed, 2000}};
+  ReviewPageAssets a = assets();
+  a.rows_per_type = 500;
+  const std::string page = format_review_page(small_plan(), report, a);
+  CHECK(count(page, "<tr id=\"v") == 500);
+  CHECK(page.find("<tr id=\"v0\"") != std::string::npos);     // the first
+  CHECK(page.find("<tr id=\"v1999\"") != std::string::npos);  // and the last
+  CHECK(page.find("<tr id=\"v1\"") == std::string::npos);     // not the first 500
+  // The timeline: 120 spans that seek the replay, every violation counted once.
+  CHECK(count(page, "<g data-t=\"") == 120);
+  CHECK(page.find("<svg class=\"timeline\" id=\"timeline\"") != std::string::npos);
+  std::size_t counted = 0;
+  for (std::size_t at = page.find("<title>", page.find("<svg class=\"timeline\""));
+       at != std::string::npos; at = page.find("<title>", at + 1)) {
+    const std::size_t colon = page.find(" s: ", at);
+    if (colon == std::string::npos) break;
+    counted += std::stoul(page.substr(colon + 4));  // the contact count comes first
+    const std::size_t limit = page.find(" contact ", colon);
+    counted += std::stoul(page.substr(limit + 9));
+  }
+  CHECK(counted == 2000);
 }

@@ -72,6 +72,11 @@ struct Report {
   ClassCounts counts_by_class() const;
 };
 
+/// `report` listing only the first `per_type` violations of each type (in
+/// its order), its counts of all found unchanged: what the validator gives
+/// when asked to list that many. 0 keeps every one.
+Report first_listed(const Report& report, std::size_t per_type);
+
 inline constexpr std::string_view kReportFormat = "mapfkc.report";
 
 /// The readers refuse a report that contradicts itself, each with the file

@@ -28,6 +28,10 @@ inline constexpr const char* kReportFile = "report.json";
 struct ReviewOptions {
   std::string title;  // the page's heading, e.g. the plan's file name
   double lead_s = 3;  // run-up shown before a clicked violation, plan s
+  /// DIR/report.json lists the first this many violations of each type
+  /// (0: all the report given lists). The page itself draws on every one
+  /// the report given lists: its rows and its timeline cover the whole plan.
+  std::size_t report_file_per_type = 0;
 };
 
 /// Draws the pictures into `folder` (the review's temporary folder, so that

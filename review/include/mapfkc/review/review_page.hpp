@@ -26,14 +26,17 @@ struct ReviewPageAssets {
   std::string chart;        // the velocity chart (PNG)
   std::string heatmap;      // the occupancy heatmap (PNG)
   HeatmapInfo heatmap_info;
-  std::string sheet;        // the violation sheet (PNG)
-  SheetInfo sheet_info;     // its thumbnails: each links to its violation's row
-  std::string report_file;  // the report JSON, linked for download
+  std::string sheet;                     // the violation sheet (PNG)
+  SheetInfo sheet_info;                  // its thumbnails: each links to its violation's row
+  std::string report_file;               // the report JSON, linked for download
+  std::size_t report_file_per_type = 0;  // it lists the first this many of each type (0: all)
   /// Why the page has no pictures (e.g. a build without the drawing
   /// module), said on the page; empty when they were drawn.
   std::string pictures_missing;
   /// Table rows per violation type (0: all): a report of half a million
-  /// violations stays a page a browser opens; the rest are in the report.
+  /// violations stays a page a browser opens. Where a type has more, the
+  /// rows are spread evenly over its violations in time, so that they cover
+  /// the whole plan; the timeline above the table counts every one.
   std::size_t rows_per_type = 500;
 };
 
