@@ -437,7 +437,10 @@ async function checkFilters(page, report) {
     return result;
   });
   check(byType.passing > 0 && byType.allDecel, `the type filter keeps ${byType.passing} deceleration rows`);
-  const agent = report.violations[3].agent ?? report.violations[3].agents[0];
+  // An agent of a row the page lists (the rows are spread over the plan's
+  // time, so the report's first violations need not have one).
+  const agent = await page.evaluate(() =>
+    parseInt(document.querySelector("#violations tbody tr[data-index]").dataset.agents.split(" ")[0], 10));
   const byAgent = await page.evaluate((id) => {
     const input = document.getElementById("agent-filter");
     input.value = String(id);
