@@ -151,8 +151,10 @@ std::vector<BenchRow> run_bench(const BenchConfig& c,
   std::vector<MapRef> maps;
   for (const std::filesystem::path& path : c.maps) maps.push_back(map_ref_from_file(path));
   const std::vector<GridRun> runs = grid_runs(c);
-  const auto [first, last] = shard_range(runs.size(), c.shard);
-  std::vector<BenchRow> rows(last - first);
+  // A pair, not a structured binding: the lambdas below capture `first`.
+  const std::pair<std::size_t, std::size_t> range = shard_range(runs.size(), c.shard);
+  const std::size_t first = range.first;
+  std::vector<BenchRow> rows(range.second - first);
   std::size_t done = 0;
   const Clock::time_point start = Clock::now();
   auto run = [&](std::size_t i) {

@@ -79,7 +79,7 @@ void bind_plan(py::module_& m) {
       .def_readwrite("a_max", &Model::a_max, "m/s^2, None = unlimited")
       .def_readwrite("d_max", &Model::d_max, "m/s^2 (positive), None = unlimited")
       .def_readwrite("turn_time", &Model::turn_time_s, "s per 90 degrees in place")
-      .def(py::self == py::self)
+      .def(py::self == py::self)  // NOLINT(misc-redundant-expression): pybind11's operator idiom
       .def("__repr__", [](const Model& model) {
         const auto limit = [](const std::optional<double>& v) {
           return v ? py::repr(py::float_(*v)).cast<std::string>() : std::string("None");
