@@ -48,6 +48,10 @@ class CMakeBuild(build_ext):
         target = Path(self.get_ext_fullpath(ext.name))
         target.parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(built, target)
+        # The interpreter the module is built for, which CMake writes beside
+        # it: the package names it when the module cannot be loaded.
+        shutil.copyfile(build_dir / "python" / "mapfkc" / "_built_for.py",
+                        target.parent / "_built_for.py")
 
 
 setup(
