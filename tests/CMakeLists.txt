@@ -60,7 +60,8 @@ add_test(NAME fuzz_execute_replay COMMAND fuzz_execute_replay 200000
 
 # The .deb names README.md and docs/ give, against what cpack writes.
 add_test(NAME readme_deb_names COMMAND ${CMAKE_COMMAND} -D BUILD_DIR=${PROJECT_BINARY_DIR}
-  -D SOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deb_names.cmake)
+  -D SOURCE_DIR=${PROJECT_SOURCE_DIR} -D PYTHON=${MAPFKC_PYTHON}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_deb_names.cmake)
 
 # The installed package, used from outside: tests/consumer built against a
 # tree installed into the build folder, with this build's compiler and flags

@@ -1,7 +1,9 @@
 # The .deb names the docs give are the files `cpack -G DEB` writes: runs
 # cpack on this build into a scratch folder and checks every
 # NAME_VERSION_ARCH.deb named in README.md and docs/*.md is among them.
-# Arguments: -D BUILD_DIR=… -D SOURCE_DIR=…
+# Arguments: -D BUILD_DIR=… -D SOURCE_DIR=… -D PYTHON=ON|OFF (a build
+# without the Python module writes no python3-mapfkc package, so its name
+# is not checked there).
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
 set(out ${BUILD_DIR}/deb-names)
 file(REMOVE_RECURSE ${out})
@@ -23,6 +25,9 @@ foreach(doc ${SOURCE_DIR}/README.md ${docs})
   file(READ ${doc} text)
   string(REGEX MATCHALL "[a-z0-9][a-z0-9.+-]*_[0-9][0-9.]*_[a-z0-9]+\\.deb" names "${text}")
   foreach(name ${names})
+    if(NOT PYTHON AND name MATCHES "^python3-")
+      continue()
+    endif()
     set(named_any TRUE)
     if(NOT name IN_LIST written)
       message(FATAL_ERROR "${doc} names ${name}; cpack -G DEB writes ${written}")
