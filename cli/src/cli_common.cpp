@@ -68,6 +68,17 @@ void ModelFlags::add_to(CLI::App& cmd) {
       ->group("Model");
 }
 
+validator::ValidatorOptions validator_options(const ModelFlags& model, double tolerance) {
+  validator::ValidatorOptions o;
+  o.radius_m = model.radius;
+  o.v_max = model.v_max;
+  o.a_max = model.a_max;
+  o.d_max = model.d_max;
+  o.turn_time_s = model.turn_time;
+  o.tolerance = tolerance;
+  return o;
+}
+
 planner::Heuristic parse_heuristic(const std::string& name, const std::string& flag) {
   for (planner::Heuristic h :
        {planner::Heuristic::h1, planner::Heuristic::h2, planner::Heuristic::h3}) {

@@ -8,6 +8,7 @@
 
 #include "mapfkc/format/model.hpp"
 #include "mapfkc/planner/planner.hpp"
+#include "mapfkc/validator/validator.hpp"
 
 namespace mapfkc::cli {
 
@@ -19,6 +20,10 @@ std::pair<int, int> parse_size(const std::string& text, const std::string& flag)
 struct ModelFlags : ModelOverrides {
   void add_to(CLI::App& cmd);
 };
+
+/// The validator's options from the model flags (overrides of the plan's
+/// model) and --tolerance; the rest as the validator's defaults.
+validator::ValidatorOptions validator_options(const ModelFlags& model, double tolerance);
 
 /// Checks for numeric flags, with one-line messages ("must be a positive
 /// number, found '-3'"); nan and inf are refused as well.

@@ -45,13 +45,7 @@ Report verdict_of(const std::string& file, const DiffFlags& f) {
                        "apply to plans only");
     return read_report(file);
   }
-  validator::ValidatorOptions o;
-  o.radius_m = f.model.radius;
-  o.v_max = f.model.v_max;
-  o.a_max = f.model.a_max;
-  o.d_max = f.model.d_max;
-  o.turn_time_s = f.model.turn_time;
-  o.tolerance = f.tolerance;
+  validator::ValidatorOptions o = validator_options(f.model, f.tolerance);
   o.listed_per_type = f.listed_per_type;
   return validator::validate(read_plan(file), o);
 }

@@ -82,13 +82,7 @@ Report report_for(const Plan& plan, const ReportFlags& f, bool& checked) {
     }
     return report;
   }
-  validator::ValidatorOptions o;
-  o.radius_m = f.model.radius;
-  o.v_max = f.model.v_max;
-  o.a_max = f.model.a_max;
-  o.d_max = f.model.d_max;
-  o.turn_time_s = f.model.turn_time;
-  o.tolerance = f.tolerance;
+  validator::ValidatorOptions o = validator_options(f.model, f.tolerance);
   // Every violation listed, so that the page's rows and timeline cover the
   // whole plan; the folder's report.json lists as many as `validate` would.
   o.listed_per_type = 0;

@@ -51,13 +51,7 @@ void write_junit(const ValidateFlags& f, const std::vector<JunitCase>& cases) {
 }
 
 validator::ValidatorOptions options_from(const ValidateFlags& f) {
-  validator::ValidatorOptions o;
-  o.radius_m = f.model.radius;
-  o.v_max = f.model.v_max;
-  o.a_max = f.model.a_max;
-  o.d_max = f.model.d_max;
-  o.turn_time_s = f.model.turn_time;
-  o.tolerance = f.tolerance;
+  validator::ValidatorOptions o = validator_options(f.model, f.tolerance);
   o.listed_per_type = f.listed_per_type;
   return o;
 }
