@@ -5,6 +5,7 @@ add_library(mapfkc_format
   src/instance.cpp
   src/json_cursor.cpp
   src/json_stream.cpp
+  src/motion.cpp
   src/movingai.cpp
   src/number_text.cpp
   src/plan.cpp

@@ -32,7 +32,8 @@ target_include_directories(mapfkc_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
 # libOSMesa carries the whole GL API itself; linking libGL beside it would
 # bring in the GLVND dispatcher, which needs a display.
 target_compile_definitions(mapfkc_render PRIVATE GL_GLEXT_PROTOTYPES)
-# The motion drawn is the validator's (validator/motion.hpp), computed there once.
+# The motion drawn is the plan's law (format/motion.hpp); the validator gives
+# only the order of the pieces of an agent whose times go backwards.
 target_link_libraries(mapfkc_render PUBLIC mapfkc::format
   PRIVATE mapfkc::validator ${OpenCV_LIBS} PkgConfig::OSMESA Threads::Threads)
 target_include_directories(mapfkc_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})

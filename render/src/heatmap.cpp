@@ -13,7 +13,7 @@
 #include "frame_layout.hpp"
 #include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
-#include "mapfkc/validator/motion.hpp"
+#include "mapfkc/format/motion.hpp"
 #include "output_file.hpp"
 #include "subpixel.hpp"
 #include "text_drawing.hpp"
@@ -179,7 +179,7 @@ Span overlap_span(double x0, double y0, double dx, double dy, double radius, int
 
 /// A stretch of a move on which the travelled distance is monotone:
 /// s(τ) = s0 + v0·τ + acc·τ²/2 over τ in [0, duration] (τ from the stretch's
-/// start), the validator's piece law s = c1·τ + c2·τ² restarted there.
+/// start), the law's piece s = c1·τ + c2·τ² (format/motion.hpp) restarted there.
 struct Stretch {
   double t0 = 0.0;        // s, the stretch's start
   double duration = 0.0;  // s
@@ -215,9 +215,9 @@ struct Stretches {
   const Stretch* end() const { return items.data() + count; }
 };
 
-/// The validator's piece of a move (validator::segment_piece) as stretches
+/// The law's piece of a move (segment_piece) as stretches
 /// on which u, the travelled fraction of the segment, is monotone.
-Stretches monotone_stretches(const validator::Piece& piece, double length) {
+Stretches monotone_stretches(const MotionPiece& piece, double length) {
   const double duration = piece.t_end - piece.t_begin;
   const double acc = 2.0 * piece.c2;
   // The speed c1 + acc·τ changes sign at most once.
@@ -235,10 +235,10 @@ Stretches monotone_stretches(const validator::Piece& piece, double length) {
 /// stretch. The span covers [0, 1] and, where a negative speed takes the
 /// disk behind a or beyond b, the u it reaches there.
 void add_move(CellSeconds& seconds, const Grid& grid, const State& a, const State& b,
-              const validator::Piece& piece, double radius, double to) {
+              const MotionPiece& piece, double radius, double to) {
   const double dx = b.x - a.x;
   const double dy = b.y - a.y;
-  const double length = validator::length_of(dx, dy);
+  const double length = length_of(dx, dy);
   const Stretches stretches = monotone_stretches(piece, length);
   // Only a negative speed takes u out of [0, 1]; without one, u ends at 1
   // but for rounding, which must not widen the span.
@@ -295,7 +295,7 @@ CellSeconds accumulate(const Plan& plan, HeatmapQuantity what) {
       if (a.t >= end) break;
       if (!(b.t > a.t)) continue;
       const double to = std::min(b.t, end);
-      const validator::Piece piece = validator::segment_piece(a, b);
+      const MotionPiece piece = segment_piece(a, b);
       const bool still = piece.in_place();
       if (what == HeatmapQuantity::waiting) {
         if (still && a.v == 0.0 && b.v == 0.0) {

@@ -5,7 +5,7 @@
 namespace mapfkc::render {
 namespace {
 
-AgentPose present(const validator::Pose& pose) {
+AgentPose present(const Pose& pose) {
   return {true, pose.x, pose.y, pose.heading_deg, pose.v};
 }
 
@@ -54,7 +54,7 @@ const std::vector<AgentPose>& MotionSampler::sample(double t) {
       continue;
     }
     if (t >= states.back().t) {
-      poses_[i] = present(validator::parked_at(states.back()));
+      poses_[i] = present(parked_at(states.back()));
       continue;
     }
     // Back first, then forward: afterwards states[k].t <= t < states[k+1].t.
@@ -62,7 +62,7 @@ const std::vector<AgentPose>& MotionSampler::sample(double t) {
     k = std::min(k, states.size() - 2);
     while (k > 0 && states[k].t > t) --k;
     while (k + 1 < states.size() - 1 && states[k + 1].t <= t) ++k;
-    poses_[i] = present(validator::pose_between(states[k], states[k + 1], t));
+    poses_[i] = present(pose_between(states[k], states[k + 1], t));
   }
   return poses_;
 }
@@ -79,7 +79,7 @@ void MotionSampler::trail(std::size_t agent, double t_from, std::vector<TrailPoi
   while (first > 0 && states[first].t > t_from) --first;
   if (states[first].t < t_from && first + 1 < states.size() &&
       states[first + 1].t > states[first].t) {
-    const validator::Pose tail = validator::pose_between(states[first], states[first + 1], t_from);
+    const Pose tail = pose_between(states[first], states[first + 1], t_from);
     out.push_back({tail.x, tail.y, t_from});
   }
   for (std::size_t j = first; j <= k; ++j) {

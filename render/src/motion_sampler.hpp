@@ -1,12 +1,12 @@
 // Each agent's pose at any real time, from the plan's states, by the
-// validator's motion law (validator/motion.hpp, pose_between: formats.md,
-// "Plan"): constant acceleration along a move, heading turned by the smaller
+// plan's motion law (format/motion.hpp, pose_between: formats.md, "Plan"): constant acceleration along a move, heading turned by the smaller
 // angle in place, absent before the first state, parked after the last.
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
+#include "mapfkc/format/motion.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/validator/motion.hpp"
 

@@ -4,7 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mapfkc/render/heatmap.hpp"
-#include "mapfkc/validator/motion.hpp"
+#include "mapfkc/format/motion.hpp"
 #include "motion_sampler.hpp"
 #include "render_test_support.hpp"
 
@@ -46,7 +46,7 @@ std::vector<double> sampled_occupancy(const Plan& plan, double step) {
         const State& a = agent.states[k];
         const State& b = agent.states[k + 1];
         if (t < a.t || t >= b.t) continue;
-        const validator::Pose p = validator::pose_between(a, b, t);
+        const Pose p = pose_between(a, b, t);
         for (int y = 0; y < grid.height(); ++y) {
           for (int x = 0; x < grid.width(); ++x) {
             const double dx = std::max(0.0, std::abs(p.x - x) - 0.5);
@@ -120,7 +120,7 @@ TEST_CASE("the heatmap follows the validator's motion where a speed is negative"
   // 1 m) back over the row.
   Plan plan = one_agent_plan();
   plan.agents[0].states = {{0, 3, 3, 0, -1}, {1, 4, 3, 0, 3}, {2, 6, 3, 0, 0}};
-  CHECK(validator::pose_between(plan.agents[0].states[0], plan.agents[0].states[1], 0.25).x ==
+  CHECK(pose_between(plan.agents[0].states[0], plan.agents[0].states[1], 0.25).x ==
         doctest::Approx(2.875));
   CHECK(seconds_at(plan, HeatmapQuantity::occupancy, 2, 3) == doctest::Approx(0.5).epsilon(1e-12));
   const std::vector<double> exact = heatmap_seconds(plan, HeatmapQuantity::occupancy);
