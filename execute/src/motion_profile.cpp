@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mapfkc/format/motion.hpp"
+
 namespace mapfkc::execute {
 
 double MotionPhase::arc_at(double t) const {
@@ -25,10 +27,15 @@ double MotionPhase::time_at(double s) const {
   const double ds = std::clamp(s - s_begin, 0.0, s_end - s_begin);
   if (dt <= 0.0 || ds <= 0.0) return t_begin;
   if (ds >= s_end - s_begin) return t_end;
-  const double a = (v_end - v_begin) / dt;
-  // v0 tau + a tau^2 / 2 = ds, in the form stable for a -> 0 and a < 0.
-  const double root = std::sqrt(std::max(0.0, v_begin * v_begin + 2.0 * a * ds));
-  return t_begin + std::min(dt, 2.0 * ds / (v_begin + root));
+  // The phase's own constant acceleration (its length is its speeds' by
+  // construction, so no stretch as segment_piece's), inverted by the plan's law.
+  MotionPiece law;
+  law.t_begin = t_begin;
+  law.t_end = t_end;
+  law.dir_x = 1.0;
+  law.c1 = v_begin;
+  law.c2 = 0.5 * (v_end - v_begin) / dt;
+  return law.time_at_arc(ds);
 }
 
 const MotionPhase& Profile::at(double t) const {

@@ -25,22 +25,13 @@ std::string pointer(std::size_t agent, std::size_t state) {
 
 bool near_integer(double v) { return std::abs(v - std::round(v)) <= kTolerance; }
 
-// Time since the piece began at which it has covered ds metres: constant
-// acceleration when the piece's speeds match its length, else uniform.
-double piece_time(const SourcePiece& p, double ds) {
-  const double length = p.s_end - p.s_begin;
-  const double dt = p.t_end - p.t_begin;
-  if (dt <= 0.0 || length <= 0.0) return 0.0;
-  ds = std::clamp(ds, 0.0, length);
-  const bool consistent =
-      std::abs((p.v_begin + p.v_end) / 2.0 * dt - length) <= kTolerance * std::max(1.0, length);
-  if (consistent) {
-    const double a = (p.v_end - p.v_begin) / dt;
-    const double root = std::sqrt(std::max(0.0, p.v_begin * p.v_begin + 2.0 * a * ds));
-    const double denominator = p.v_begin + root;
-    if (denominator > 1e-12) return std::min(dt, 2.0 * ds / denominator);
-  }
-  return dt * ds / length;
+// The law of the source's move from `from` to `to`; a move of no duration
+// (which the validator reports) happens at once, at from.t.
+MotionPiece source_law(const State& from, const State& to) {
+  if (to.t > from.t) return segment_piece(from, to);
+  MotionPiece at_once;
+  at_once.t_begin = at_once.t_end = from.t;
+  return at_once;
 }
 
 class PathReader {
@@ -148,14 +139,14 @@ class PathReader {
     direction_ = dir;
     const double length = std::abs(moves_x ? dx : dy);
     const double s_begin = static_cast<double>(path_.cells.size() - 1) + fraction_;
-    const SourcePiece piece{s_begin, s_begin + length, from.t, to.t, from.v, to.v};
+    const SourcePiece piece{s_begin, s_begin + length, source_law(from, to)};
     path_.pieces.push_back(piece);
     double reached = fraction_ + length;
     int whole = static_cast<int>(std::floor(reached + kTolerance));
     for (int m = 1; m <= whole; ++m) {
       const Cell next{base.x + m * kGridDirections[dir].dx, base.y + m * kGridDirections[dir].dy};
       const double t =
-          m == whole && near_integer(reached) ? to.t : from.t + piece_time(piece, m - fraction_);
+          m == whole && near_integer(reached) ? to.t : piece.law.time_at_arc(m - fraction_);
       push_cell(next, t, state);
     }
     fraction_ = near_integer(reached) ? 0.0 : reached - std::floor(reached);
@@ -176,9 +167,9 @@ double SourcePath::time_at_arc(double s) const {
   // time it moves on (a disk starts covering a tile just after that).
   auto it = std::upper_bound(pieces.begin(), pieces.end(), s + 1e-12,
                              [](double v, const SourcePiece& p) { return v < p.s_end; });
-  if (it == pieces.end()) return pieces.empty() ? start_t : pieces.back().t_end;
-  if (s <= it->s_begin) return it->t_begin;
-  return it->t_begin + piece_time(*it, s - it->s_begin);
+  if (it == pieces.end()) return pieces.empty() ? start_t : pieces.back().law.t_end;
+  if (s <= it->s_begin) return it->law.t_begin;
+  return it->law.time_at_arc(s - it->s_begin);
 }
 
 std::vector<SourcePath> read_source_paths(const Plan& plan) {

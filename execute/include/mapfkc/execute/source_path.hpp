@@ -7,16 +7,17 @@
 #include <vector>
 
 #include "mapfkc/format/grid.hpp"
+#include "mapfkc/format/motion.hpp"
 #include "mapfkc/format/plan.hpp"
 
 namespace mapfkc::execute {
 
 /// One move of the source's states, in arc length along the path (cell k of
-/// the path is at arc k): constant acceleration from (t, v_begin).
+/// the path is at arc k), timed by the plan's motion law between its two
+/// states (format/motion.hpp), whose arc 0 is at s_begin.
 struct SourcePiece {
   double s_begin = 0.0, s_end = 0.0;  // arc, cells
-  double t_begin = 0.0, t_end = 0.0;  // s
-  double v_begin = 0.0, v_end = 0.0;  // m/s
+  MotionPiece law;                    // t_begin, t_end: the two states' times
 };
 
 struct SourcePath {
