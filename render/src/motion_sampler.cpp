@@ -5,9 +5,7 @@
 namespace mapfkc::render {
 namespace {
 
-AgentPose present(const Pose& pose) {
-  return {true, pose.x, pose.y, pose.heading_deg, pose.v};
-}
+AgentPose present(const Pose& pose) { return {true, pose.x, pose.y, pose.heading_deg, pose.v}; }
 
 bool time_goes_backwards(const std::vector<State>& states) {
   for (std::size_t k = 0; k + 1 < states.size(); ++k) {

@@ -1,6 +1,7 @@
-// Each agent's pose at any real time, from the plan's states, by the
-// plan's motion law (format/motion.hpp, pose_between: formats.md, "Plan"): constant acceleration along a move, heading turned by the smaller
-// angle in place, absent before the first state, parked after the last.
+// Each agent's pose at any real time, from the plan's states, by the plan's
+// motion law (format/motion.hpp, pose_between: formats.md, "Plan"): constant
+// acceleration along a move, heading turned by the smaller angle in place,
+// absent before the first state, parked after the last.
 #pragma once
 
 #include <cstddef>

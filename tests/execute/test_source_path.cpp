@@ -26,7 +26,8 @@ Plan row_plan(std::vector<State> states) {
 
 }  // namespace
 
-TEST_CASE("source path: the source's cell times are the motion law's, stretched where inconsistent") {
+TEST_CASE(
+    "source path: the source's cell times are the motion law's, stretched where inconsistent") {
   // From rest to 2 m/s over two cells, a cruise, then two cells whose speeds
   // (2 -> 1 m/s over 2 s) say 3 m: the law stretches that move by 2/3.
   const std::vector<State> states{

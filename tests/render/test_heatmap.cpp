@@ -3,8 +3,8 @@
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 
-#include "mapfkc/render/heatmap.hpp"
 #include "mapfkc/format/motion.hpp"
+#include "mapfkc/render/heatmap.hpp"
 #include "motion_sampler.hpp"
 #include "render_test_support.hpp"
 
