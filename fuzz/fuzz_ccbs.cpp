@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const std::optional<mapfkc::MapRef>& given :
        {std::optional<mapfkc::MapRef>(map), std::optional<mapfkc::MapRef>()}) {
     try {
-      mapfkc::parse_ccbs_log(text, "fuzz.xml", given);
+      mapfkc::import::parse_ccbs_log(text, "fuzz.xml", given);
     } catch (const mapfkc::InputError&) {
     }
   }

@@ -73,7 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                                 0.5 * (bytes.next() % 3)};
   mapfkc::execute::ExecuteResult result;
   try {
-    const mapfkc::Plan source = mapfkc::parse_lacam_solution(text, "fuzz.txt", map, 1.0);
+    const mapfkc::Plan source = mapfkc::import::parse_lacam_solution(text, "fuzz.txt", map, 1.0);
     result = mapfkc::execute::execute_plan(source, options);
   } catch (const mapfkc::InputError&) {
     return 0;  // a named refusal

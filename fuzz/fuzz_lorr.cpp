@@ -16,9 +16,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   map.grid = mapfkc::Grid({"E...S", ".@T..", ".....", "@...E"});
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   if (mapfkc::fuzz::has_huge_count(text)) return 0;
-  for (mapfkc::LorrPaths paths : {mapfkc::LorrPaths::actual, mapfkc::LorrPaths::planner}) {
+  for (mapfkc::import::LorrPaths paths :
+       {mapfkc::import::LorrPaths::actual, mapfkc::import::LorrPaths::planner}) {
     try {
-      const mapfkc::Plan plan = mapfkc::parse_lorr_output(text, "fuzz.json", map, 1.0, paths);
+      const mapfkc::Plan plan =
+          mapfkc::import::parse_lorr_output(text, "fuzz.json", map, 1.0, paths);
       (void)mapfkc::validator::validate(plan);
     } catch (const mapfkc::InputError&) {
     }

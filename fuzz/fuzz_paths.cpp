@@ -11,8 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   mapfkc::MapRef map;
   map.grid = mapfkc::Grid({".....", ".@.@.", "....."});
   try {
-    mapfkc::parse_agent_paths(std::string_view(reinterpret_cast<const char*>(data), size),
-                              "fuzz.txt", map, 1.0);
+    mapfkc::import::parse_agent_paths(std::string_view(reinterpret_cast<const char*>(data), size),
+                                      "fuzz.txt", map, 1.0);
   } catch (const mapfkc::InputError&) {
   }
   return 0;

@@ -20,8 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     scen[static_cast<std::size_t>(i)].goal = {i + 1, 3};
   }
   try {
-    mapfkc::parse_tracker_solution(text, "fuzz.csv", map, scen, {std::nullopt, "x-even-1.scen"},
-                                   1.0);
+    mapfkc::import::parse_tracker_solution(text, "fuzz.csv", map, scen,
+                                           {std::nullopt, "x-even-1.scen"}, 1.0);
   } catch (const mapfkc::InputError&) {
   }
   return 0;

@@ -11,7 +11,7 @@ namespace {
 
 std::vector<std::string> import_choices() {
   std::vector<std::string> names;
-  for (const Importer& importer : importers()) names.emplace_back(importer.name);
+  for (const import::Importer& importer : import::importers()) names.emplace_back(importer.name);
   names.emplace_back("auto");
   return names;
 }
@@ -20,36 +20,36 @@ void refuse_unless(bool applies, const char* flag, const std::string& needs) {
   if (!applies) throw InputError(flag, "", "only for " + needs);
 }
 
-ImportOptions options_from(const ImportFlags& f, std::string_view kind) {
-  refuse_unless(f.lorr_paths.empty() || kind == "lorr", "--lorr-paths", "--import lorr");
-  refuse_unless(f.scen.empty() || kind == "tracker", "--scen", "--import tracker");
-  refuse_unless(!f.scen_agents || kind == "tracker", "--scen-agents", "--import tracker");
-  // The XML logs time every section themselves: a --dt would be ignored.
-  refuse_unless(!f.dt || (kind != "ccbs" && kind != "aasipp"), "--dt",
-                "the grid formats (lacam, lorr, tracker, libmrp, eecbs); a " + std::string(kind) +
-                    " log gives every section its duration");
-  ImportOptions o;
-  if (!f.map.empty()) o.map = f.map;
-  if (f.dt) {
-    check_timestep(*f.dt, "--dt");
-    o.dt_s = f.dt;
-  }
-  if (f.lorr_paths == "planner") o.lorr_paths = LorrPaths::planner;
-  if (!f.scen.empty()) o.scen = f.scen;
-  o.scen_agents = f.scen_agents;
-  return o;
+import::ImportOptions options_from(const ImportFlags& f, std::string_view kind){
+    refuse_unless(f.lorr_paths.empty() || kind == "lorr", "--lorr-paths", "--import lorr");
+refuse_unless(f.scen.empty() || kind == "tracker", "--scen", "--import tracker");
+refuse_unless(!f.scen_agents || kind == "tracker", "--scen-agents", "--import tracker");
+// The XML logs time every section themselves: a --dt would be ignored.
+refuse_unless(!f.dt || (kind != "ccbs" && kind != "aasipp"), "--dt",
+              "the grid formats (lacam, lorr, tracker, libmrp, eecbs); a " + std::string(kind) +
+                  " log gives every section its duration");
+import::ImportOptions o;
+if (!f.map.empty()) o.map = f.map;
+if (f.dt) {
+  import::check_timestep(*f.dt, "--dt");
+  o.dt_s = f.dt;
 }
-
+if (f.lorr_paths == "planner") o.lorr_paths = import::LorrPaths::planner;
+if (!f.scen.empty()) o.scen = f.scen;
+o.scen_agents = f.scen_agents;
+return o;
 }  // namespace
 
+}  // namespace mapfkc::cli
+
 void ImportFlags::add_to(CLI::App& cmd, bool required) {
-  CLI::Option* import =
+  CLI::Option* kind_option =
       cmd.add_option("--import", kind,
                      "Read a foreign plan of this format (auto: recognise it and say which);\n"
                      "the formats are listed below")
           ->check(CLI::IsMember(import_choices()))
           ->group("Import");
-  if (required) import->required();
+  if (required) kind_option->required();
   cmd.add_option("--map", map, "The .map file an imported plan was made on")->group("Import");
   cmd.add_option("--dt", dt,
                  "Seconds per timestep (per action for LoRR) of an imported grid plan (default\n"
@@ -83,18 +83,19 @@ Plan ImportFlags::load(const std::string& input) const {
       return read_plan(input);
     } catch (const InputError&) {
       // "not valid JSON: 'a'" does not say what to do with a lacam solution.
-      if (const std::optional<std::string> hint = foreign_file_hint(input))
+      if (const std::optional<std::string> hint = import::foreign_file_hint(input))
         throw InputError(input, "", *hint);
       throw;
     }
   }
-  const Importer& importer = kind == "auto" ? detect_importer(input) : find_importer(kind);
+  const import::Importer& importer =
+      kind == "auto" ? import::detect_importer(input) : import::find_importer(kind);
   if (kind == "auto") {
     // Escaped as in error messages: a file name can hold terminal escapes.
     std::cerr << "mapfkc: --import auto: reading " << printable(input, 1024) << " as "
               << importer.name << "\n";
   }
-  ImportOptions options = options_from(*this, importer.name);
+  import::ImportOptions options = options_from(*this, importer.name);
   options.warn = [](const std::string& warning) {
     std::cerr << "mapfkc: warning: " << warning << "\n";
   };
@@ -103,7 +104,7 @@ Plan ImportFlags::load(const std::string& input) const {
 
 std::string import_formats_help() {
   std::string text = "\nFormats for --import:\n";
-  for (const Importer& importer : importers()) {
+  for (const import::Importer& importer : import::importers()) {
     text += "  " + std::string(importer.name) + ": ";
     for (char c : importer.summary) text += c == '\n' ? std::string("\n    ") : std::string(1, c);
     text += "\n";

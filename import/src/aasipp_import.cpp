@@ -12,7 +12,7 @@
 #include "mapfkc/import/map_file.hpp"
 #include "xml_sections.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 double positive(const xml::Document& document, const pugi::xml_node& agent, const char* name) {
@@ -151,4 +151,4 @@ bool looks_like_aasipp_log(std::string_view head) {
          (has("movespeed=") || has("pathfound=") || has("<taskfilename>") || has("<startx>"));
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -8,7 +8,7 @@
 #include "mapfkc/import/map_file.hpp"
 #include "xml_sections.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 /// CCBS-kc's CN_DEFAULT_SIZE: the radius of its agents without a `size`.
@@ -167,4 +167,4 @@ bool looks_like_ccbs_log(std::string_view head) {
                           has("<defaultparameters") || has("start.x="));
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

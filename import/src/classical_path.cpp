@@ -5,12 +5,12 @@
 
 #include "mapfkc/format/model.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 constexpr double kEps = 1e-9;
 
-bool same_point(const Pose& a, const Pose& b) {
+bool same_point(const TickPose& a, const TickPose& b) {
   return std::abs(a.x - b.x) <= kEps && std::abs(a.y - b.y) <= kEps;
 }
 
@@ -30,7 +30,7 @@ double turn_between(double a, double b) {
 
 bool same_heading(double a, double b) { return std::abs(turn_between(a, b)) <= kEps; }
 
-double direction_of(const Pose& from, const Pose& to) {
+double direction_of(const TickPose& from, const TickPose& to) {
   const double dx = to.x - from.x;
   const double dy = to.y - from.y;
   if (std::abs(dy) <= kEps) return dx > 0 ? kHeadingEast : kHeadingWest;
@@ -38,7 +38,7 @@ double direction_of(const Pose& from, const Pose& to) {
   return normalized(std::atan2(dy, dx) * 180.0 / std::numbers::pi);
 }
 
-bool at_cell_centre(const Pose& p) {
+bool at_cell_centre(const TickPose& p) {
   return std::abs(p.x - std::round(p.x)) <= kEps && std::abs(p.y - std::round(p.y)) <= kEps;
 }
 
@@ -49,7 +49,7 @@ bool at_quarter_turn(double heading) {
 /// Walks the ticks once, writing a state wherever the motion changes.
 class PoseWriter {
  public:
-  PoseWriter(const std::vector<Pose>& poses, double tick_s, StraightRuns runs)
+  PoseWriter(const std::vector<TickPose>& poses, double tick_s, StraightRuns runs)
       : p_(poses),
         tick_(tick_s),
         oriented_(poses.front().heading_deg.has_value()),
@@ -164,7 +164,7 @@ class PoseWriter {
       push(k + 1, speed_);
   }
 
-  const std::vector<Pose>& p_;
+  const std::vector<TickPose>& p_;
   double tick_;
   bool oriented_;
   bool merge_;
@@ -173,31 +173,33 @@ class PoseWriter {
   std::vector<State> states_;
 };
 
-Pose pose_of(Cell c) { return {static_cast<double>(c.x), static_cast<double>(c.y), std::nullopt}; }
+TickPose pose_of(Cell c) {
+  return {static_cast<double>(c.x), static_cast<double>(c.y), std::nullopt};
+}
 
 }  // namespace
 
-std::vector<State> pose_path_states(const std::vector<Pose>& poses, double tick_s,
+std::vector<State> pose_path_states(const std::vector<TickPose>& poses, double tick_s,
                                     StraightRuns runs) {
   return PoseWriter(poses, tick_s, runs).run();
 }
 
 std::vector<State> classical_path_states(const std::vector<Cell>& path, double dt_s) {
-  std::vector<Pose> poses;
+  std::vector<TickPose> poses;
   poses.reserve(path.size());
   for (Cell c : path) poses.push_back(pose_of(c));
   return pose_path_states(poses, dt_s);
 }
 
 std::vector<State> oriented_path_states(const std::vector<OrientedCell>& path, double dt_s) {
-  std::vector<Pose> poses;
+  std::vector<TickPose> poses;
   poses.reserve(path.size());
   for (const OrientedCell& c : path) {
-    Pose p = pose_of(c.cell);
+    TickPose p = pose_of(c.cell);
     p.heading_deg = c.heading_deg;
     poses.push_back(p);
   }
   return pose_path_states(poses, dt_s);
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -19,7 +19,7 @@
 #include "mapfkc/import/paths_import.hpp"
 #include "mapfkc/import/tracker_import.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 /// An option as the caller spells it: "--map" on the command line, "map"
@@ -199,11 +199,10 @@ std::string known_names() {
 std::span<const Importer> importers() { return kImporters; }
 
 void check_timestep(double dt_s, const std::string& where) {
-  if (std::isfinite(dt_s) && dt_s >= import_defaults::kMinDt && dt_s <= import_defaults::kMaxDt)
-    return;
+  if (std::isfinite(dt_s) && dt_s >= defaults::kMinDt && dt_s <= defaults::kMaxDt) return;
   std::ostringstream text;
-  text << "the timestep dt must be between " << import_defaults::kMinDt << " and "
-       << import_defaults::kMaxDt << " seconds, found " << dt_s;
+  text << "the timestep dt must be between " << defaults::kMinDt << " and " << defaults::kMaxDt
+       << " seconds, found " << dt_s;
   throw InputError(where, "", text.str());
 }
 
@@ -252,4 +251,4 @@ const Importer& detect_importer(const std::filesystem::path& file) {
                        "); name it with --import KIND");
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -12,7 +12,7 @@
 #include "mapfkc/import/classical_path.hpp"
 #include "mapfkc/import/importer.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 struct CellList {
@@ -278,7 +278,7 @@ Plan parse_lacam_solution(std::string_view text, const std::string& file, const 
   Plan plan;
   plan.map = map;
   // With orientations a quarter turn takes a timestep, as in Kei18's planners.
-  plan.model = Model{import_defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt,
+  plan.model = Model{defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt,
                      solution.headings.empty() ? 0.0 : dt_s};
   plan.planner = Json{{"imported", "lacam"},
                       {"file", std::filesystem::path(file).filename().string()},
@@ -327,4 +327,4 @@ Plan read_lacam_solution(const std::filesystem::path& path, const MapRef& map, d
   return parse_lacam_solution(read_text_file(path), path.string(), map, dt_s);
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

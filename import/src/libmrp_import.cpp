@@ -15,7 +15,7 @@
 #include "mapfkc/import/importer.hpp"
 #include "mapfkc/import/map_file.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 std::string where(const YAML::Mark& mark) {
@@ -234,8 +234,7 @@ Plan parse_lmrp_schedule(std::string_view text, const std::string& file, const M
   for (const LmrpAgent& agent : agents) known[agent.name] = &agent;
   Plan plan;
   plan.map = map;
-  plan.model =
-      Model{import_defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
+  plan.model = Model{defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
   plan.planner = Json{{"imported", "libmrp"},
                       {"file", std::filesystem::path(file).filename().string()},
                       {"dt", dt_s}};
@@ -321,4 +320,4 @@ bool looks_like_lmrp_schedule(std::string_view head) {
          head.find("agent") != std::string_view::npos;
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -13,7 +13,7 @@
 #include "mapfkc/format/model.hpp"
 #include "mapfkc/import/classical_path.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 /// No agent's replay may be longer than this many ticks (2026 run lengths
@@ -155,9 +155,9 @@ class AgentReplay {
   AgentReplay(int row, int col, int orientation, int max_count, ActionModel model)
       : row_(row), col_(col), dir_(orientation), max_(max_count), model_(model) {}
 
-  Pose pose() const {
+  TickPose pose() const {
     const double frac = static_cast<double>(count_) / max_;
-    Pose p{static_cast<double>(col_), static_cast<double>(row_), std::nullopt};
+    TickPose p{static_cast<double>(col_), static_cast<double>(row_), std::nullopt};
     if (kind_ == Kind::moving && count_ > 0) {
       p.x += frac * kGridDirections[static_cast<std::size_t>(dir_)].dx;
       p.y += frac * kGridDirections[static_cast<std::size_t>(dir_)].dy;
@@ -321,7 +321,7 @@ Plan build_plan(Json& document, const std::string& file, const MapRef& map, doub
   Plan plan;
   plan.agents.reserve(h.agents);
   plan.map = map;
-  plan.model = Model{import_defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt,
+  plan.model = Model{defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt,
                      h.model == ActionModel::mapf_t ? dt_s : 0.0};
   plan.planner = Json{{"imported", "lorr"},
                       {"version", generation_name(h.generation)},
@@ -332,7 +332,7 @@ Plan build_plan(Json& document, const std::string& file, const MapRef& map, doub
   if (h.generation == LorrGeneration::y2026) plan.planner["agentMaxCounter"] = h.max_count;
   long long total_ticks = 0;
   std::size_t total_states = 0;
-  std::vector<Pose> poses;
+  std::vector<TickPose> poses;
   for (std::size_t i = 0; i < h.agents; ++i) {
     const JsonCursor start = starts[i];
     start.array_size(2);
@@ -403,4 +403,4 @@ bool lorr_recognises(std::string_view head) {
           head.find("\"MAPF\"") != std::string_view::npos);
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -7,7 +7,7 @@
 
 #include "mapfkc/base/input_error.hpp"
 
-namespace mapfkc::lorr {
+namespace mapfkc::import::lorr {
 namespace {
 
 constexpr long long kMaxTick = std::numeric_limits<int>::max();
@@ -327,4 +327,4 @@ RunTasks read_run_tasks(const JsonCursor& root, TaskLayout layout, std::size_t a
   return run;
 }
 
-}  // namespace mapfkc::lorr
+}  // namespace mapfkc::import::lorr

@@ -11,7 +11,7 @@
 #include "mapfkc/format/json_cursor.hpp"
 #include "mapfkc/format/run_tasks.hpp"
 
-namespace mapfkc::lorr {
+namespace mapfkc::import::lorr {
 
 enum class TaskLayout {
   y2023,  // tasks [id, row, col]; events per agent [task, tick, "assigned"|"finished"]
@@ -25,4 +25,4 @@ enum class TaskLayout {
 RunTasks read_run_tasks(const JsonCursor& root, TaskLayout layout, std::size_t agents,
                         const Grid& grid, double tick_s);
 
-}  // namespace mapfkc::lorr
+}  // namespace mapfkc::import::lorr

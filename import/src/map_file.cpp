@@ -7,7 +7,7 @@
 #include "mapfkc/import/libmrp_import.hpp"
 #include "xml_input.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 MapFileKind map_file_kind(std::string_view text) {
   const std::string_view head = trim(without_utf8_bom(text).substr(0, 256));
@@ -53,4 +53,4 @@ MapRef read_map_file(const std::filesystem::path& path) {
   return map;
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

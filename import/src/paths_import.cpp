@@ -12,7 +12,7 @@
 #include "mapfkc/import/classical_path.hpp"
 #include "mapfkc/import/importer.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 /// Walks one line, failing at the column it stopped at.
@@ -90,8 +90,7 @@ Plan parse_agent_paths(std::string_view text, const std::string& file, const Map
   }
   Plan plan;
   plan.map = map;
-  plan.model =
-      Model{import_defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
+  plan.model = Model{defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
   plan.planner = Json{{"imported", "paths"},
                       {"file", std::filesystem::path(file).filename().string()},
                       {"dt", dt_s}};
@@ -132,4 +131,4 @@ bool looks_like_agent_paths(std::string_view head) {
   return trim(head).rfind("Agent ", 0) == 0 && head.find("->") != std::string_view::npos;
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -6,7 +6,7 @@
 
 #include "mapfkc/format/model.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 constexpr double kSameEpsilon = 1e-9;
@@ -96,4 +96,4 @@ std::vector<State> section_states(const std::vector<Section>& sections,
   return states;
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -13,7 +13,7 @@
 #include "mapfkc/import/classical_path.hpp"
 #include "mapfkc/import/importer.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 namespace {
 
 /// Each move becomes at most four states (a stop, a turn, a start, an arrival).
@@ -211,8 +211,7 @@ Plan parse_tracker_solution(std::string_view text, const std::string& file, cons
   }
   Plan plan;
   plan.map = map;
-  plan.model =
-      Model{import_defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
+  plan.model = Model{defaults::kClassicalRadius, 1.0 / dt_s, std::nullopt, std::nullopt, 0.0};
   plan.planner = Json{{"imported", "tracker"},
                       {"file", std::filesystem::path(file).filename().string()},
                       {"scen", std::filesystem::path(select.scen_name).filename().string()},
@@ -265,4 +264,4 @@ bool tracker_recognises(std::string_view head) {
   return letters;
 }
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

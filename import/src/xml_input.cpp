@@ -12,7 +12,7 @@
 #include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/text_lines.hpp"
 
-namespace mapfkc::xml {
+namespace mapfkc::import::xml {
 
 namespace {
 
@@ -215,4 +215,4 @@ Grid read_grid(const Document& document, const pugi::xml_node& map) {
   return Grid(std::move(rows));
 }
 
-}  // namespace mapfkc::xml
+}  // namespace mapfkc::import::xml

@@ -11,7 +11,7 @@
 
 #include "mapfkc/format/grid.hpp"
 
-namespace mapfkc::xml {
+namespace mapfkc::import::xml {
 
 /// A parsed document and the text it came from (for line/column of errors).
 struct Document {
@@ -48,4 +48,4 @@ int required_int(const Document& document, const pugi::xml_node& node, const cha
 /// Blocked cells become '@', free ones '.'.
 Grid read_grid(const Document& document, const pugi::xml_node& map);
 
-}  // namespace mapfkc::xml
+}  // namespace mapfkc::import::xml

@@ -10,7 +10,7 @@
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/number_text.hpp"
 
-namespace mapfkc::xml {
+namespace mapfkc::import::xml {
 namespace {
 
 constexpr double kJoinTolerance = 1e-6;  // m: a section starts where the one before ended
@@ -116,9 +116,9 @@ int agent_id(const pugi::xml_node& agent, int index) {
   return index;
 }
 
-}  // namespace mapfkc::xml
+}  // namespace mapfkc::import::xml
 
-namespace mapfkc::xml {
+namespace mapfkc::import::xml {
 
 ImportedAgent import_agent(const Document& document, const pugi::xml_node& agent_node, int index,
                            std::optional<Point> start, std::optional<Point> goal,
@@ -206,4 +206,4 @@ OpenedLog open_log(Document& document, std::string_view text, const std::string&
   return opened;
 }
 
-}  // namespace mapfkc::xml
+}  // namespace mapfkc::import::xml

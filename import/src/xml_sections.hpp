@@ -12,7 +12,7 @@
 #include "mapfkc/import/section_path.hpp"
 #include "xml_input.hpp"
 
-namespace mapfkc::xml {
+namespace mapfkc::import::xml {
 
 struct SectionList {
   std::vector<Section> sections;
@@ -73,4 +73,4 @@ ImportedAgent import_agent(const Document& document, const pugi::xml_node& agent
                            std::optional<double> start_heading, std::optional<double> goal_heading,
                            const Model& model);
 
-}  // namespace mapfkc::xml
+}  // namespace mapfkc::import::xml

@@ -27,7 +27,7 @@ std::string import_doc() {
       "  scen         MAPF Tracker: the MovingAI .scen with the starts and goals\n"
       "  scen_agents  MAPF Tracker: the number of agents (the first N of scen)\n\n"
       "Formats:\n";
-  for (const Importer& importer : importers()) {
+  for (const import::Importer& importer : import::importers()) {
     doc += "  " + std::string(importer.name) + ": ";
     for (char c : importer.summary) doc += c == '\n' ? std::string("\n    ") : std::string(1, c);
     doc += "\n";
@@ -49,8 +49,8 @@ void bind_import(py::module_& m) {
         std::optional<Plan> plan;
         {
           py::gil_scoped_release release;
-          const Importer& importer =
-              kind == "auto" ? detect_importer(path) : find_importer(kind, "kind");
+          const import::Importer& importer =
+              kind == "auto" ? import::detect_importer(path) : import::find_importer(kind, "kind");
           // As the CLI refuses flags its format does not read.
           refuse_unless(lorr_paths == "actual" || importer.name == "lorr", "lorr_paths",
                         "kind \"lorr\"");
@@ -63,13 +63,14 @@ void bind_import(py::module_& m) {
           if (scen_agents && *scen_agents < 1)
             throw InputError("scen_agents", "",
                              "must be a positive number, found " + std::to_string(*scen_agents));
-          ImportOptions options;
+          import::ImportOptions options;
           options.map = map;
           if (dt) {
-            check_timestep(*dt, "dt");
+            import::check_timestep(*dt, "dt");
             options.dt_s = dt;
           }
-          options.lorr_paths = lorr_paths == "planner" ? LorrPaths::planner : LorrPaths::actual;
+          options.lorr_paths =
+              lorr_paths == "planner" ? import::LorrPaths::planner : import::LorrPaths::actual;
           options.scen = scen;
           options.scen_agents = scen_agents;
           options.keyword_names = true;
@@ -89,7 +90,7 @@ void bind_import(py::module_& m) {
       "detect_format",
       [](const fs::path& path) {
         py::gil_scoped_release release;
-        return std::string(detect_importer(path).name);
+        return std::string(import::detect_importer(path).name);
       },
       py::arg("path"),
       "The format kind=\"auto\" reads `path` as (the first importer that recognises it);\n"
@@ -99,7 +100,8 @@ void bind_import(py::module_& m) {
       "import_formats",
       [] {
         std::vector<std::string> names;
-        for (const Importer& importer : importers()) names.emplace_back(importer.name);
+        for (const import::Importer& importer : import::importers())
+          names.emplace_back(importer.name);
         return names;
       },
       "The kinds import_plan() reads, in the order \"auto\" tries them");

@@ -13,9 +13,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    mapfkc::ImportOptions options;
+    mapfkc::import::ImportOptions options;
     options.map = argv[2];
-    const mapfkc::Plan plan = mapfkc::find_importer("eecbs").read(argv[1], options);
+    const mapfkc::Plan plan = mapfkc::import::find_importer("eecbs").read(argv[1], options);
     const mapfkc::Report report = mapfkc::validator::validate(plan);
     std::cout << (report.valid ? "feasible: " : "infeasible: ") << report.agents << " agents\n";
     return report.valid ? 0 : 1;

@@ -35,10 +35,10 @@ std::string data_file(const std::string& name) {
 
 Plan imported(const std::string& kind, const std::string& file, const std::string& map,
               const std::string& scen = "") {
-  ImportOptions options;
+  import::ImportOptions options;
   if (!map.empty()) options.map = data_file(map);
   if (!scen.empty()) options.scen = data_file(scen);
-  return find_importer(kind).read(data_file(file), options);
+  return import::find_importer(kind).read(data_file(file), options);
 }
 
 std::string refusal(const Plan& plan) {

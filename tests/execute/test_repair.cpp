@@ -15,9 +15,10 @@ using namespace mapfkc::test;
 namespace {
 
 Plan lacam(const std::string& name, const std::string& map = "open4.map") {
-  ImportOptions options;
+  import::ImportOptions options;
   options.map = std::string(MAPFKC_TEST_DATA) + "/execute/" + map;
-  return find_importer("lacam").read(std::string(MAPFKC_TEST_DATA) + "/execute/" + name, options);
+  return import::find_importer("lacam").read(std::string(MAPFKC_TEST_DATA) + "/execute/" + name,
+                                             options);
 }
 
 std::vector<int> repaired_ids(const execute::ExecuteResult& r) {

@@ -4,6 +4,7 @@
 #include "mapfkc/import/aasipp_import.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 TEST_CASE("aasipp import: each agent's own model, in-place rotations, an agent without a path") {

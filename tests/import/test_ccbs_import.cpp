@@ -7,6 +7,7 @@
 #include "mapfkc/import/map_file.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 TEST_CASE("ccbs import: i is the row, j the column, unit speed, waits, the log's own map") {

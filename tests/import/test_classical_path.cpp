@@ -5,6 +5,7 @@
 #include "mapfkc/import/classical_path.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 
 TEST_CASE("import classical path: oriented cells turn over a timestep, moves follow the heading") {
   const std::vector<OrientedCell> path{{{0, 0}, 270}, {{0, 0}, 0},  {{1, 0}, 0},
@@ -24,7 +25,7 @@ TEST_CASE("import classical path: oriented cells turn over a timestep, moves fol
 }
 
 TEST_CASE("import classical path: sub-cell ticks write states at cell centres and changes only") {
-  std::vector<Pose> poses;
+  std::vector<TickPose> poses;
   for (int k = 0; k <= 8; ++k) poses.push_back({k * 0.25, 0.0, 0.0});
   poses.push_back(poses.back());  // a pause
   for (int k = 1; k <= 2; ++k) poses.push_back({2.0 + k * 0.25, 0.0, 0.0});
@@ -34,7 +35,7 @@ TEST_CASE("import classical path: sub-cell ticks write states at cell centres an
                                     {2.25, 2, 0, 0, 1}, {2.75, 2.5, 0, 0, 1}, {2.75, 2.5, 0, 0, 0}};
   CHECK(states == expected);
   // A quarter turn spread over four ticks is one turn; headless poses face their first move.
-  std::vector<Pose> turning;
+  std::vector<TickPose> turning;
   for (int k = 0; k <= 4; ++k) turning.push_back({0.0, 0.0, 22.5 * k});
   CHECK(pose_path_states(turning, 0.5) == std::vector<State>{{0, 0, 0, 0, 0}, {2, 0, 0, 90, 0}});
   CHECK(classical_path_states({{0, 0}, {0, 0}, {0, 1}}, 1.0).front().heading_deg == 90.0);

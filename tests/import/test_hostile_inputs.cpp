@@ -15,6 +15,7 @@
 #include "test_support.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 namespace {

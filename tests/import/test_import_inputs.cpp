@@ -9,6 +9,7 @@
 #include "test_support.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using mapfkc::test::expect_input_error;
 using mapfkc::test::ScratchDir;
 

@@ -4,6 +4,7 @@
 #include "mapfkc/import/importer.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 TEST_CASE("importer registry: --import auto recognises each format by its content") {

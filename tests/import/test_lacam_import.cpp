@@ -11,6 +11,7 @@
 #include "validator/plan_builder.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 
 namespace {
 
@@ -33,7 +34,7 @@ std::string import_error(const std::string& text) {
 TEST_CASE("validator lacam import: a classical plan becomes speed jumps, instant turns and waits") {
   const Plan plan = read_lacam_solution(kData + "lacam_small.txt", small_map(), 1.0);
   REQUIRE(plan.agents.size() == 3);
-  CHECK(plan.model.radius_m == import_defaults::kClassicalRadius);
+  CHECK(plan.model.radius_m == import::defaults::kClassicalRadius);
   CHECK(plan.model.v_max == 1.0);
   CHECK_FALSE(plan.model.a_max.has_value());
   CHECK_FALSE(plan.model.d_max.has_value());

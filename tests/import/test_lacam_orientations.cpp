@@ -9,6 +9,7 @@
 #include "mapfkc/import/lacam_import.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 
 namespace {
 

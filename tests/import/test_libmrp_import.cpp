@@ -6,6 +6,7 @@
 #include "mapfkc/import/map_file.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 TEST_CASE(
@@ -13,7 +14,7 @@ TEST_CASE(
   const Plan plan = read_lmrp_schedule(import_data("libmrp/schedule.yaml"),
                                        import_data("libmrp/input.yaml"), 1.0);
   CHECK(plan.model ==
-        Model{import_defaults::kClassicalRadius, 1.0, std::nullopt, std::nullopt, 0.0});
+        Model{import::defaults::kClassicalRadius, 1.0, std::nullopt, std::nullopt, 0.0});
   CHECK(plan.map.embedded());
   CHECK(plan.map.grid.rows() == std::vector<std::string>{".....", ".@.@.", "....."});
   REQUIRE(plan.agents.size() == 3);

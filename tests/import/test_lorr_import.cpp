@@ -10,6 +10,7 @@
 #include "mapfkc/import/lorr_import.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 
 namespace {
 
@@ -41,7 +42,7 @@ std::string minimal(const std::string& model, const std::string& path,
 TEST_CASE(
     "import lorr: 2023 MAPF_T replays F, R and C from the start with quarter turns per tick") {
   const Plan plan = read("lorr_2023.json");
-  CHECK(plan.model.radius_m == import_defaults::kClassicalRadius);
+  CHECK(plan.model.radius_m == import::defaults::kClassicalRadius);
   CHECK(plan.model.v_max == 1.0);
   CHECK_FALSE(plan.model.a_max.has_value());
   CHECK_FALSE(plan.model.d_max.has_value());

@@ -13,6 +13,7 @@
 #include "mapfkc/validator/validator.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 
 namespace {
 

@@ -4,6 +4,7 @@
 #include "mapfkc/import/map_file.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 TEST_CASE("map file: MovingAI, XML grid and libMultiRobotPlanning YAML give the same grid") {

@@ -11,6 +11,7 @@
 #include "test_support.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 namespace {

@@ -6,6 +6,7 @@
 #include "mapfkc/import/paths_import.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 namespace {
@@ -16,7 +17,7 @@ TEST_CASE("eecbs paths import: (row,col) cells, waits repeat the cell, feasible 
   const Plan plan = read_agent_paths(import_data("eecbs/paths.txt"), grid(), 1.0);
   REQUIRE(plan.agents.size() == 3);
   CHECK(plan.model ==
-        Model{import_defaults::kClassicalRadius, 1.0, std::nullopt, std::nullopt, 0.0});
+        Model{import::defaults::kClassicalRadius, 1.0, std::nullopt, std::nullopt, 0.0});
   CHECK(plan.agents[0].goal == Point{4, 0});                         // (0,4): row 0, column 4
   CHECK(plan.agents[1].states[1] == State{2.0, 4, 2, 180, 0.0});     // waits two steps, facing west
   CHECK(plan.agents[2].states.back() == State{6.0, 2, 2, 90, 0.0});  // then one step south

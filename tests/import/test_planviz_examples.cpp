@@ -13,6 +13,7 @@
 #include "test_support.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 namespace {

@@ -17,6 +17,7 @@
 #include "test_support.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 using namespace mapfkc::test;
 
 namespace {
@@ -77,13 +78,13 @@ TEST_CASE("22.3 eecbs and libmrp: corner following is legal at radius sqrt(2)/4"
   write_file(dir / "g.map", "type octile\nheight 2\nwidth 2\nmap\n..\n..\n");
   write_file(dir / "paths.txt", "Agent 0: (0,1)->(1,1)->\nAgent 1: (0,0)->(0,1)->\n");
   const Plan paths = read_agent_paths(dir / "paths.txt", read_map_file(dir / "g.map"), 1.0);
-  CHECK(paths.model.radius_m == import_defaults::kClassicalRadius);
+  CHECK(paths.model.radius_m == import::defaults::kClassicalRadius);
   CHECK(violation_types(paths).empty());
   write_file(dir / "s.yaml",
              "schedule:\n  agent0:\n    - {x: 1, y: 0, t: 0}\n    - {x: 1, y: 1, t: 1}\n"
              "  agent1:\n    - {x: 0, y: 0, t: 0}\n    - {x: 1, y: 0, t: 1}\n");
   const Plan lmrp = read_lmrp_schedule(dir / "s.yaml", dir / "g.map", 1.0);
-  CHECK(lmrp.model.radius_m == import_defaults::kClassicalRadius);
+  CHECK(lmrp.model.radius_m == import::defaults::kClassicalRadius);
   CHECK(violation_types(lmrp).empty());
 }
 

@@ -3,6 +3,7 @@
 #include "mapfkc/import/section_path.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 
 TEST_CASE("section path: headings y-up become mapfkc's, moves face their travel") {
   CHECK(heading_from_y_up(90) == 270);

@@ -10,6 +10,7 @@
 #include "mapfkc/import/tracker_import.hpp"
 
 using namespace mapfkc;
+using namespace mapfkc::import;
 
 namespace {
 
@@ -33,7 +34,7 @@ std::string error_of(const std::string& text, std::optional<int> agents = std::n
 TEST_CASE("import tracker: run-length moves from the scenario's starts, u = row + 1, d = row - 1") {
   const Plan plan =
       read_tracker_solution(kData + "tracker.txt", lorr_map(), kData + "lorr-even-1.scen", {}, 1.0);
-  CHECK(plan.model.radius_m == import_defaults::kClassicalRadius);
+  CHECK(plan.model.radius_m == import::defaults::kClassicalRadius);
   CHECK(plan.model.turn_time_s == 0.0);
   REQUIRE(plan.agents.size() == 3);
   // "d2l" from (4, 1): to row 0 (Tracker's d is row - 1), then two cells left,

@@ -14,7 +14,7 @@
 #include "mapfkc/format/map_ref.hpp"
 #include "mapfkc/format/plan.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 /// The log as a mapfkc plan, each agent with its own model where they
 /// differ: radius `size`, v_max `movespeed`, a_max and d_max unlimited,
@@ -33,4 +33,4 @@ Plan read_aasipp_log(const std::filesystem::path& path,
 /// True when `head` looks like an AA-SIPP-m log.
 bool looks_like_aasipp_log(std::string_view head);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -14,7 +14,7 @@
 #include "mapfkc/format/map_ref.hpp"
 #include "mapfkc/format/plan.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 /// CCBS's default agent radius, sqrt(2)/4 (its CN_AGENT_SIZE).
 inline constexpr double kCcbsRadius = std::numbers::sqrt2 / 4.0;
@@ -36,4 +36,4 @@ Plan read_ccbs_log(const std::filesystem::path& path,
 /// True when `head` looks like a Continuous-CBS log.
 bool looks_like_ccbs_log(std::string_view head);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -11,16 +11,16 @@
 #include "mapfkc/format/grid.hpp"
 #include "mapfkc/format/plan.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 /// The agent at one tick: a position in metres (a cell centre, or between
 /// two for formats with sub-cell ticks) and, for formats that carry it, the
 /// heading in degrees.
-struct Pose {
+struct TickPose {
   double x = 0.0;
   double y = 0.0;
   std::optional<double> heading_deg;
-  friend bool operator==(const Pose&, const Pose&) = default;
+  friend bool operator==(const TickPose&, const TickPose&) = default;
 };
 
 /// `poses[k]` is the agent at time k·tick_s (size ≥ 1). Either every pose has
@@ -39,7 +39,7 @@ struct Pose {
 /// memory; only checks made per state, like a speed over the limit, count
 /// it once rather than once per cell).
 enum class StraightRuns { per_cell, one_piece };
-std::vector<State> pose_path_states(const std::vector<Pose>& poses, double tick_s,
+std::vector<State> pose_path_states(const std::vector<TickPose>& poses, double tick_s,
                                     StraightRuns runs = StraightRuns::per_cell);
 
 /// `path[k]` is the agent's cell at timestep k (k = 0 … size−1, size ≥ 1);
@@ -55,4 +55,4 @@ struct OrientedCell {
 };
 std::vector<State> oriented_path_states(const std::vector<OrientedCell>& path, double dt_s);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -13,10 +13,10 @@
 
 #include "mapfkc/format/plan.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 /// Import defaults and tolerances, in one place (docs/formats.md, "Imported plans").
-namespace import_defaults {
+namespace defaults {
 inline constexpr double kDt = 1.0;      // s per timestep (or per action) unless --dt says
 inline constexpr double kMinDt = 1e-6;  // s; shorter timesteps are refused
 inline constexpr double kMaxDt = 1e6;   // s; longer ones too (speeds would underflow)
@@ -24,7 +24,7 @@ inline constexpr double kMaxDt = 1e6;   // s; longer ones too (speeds would unde
 /// following allowed) keep free of overlaps at unit speed: two agents turning
 /// a corner one cell apart come no closer than sqrt(1/2), twice this radius.
 inline constexpr double kClassicalRadius = 0.35355339059327373;  // sqrt(2)/4 m
-}  // namespace import_defaults
+}  // namespace defaults
 
 /// Which of a LoRR file's two action lists to import.
 enum class LorrPaths { actual, planner };
@@ -44,7 +44,7 @@ struct ImportOptions {
   /// Messages name the options as Python's keywords (`map=FILE`) rather
   /// than as the command line's flags (`--map FILE`).
   bool keyword_names = false;
-  double dt_or_default() const { return dt_s.value_or(import_defaults::kDt); }
+  double dt_or_default() const { return dt_s.value_or(defaults::kDt); }
 };
 
 /// InputError naming `where` unless dt is within [kMinDt, kMaxDt] seconds.
@@ -75,4 +75,4 @@ const Importer& detect_importer(const std::filesystem::path& file);
 /// looks like none of the files mapfkc knows.
 std::optional<std::string> foreign_file_hint(const std::filesystem::path& file);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -14,10 +14,10 @@
 #include "mapfkc/format/map_ref.hpp"
 #include "mapfkc/format/plan.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 /// The classical plan as a mapfkc plan. Its model is the classical one:
-/// radius import_defaults::kClassicalRadius, v_max 1/dt, a_max and d_max
+/// radius defaults::kClassicalRadius, v_max 1/dt, a_max and d_max
 /// unlimited, turn_time 0 (dt when the file writes orientations), so that
 /// the validator judges it against the real limits given on its command line.
 /// Without orientations a turn falls in the wait before the next move when
@@ -37,4 +37,4 @@ Plan read_lacam_solution(const std::filesystem::path& path, const MapRef& map, d
 /// the header has none or the text is not a lacam header.
 std::optional<std::string> lacam_map_file(std::string_view text);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -14,7 +14,7 @@
 #include "mapfkc/format/map_ref.hpp"
 #include "mapfkc/format/plan.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 struct LmrpAgent {
   std::string name;  // "agentN"
@@ -34,7 +34,7 @@ LmrpInput parse_lmrp_input(std::string_view text, const std::string& file);
 LmrpInput read_lmrp_input(const std::filesystem::path& path);
 
 /// The schedule as a mapfkc plan with the classical model (radius
-/// import_defaults::kClassicalRadius: vertex and swap conflicts forbidden, following allowed;
+/// defaults::kClassicalRadius: vertex and swap conflicts forbidden, following allowed;
 /// v_max 1/dt, a_max and d_max unlimited, turn_time 0). `agents` (from the
 /// input file, may be empty) give each agent's start and goal. An agent whose
 /// schedule is empty (`agentN: []`, libMultiRobotPlanning's mark of an agent
@@ -53,4 +53,4 @@ Plan read_lmrp_schedule(const std::filesystem::path& path, const std::filesystem
 /// True when `head` looks like a libMultiRobotPlanning schedule.
 bool looks_like_lmrp_schedule(std::string_view head);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -14,13 +14,13 @@
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/import/importer.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 /// What a LoRR file says about its own rules, for the plan's metadata.
 enum class LorrGeneration { y2023, y2024, y2026 };
 
 /// The plan under the start-kit's own assumptions: radius
-/// import_defaults::kClassicalRadius, v_max 1/dt, a_max and d_max unlimited,
+/// defaults::kClassicalRadius, v_max 1/dt, a_max and d_max unlimited,
 /// turn_time dt for "MAPF_T" (a quarter turn per action) and 0 for "MAPF".
 /// One action (a cell forward or a quarter turn) lasts dt seconds; in 2026
 /// files a tick lasts dt/agentMaxCounter. InputError with the JSON pointer
@@ -33,4 +33,4 @@ Plan read_lorr_output(const std::filesystem::path& path, const MapRef& map, doub
 /// True when the first bytes look like a LoRR output file.
 bool lorr_recognises(std::string_view head);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

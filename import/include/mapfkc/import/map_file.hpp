@@ -9,7 +9,7 @@
 
 #include "mapfkc/format/map_ref.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 enum class MapFileKind { movingai, xml_grid, lmrp_yaml };
 
@@ -21,4 +21,4 @@ MapFileKind map_file_kind(std::string_view text);
 /// it); the others are embedded in the plan. InputError as each reader says.
 MapRef read_map_file(const std::filesystem::path& path);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

@@ -11,10 +11,10 @@
 #include "mapfkc/format/map_ref.hpp"
 #include "mapfkc/format/plan.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 /// The paths as a mapfkc plan with the classical model (radius
-/// import_defaults::kClassicalRadius: vertex and swap conflicts forbidden, following allowed; v_max
+/// defaults::kClassicalRadius: vertex and swap conflicts forbidden, following allowed; v_max
 /// 1/dt, a_max and d_max unlimited, turn_time 0); each agent's goal is its
 /// last cell. InputError ("line L, column C") on other line shapes, a
 /// repeated agent, a jump of more than one cell, a cell outside the map.
@@ -25,4 +25,4 @@ Plan read_agent_paths(const std::filesystem::path& path, const MapRef& map, doub
 /// True when `head` starts like such a paths file.
 bool looks_like_agent_paths(std::string_view head);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

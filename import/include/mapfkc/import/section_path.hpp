@@ -11,7 +11,7 @@
 #include "mapfkc/format/grid.hpp"
 #include "mapfkc/format/plan.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 /// One section: from `from` to `to` in `duration_s` seconds; `from == to` is
 /// a wait or an in-place rotation.
@@ -41,4 +41,4 @@ std::vector<State> section_states(const std::vector<Section>& sections,
                                   std::optional<double> start_heading,
                                   std::optional<double> final_heading);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import

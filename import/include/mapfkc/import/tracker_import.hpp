@@ -16,7 +16,7 @@
 #include "mapfkc/format/movingai.hpp"
 #include "mapfkc/format/plan.hpp"
 
-namespace mapfkc {
+namespace mapfkc::import {
 
 /// Which row of a results CSV to take: the one whose agents column equals
 /// `agents` (when given) and whose scen_type/type_id match `scen_name`
@@ -26,7 +26,7 @@ struct TrackerSelection {
   std::string scen_name;
 };
 
-/// The classical plan (radius import_defaults::kClassicalRadius, v_max 1/dt,
+/// The classical plan (radius defaults::kClassicalRadius, v_max 1/dt,
 /// unlimited acceleration, turn_time 0). InputError ("line L, column C") on
 /// unknown letters, a count of agents that disagrees with the scenario, no
 /// matching row, or a move off the map.
@@ -40,4 +40,4 @@ Plan read_tracker_solution(const std::filesystem::path& path, const MapRef& map,
 /// True for a results CSV or for text made only of run-length motions.
 bool tracker_recognises(std::string_view head);
 
-}  // namespace mapfkc
+}  // namespace mapfkc::import
