@@ -12,3 +12,7 @@ target_include_directories(mapfkc_execute PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRE
 # The swept-cell geometry and the free space come from the planner.
 target_link_libraries(mapfkc_execute PUBLIC mapfkc::format PRIVATE mapfkc::planner)
 mapfkc_warnings(mapfkc_execute)
+# A user drives plans through these; the cell orders, the source's timing
+# and the stop profiles are the executor's own (cmake/install.cmake).
+set_target_properties(mapfkc_execute PROPERTIES
+  MAPFKC_PUBLIC_HEADERS "executor.hpp;repair.hpp;footprint.hpp")

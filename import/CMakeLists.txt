@@ -23,3 +23,7 @@ target_link_libraries(mapfkc_import PUBLIC mapfkc::format)
 # The foreign-format parsers stay private: no public header includes them.
 target_link_libraries(mapfkc_import PRIVATE yaml-cpp pugixml::pugixml)
 mapfkc_warnings(mapfkc_import)
+# Every importer and the grid-path writer are public; the section timing
+# the XML importers share is their own.
+set_target_properties(mapfkc_import PROPERTIES MAPFKC_PUBLIC_HEADERS
+  "importer.hpp;map_file.hpp;classical_path.hpp;lacam_import.hpp;lorr_import.hpp;tracker_import.hpp;libmrp_import.hpp;ccbs_import.hpp;aasipp_import.hpp;paths_import.hpp")

@@ -10,7 +10,7 @@
 
 #include "mapfkc/base/input_error.hpp"
 
-namespace mapfkc::review {
+namespace mapfkc {
 namespace fs = std::filesystem;
 
 namespace {
@@ -120,4 +120,4 @@ void TemporaryFolder::commit() {
   removed_on_signal_.reset();
 }
 
-}  // namespace mapfkc::review
+}  // namespace mapfkc

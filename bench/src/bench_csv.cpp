@@ -159,7 +159,7 @@ struct CsvRows {
 
 CsvRows parse_rows(std::string_view text, const std::string& file) {
   if (text.empty()) {
-    throw InputError(file, "line 1", "empty file: expected the bench CSV header");
+    throw InputError(file, text_location(1), "empty file: expected the bench CSV header");
   }
   const std::size_t end = std::min(text.find('\n'), text.size());
   std::string_view header = text.substr(0, end);

@@ -11,7 +11,7 @@
 
 #include "mapfkc/base/file_io.hpp"
 
-namespace mapfkc::review {
+namespace mapfkc {
 
 class TemporaryFolder {
  public:
@@ -40,4 +40,4 @@ class TemporaryFolder {
   std::optional<FolderRemovedOnSignal> removed_on_signal_;  // until committed
 };
 
-}  // namespace mapfkc::review
+}  // namespace mapfkc

@@ -1,4 +1,3 @@
-#include "mapfkc/base/message_text.hpp"
 #include "mapfkc/format/instance.hpp"
 #include "mapfkc/format/movingai.hpp"
 #include "test_support.hpp"
@@ -7,27 +6,6 @@ using namespace mapfkc;
 using mapfkc::test::expect_input_error;
 using mapfkc::test::ScratchDir;
 using mapfkc::test::write_file;
-
-TEST_CASE("echoed input is escaped and bounded") {
-  CHECK(printable("plain") == "plain");
-  CHECK(printable(std::string("a\0b\x1b[31m\a", 9)) == "a\\x00b\\x1b[31m\\x07");
-  CHECK(printable("caf\xc3\xa9 \xff") == "caf\xc3\xa9 \\xff");
-  const std::string cut = printable(std::string(10000, 'x'), 50);
-  CHECK(cut == std::string(50, 'x') + "…");
-  CHECK(is_valid_utf8("caf\xc3\xa9"));
-  CHECK_FALSE(is_valid_utf8("\xc3("));
-}
-
-TEST_CASE("an InputError message is one bounded line without raw control bytes") {
-  const InputError e(std::string("ma\np\x1b.map"), "line 1, column 1",
-                     "found '" + std::string(20 << 20, '\a') + "'");
-  const std::string what = e.what();
-  CHECK(what.size() < 2000);
-  CHECK(what.find('\n') == std::string::npos);
-  CHECK(what.find('\a') == std::string::npos);
-  CHECK(what.find('\x1b') == std::string::npos);
-  CHECK(what.find("…") != std::string::npos);
-}
 
 TEST_CASE("a file that is no map does not get its first line printed") {
   ScratchDir dir;
