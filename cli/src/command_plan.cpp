@@ -178,9 +178,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                   "Not the paper's: W >= 1 runs each agent's search as weighted A* (f = g + W h);\n"
                   "each agent arrives at most W times as late as it could against the agents\n"
                   "planned before it, in far fewer expansions (1 = the paper's optimal search;\n"
-                  "recorded in the plan's \"planner\"). For large fleets: 1000 agents on Map3\n"
-                  "take 202 s at 1, 19.5 s at 3 (sum of costs +6 %), 9.8 s at 5 (+18 %); see\n"
-                  "docs/performance.md")
+                  "recorded in the plan's \"planner\"). For large fleets W = 3 plans about ten\n"
+                  "times faster for 6 % more sum of costs, W = 5 twenty times for 18 % (1000\n"
+                  "agents on Map3; docs/performance.md)")
       ->check(CLI::Range(1.0, planner::kMaxSuboptimality))
       ->capture_default_str();
   cmd->add_flag("--stats", flags->stats,

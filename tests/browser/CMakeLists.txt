@@ -13,11 +13,10 @@ set_tests_properties(browser.review_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 
 add_executable(replay_positions replay_positions.cpp)
 target_link_libraries(replay_positions PRIVATE mapfkc::validator mapfkc::format)
 mapfkc_warnings(replay_positions)
-# The issue's 1000 agents in the Release build only. Planning them at fixed
-# speed takes about 30 s there but 198 s with a Debug build's planner (3.4 s
-# for 200 agents; measured at 19:40 UTC on 2026-12-17 under load, see
-# docs/performance.md) and several times the Release time under the
-# sanitizers, which CI (.ci/run) also runs the whole suite in. Those builds
+# 1000 agents in the Release build only: a Debug build's planner takes about
+# six times as long to plan them at fixed speed, the sanitizers' several
+# times (docs/performance.md has the figures), and CI (.ci/run) runs the
+# whole suite in both. Those builds
 # replay 250 agents: every check stays (positions against the validator,
 # load time, frame rate, seek, follow, the summary), and 250 is above the
 # 200 agents up to which `report` writes a video by default and gives more

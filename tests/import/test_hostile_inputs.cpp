@@ -29,7 +29,7 @@ std::string lorr_error(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("26.1 lorr: paths beyond teamSize, fewer starts, and teamSize 0, are refused") {
+TEST_CASE("lorr: paths beyond teamSize, fewer starts, and teamSize 0, are refused") {
   // The start-kit's 2023 layout; teamSize 1 but two (colliding) paths.
   const std::string two_paths =
       "{\"actionModel\":\"MAPF_T\",\"teamSize\":1,\"start\":[[2,0,\"E\"]],"
@@ -54,7 +54,7 @@ TEST_CASE("26.1 lorr: paths beyond teamSize, fewer starts, and teamSize 0, are r
   CHECK(contains(lorr_error(none), "/teamSize: must be between 1 and"));
 }
 
-TEST_CASE("26.2 ccbs: task agents missing from <log> come back without a path") {
+TEST_CASE("ccbs: task agents missing from <log> come back without a path") {
   const std::string map = import_data("import_grid.map");
   const Plan plan = read_ccbs_log(import_data("ccbs/missing_agent.xml"), map);
   REQUIRE(plan.agents.size() == 3);
@@ -71,7 +71,7 @@ TEST_CASE("26.2 ccbs: task agents missing from <log> come back without a path") 
       "the log has no <agent>"));
 }
 
-TEST_CASE("26.3 libmrp: input agents missing from schedule come back without a path") {
+TEST_CASE("libmrp: input agents missing from schedule come back without a path") {
   const Plan plan =
       read_lmrp_schedule(import_data("libmrp/partial.yaml"), import_data("libmrp/input.yaml"), 1.0);
   REQUIRE(plan.agents.size() == 3);
@@ -87,7 +87,7 @@ TEST_CASE("26.3 libmrp: input agents missing from schedule come back without a p
                  "the schedule has no agents"));
 }
 
-TEST_CASE("26.7 xml: coordinates, times and speeds beyond a plan's bounds are refused") {
+TEST_CASE("xml: coordinates, times and speeds beyond a plan's bounds are refused") {
   const MapRef map = read_map_file(import_data("import_grid.map"));
   auto log = [](const std::string& section) {
     return "<root><agent start_i='0' start_j='0' goal_i='0' goal_j='1'/><log><agent number='0'>"
@@ -114,7 +114,7 @@ TEST_CASE("26.7 xml: coordinates, times and speeds beyond a plan's bounds are re
                  "a coordinate beyond a plan's limit"));
 }
 
-TEST_CASE("26.8 xml: the agent limit applies to CCBS and AA-SIPP-m logs") {
+TEST_CASE("xml: the agent limit applies to CCBS and AA-SIPP-m logs") {
   const MapRef map = read_map_file(import_data("import_grid.map"));
   std::string many = "<root><log>";
   for (std::size_t k = 0; k <= limits::kMaxAgents; ++k) {
@@ -133,7 +133,7 @@ TEST_CASE("26.8 xml: the agent limit applies to CCBS and AA-SIPP-m logs") {
                  "more agents than the limit of 100000"));
 }
 
-TEST_CASE("26.16 tracker: a scenario for another map is refused") {
+TEST_CASE("tracker: a scenario for another map is refused") {
   ScratchDir dir;
   std::string scen = "version 1\n";
   for (int k = 0; k < 3; ++k) scen += "0\tbig.map\t999\t999\t0\t2\t1\t3\t2\n";
@@ -144,7 +144,7 @@ TEST_CASE("26.16 tracker: a scenario for another map is refused") {
   CHECK_MESSAGE(contains(message, "the scenario is for a 999x999 map, --map is 5x4"), message);
 }
 
-TEST_CASE("26.18 libmrp: a 49-million-step gap is one wait, read without expanding it") {
+TEST_CASE("libmrp: a 49-million-step gap is one wait, read without expanding it") {
   const Plan plan =
       read_lmrp_schedule(import_data("libmrp/gap.yaml"), import_data("import_grid.map"), 1.0);
   REQUIRE(plan.agents.size() == 1);
@@ -160,7 +160,7 @@ TEST_CASE("26.18 libmrp: a 49-million-step gap is one wait, read without expandi
                  "beyond a plan's limit"));
 }
 
-TEST_CASE("26.19 auto: a CCBS kinematic log with size and movespeed is read as CCBS") {
+TEST_CASE("auto: a CCBS kinematic log with size and movespeed is read as CCBS") {
   ScratchDir dir;
   write_file(dir / "kin.xml",
              "<root><log><agent number='0' size='0.3' movespeed='1'><path duration='2'>"
@@ -170,8 +170,8 @@ TEST_CASE("26.19 auto: a CCBS kinematic log with size and movespeed is read as C
   CHECK(detect_importer(import_data("aasipp/log.xml")).name == "aasipp");
 }
 
-TEST_CASE("26.17 xml: elements no importer reads are refused before the DOM is built") {
-  // 40 MB of `<a/>` took 749 MB as a DOM; now refused after a scan of the text.
+TEST_CASE("xml: elements no importer reads are refused before the DOM is built") {
+  // A DOM of 40 MB of `<a/>` is many times the text; refused after a scan of it.
   std::string log = "<root><agent start_i='0' start_j='0' goal_i='0' goal_j='1'/><log>";
   for (int k = 0; k < 1000001; ++k) log += "<a/>";
   log += "</log></root>";

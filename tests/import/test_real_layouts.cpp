@@ -32,7 +32,7 @@ std::vector<double> ends_of(const Plan& plan) {
 
 }  // namespace
 
-TEST_CASE("22.1 tracker: u is row + 1, as the Tracker's server and PlanViz read it") {
+TEST_CASE("tracker: u is row + 1, as the Tracker's server and PlanViz read it") {
   // Tracker's solution strings (mapf-tracker server: submitted u/d are
   // swapped before its validator, whose u is y - 1). From (1, 0) on a 3x3
   // grid "u" reaches row 1 and "d" from (1, 2) reaches row 1.
@@ -49,7 +49,7 @@ TEST_CASE("22.1 tracker: u is row + 1, as the Tracker's server and PlanViz read 
   CHECK(violation_types(plan).empty());  // both reach their goals
 }
 
-TEST_CASE("22.2 ccbs: sections under <hplevel> with length (CCBS_Focal, CCBS-graphs, CCBS-kc)") {
+TEST_CASE("ccbs: sections under <hplevel> with length (CCBS_Focal, CCBS-graphs, CCBS-kc)") {
   const std::string map = import_data("import_grid.map");
   const Plan focal = read_ccbs_log(import_data("ccbs/focal_log.xml"), map);
   REQUIRE(focal.agents.size() == 2);
@@ -71,7 +71,7 @@ TEST_CASE("22.2 ccbs: sections under <hplevel> with length (CCBS_Focal, CCBS-gra
   CHECK(detect_importer(import_data("ccbs/kc_log.xml")).name == "ccbs");
 }
 
-TEST_CASE("22.3 eecbs and libmrp: corner following is legal at radius sqrt(2)/4") {
+TEST_CASE("eecbs and libmrp: corner following is legal at radius sqrt(2)/4") {
   // Agent 1 enters (0, 1) as agent 0 leaves it round the corner: legal for
   // EECBS/CBSH2-RTC/PBS/LNS and libMRP (vertex and swap conflicts only).
   ScratchDir dir;
@@ -88,7 +88,7 @@ TEST_CASE("22.3 eecbs and libmrp: corner following is legal at radius sqrt(2)/4"
   CHECK(violation_types(lmrp).empty());
 }
 
-TEST_CASE("22.4 and 26.23: a UTF-8 BOM is read, and recognised by auto, in every text format") {
+TEST_CASE("a UTF-8 BOM is read, and recognised by auto, in every text format") {
   // PlanViz commits its Tracker CSV with a BOM; Windows editors add one to any file.
   ScratchDir dir;
   write_file(dir / "m.map", kBom + "type octile\nheight 3\nwidth 5\nmap\n.....\n.@.@.\n.....\n");
@@ -109,7 +109,7 @@ TEST_CASE("22.4 and 26.23: a UTF-8 BOM is read, and recognised by auto, in every
   CHECK(detect_importer(dir / "s.yaml").name == "libmrp");
 }
 
-TEST_CASE("22.5 a MovingAI map without its type line (Kei18's mapf-visualizer tunnel.map)") {
+TEST_CASE("a MovingAI map without its type line (Kei18's mapf-visualizer tunnel.map)") {
   // tunnel.map starts at `height`, as lacam's own reader accepts.
   const MapRef map = read_map_file(import_data("tunnel_style.map"));
   CHECK(map.grid.width() == 5);
@@ -119,7 +119,7 @@ TEST_CASE("22.5 a MovingAI map without its type line (Kei18's mapf-visualizer tu
                  "does not begin with 'type <value>' or 'height <value>'"));
 }
 
-TEST_CASE("22.6 aasipp: the different_agent_sizes layout (task in <map>, <hplevel>, finish.x)") {
+TEST_CASE("aasipp: the different_agent_sizes layout (task in <map>, <hplevel>, finish.x)") {
   const Plan plan = read_aasipp_log(import_data("aasipp/old_log.xml"), std::nullopt);
   REQUIRE(plan.agents.size() == 2);
   CHECK(plan.model.radius_m == 0.5);  // agent 0 has no <size>: the writer's default
@@ -131,7 +131,7 @@ TEST_CASE("22.6 aasipp: the different_agent_sizes layout (task in <map>, <hpleve
   CHECK(detect_importer(import_data("aasipp/old_log.xml")).name == "aasipp");
 }
 
-TEST_CASE("22.7 an imported agent's cost is when it reaches its goal for good") {
+TEST_CASE("an imported agent's cost is when it reaches its goal for good") {
   // lacam pads every agent to the makespan: agent 0 arrives at t = 1, then waits.
   ScratchDir dir;
   write_file(dir / "m.map", "type octile\nheight 1\nwidth 4\nmap\n....\n");

@@ -8,7 +8,7 @@ mapfkc_test(test_render
 target_include_directories(test_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)
 target_include_directories(test_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
-# The benchmark of the issue (not a test): 300 agents on map3 at 1280x720.
+# A benchmark, not a test: 300 agents on map3 at 1280x720.
 add_executable(bench_render bench_render.cpp synthetic_plan.cpp)
 target_link_libraries(bench_render PRIVATE mapfkc::render mapfkc::validator ${OpenCV_LIBS})
 target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/render/src)

@@ -80,7 +80,7 @@ TEST_CASE("the heatmap's seconds are exact, whatever the plan's length") {
         doctest::Approx(0.03).epsilon(1e-12));
 
   // A legal wait of 9e8 s: the count is per motion piece, so this is as
-  // quick as a one-second wait (sampled every 0.05 s it took 14 minutes).
+  // quick as a one-second wait (sampled every 0.05 s it would be 1.8e10 samples).
   plan.agents[0].states = {{0, 1, 3, 0, 0}, {9e8, 1, 3, 0, 0}, {9e8 + 1, 2, 3, 0, 0}};
   CHECK(seconds_at(plan, HeatmapQuantity::occupancy, 1, 3) == 9e8 + 1);
   CHECK(seconds_at(plan, HeatmapQuantity::waiting, 1, 3) == 9e8);
