@@ -29,6 +29,12 @@ SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # (CI's Release, Debug, sanitizer and fuzz builds share most translation units).
 CCACHE := $(shell command -v ccache 2>/dev/null)
 LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
+# Paths relative to the checkout, and the build folder left out of the hash,
+# so that a fresh clone elsewhere (as CI makes one per run) reuses what an
+# earlier clone compiled; sources whose flags name the checkout (the test
+# data's path) still compile anew.
+export CCACHE_BASEDIR ?= $(CURDIR)
+export CCACHE_NOHASHDIR ?= true
 
 # The Python module is built for Debian's interpreter, whose packages
 # (pybind11, numpy, pytest) TEST_DEPS installs.
