@@ -17,7 +17,8 @@ add_library(mapfkc::review ALIAS mapfkc_review)
 
 # The page's CSS and script live as files in page/ and are compiled in as
 # string constants (mapfkc_review_page/page_assets.hpp).
-set(page_files ${CMAKE_CURRENT_SOURCE_DIR}/page/review.css ${CMAKE_CURRENT_SOURCE_DIR}/page/review.js
+set(page_files ${CMAKE_CURRENT_SOURCE_DIR}/page/review.css ${CMAKE_CURRENT_SOURCE_DIR}/page/number_text.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/page/review.js
   ${CMAKE_CURRENT_SOURCE_DIR}/page/replay_motion.js ${CMAKE_CURRENT_SOURCE_DIR}/page/replay_tasks.js
   ${CMAKE_CURRENT_SOURCE_DIR}/page/replay.js)
 set(page_header ${CMAKE_CURRENT_BINARY_DIR}/generated/mapfkc_review_page/page_assets.hpp)

@@ -17,6 +17,7 @@
   var rateSelect = document.getElementById("rate");
   var following = document.getElementById("following");
   var ctx = canvas.getContext("2d");
+  var fixed = window.mapfkcFixed;
 
   var motion = window.mapfkcMotion(data);
   var ids = motion.ids;
@@ -387,7 +388,7 @@
     if (followed >= 0 && tasks) drawErrands(followed);
     drawMinimap();
     slider.value = String(t);
-    clock.textContent = t.toFixed(2) + " s of " + end.toFixed(2) + " s";
+    clock.textContent = fixed(t, 2) + " s of " + fixed(end, 2) + " s";
     playButton.innerHTML = playing ? "&#10074;&#10074;" : "&#9654;";
     playButton.setAttribute("aria-label", playing ? "pause" : "play");
     if (hovered >= 0) showTip(hovered);
@@ -550,14 +551,14 @@
     var id = ids[agent];
     var lines = [
       "agent " + id,
-      "speed " + speeds[agent].toFixed(2) + " m/s, heading " + heads[agent].toFixed(0) + "\u00b0",
-      "at (" + xs[agent].toFixed(2) + ", " + ys[agent].toFixed(2) + "), goal (" +
+      "speed " + fixed(speeds[agent], 2) + " m/s, heading " + fixed(heads[agent], 0) + "\u00b0",
+      "at (" + fixed(xs[agent], 2) + ", " + fixed(ys[agent], 2) + "), goal (" +
         goals[2 * agent] + ", " + goals[2 * agent + 1] + ")",
     ];
     var next = nextViolation(id, t);
     // With the table capped, the rows are not all there is.
     var none = capped ? "no listed violation ahead" : "no violation ahead";
-    lines.push(next ? "next violation: " + next.type + " at " + next.t.toFixed(2) + " s" : none);
+    lines.push(next ? "next violation: " + next.type + " at " + fixed(next.t, 2) + " s" : none);
     return lines.join("\n");
   }
   function showTip(agent) {

@@ -187,8 +187,8 @@
     klass.className = "class-" + first.dataset.class;
     klass.textContent = first.dataset.class;
     row.cells[0].append(mark, " " + members.length + " " + groupLabel(type, first.dataset.kind || "") +
-      " (" + type + ", ", klass, "), " + agentText + ", " + tMin.toFixed(2) + "\u2013" +
-      tMax.toFixed(2) + " s \u2014 " + (isOpen ? "click to fold" : "click to list them"));
+      " (" + type + ", ", klass, "), " + agentText + ", " + window.mapfkcFixed(tMin, 2) + "\u2013" +
+      window.mapfkcFixed(tMax, 2) + " s \u2014 " + (isOpen ? "click to fold" : "click to list them"));
     row.setAttribute("aria-expanded", isOpen ? "true" : "false");
     return row;
   }

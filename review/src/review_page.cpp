@@ -239,8 +239,8 @@ std::string format_review_page(const Plan& plan, const Report& report,
            escape(assets.report_file) + "</a>";
   }
   out += ".</footer>\n";
-  for (const std::string_view script :
-       {page::kReplayMotionJs, page::kReplayTasksJs, page::kReplayJs, page::kReviewJs})
+  for (const std::string_view script : {page::kNumberTextJs, page::kReplayMotionJs,
+                                        page::kReplayTasksJs, page::kReplayJs, page::kReviewJs})
     out += "<script>\n" + std::string(script) + "</script>\n";
   out += "</body>\n</html>\n";
   return out;

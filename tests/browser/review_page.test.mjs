@@ -202,6 +202,10 @@ async function main() {
       `the video plays here (readyState ${video?.readyState}, duration ${video?.duration} s)`);
     await checkCollisionSeek(page, report);
     await checkSheetLink(page);
+    const zeros = await page.evaluate(() =>
+      [window.mapfkcFixed(-0.001, 2), window.mapfkcFixed(-0, 0), window.mapfkcFixed(-0.006, 2)]);
+    check(JSON.stringify(zeros) === '["0.00","0","-0.01"]',
+      `numbers that round to zero are written without a sign (${zeros})`);
     await checkSortAndFilter(page, report);
     if (args.executed) await checkExecutedPage(browser, args.executed, seen);
     if (args.screenshot) {
