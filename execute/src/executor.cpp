@@ -14,6 +14,7 @@
 #include "mapfkc/execute/source_path.hpp"
 #include "mapfkc/format/direction.hpp"
 #include "mapfkc/format/limits.hpp"
+#include "mapfkc/format/motion.hpp"
 #include "mapfkc/planner/free_space.hpp"
 #include "mapfkc/planner/planner.hpp"
 #include "passing_order.hpp"
@@ -39,11 +40,6 @@ int direction(Cell from, Cell to) {
     if (from.x + kGridDirections[d].dx == to.x && from.y + kGridDirections[d].dy == to.y) return d;
   }
   return -1;
-}
-
-double turn_angle(double from_deg, double to_deg) {
-  const double diff = std::fmod(std::abs(to_deg - from_deg), 360.0);
-  return std::min(diff, 360.0 - diff);
 }
 
 // The planner's model limits (planner.hpp, ModelLimits): inside them the
@@ -354,7 +350,7 @@ void Execution::decide(int a, double t) {
     return;
   }
   const double want = 90.0 * r.dir[static_cast<std::size_t>(r.cell)];
-  const double angle = turn_angle(r.heading_deg, want);
+  const double angle = std::abs(turn_angle_deg(r.heading_deg, want));
   if (angle > 0.0) {
     push_state(r, t, r.cell, 0.0);
     r.mode = Mode::turning;

@@ -8,6 +8,7 @@
 
 #include "mapfkc/execute/motion_profile.hpp"
 #include "mapfkc/format/direction.hpp"
+#include "mapfkc/format/motion.hpp"
 #include "mapfkc/planner/free_space.hpp"
 
 namespace mapfkc::execute {
@@ -17,11 +18,6 @@ namespace {
 constexpr std::size_t kAsideCandidates = 64;
 // How far (cells) from a goal a standing agent is checked for being walled in.
 constexpr int kTrapReach = 8;
-
-double turn_angle(double from_deg, double to_deg) {
-  const double diff = std::fmod(std::abs(to_deg - from_deg), 360.0);
-  return std::min(diff, 360.0 - diff);
-}
 
 Point centre(Cell c) { return {static_cast<double>(c.x), static_cast<double>(c.y)}; }
 
@@ -250,7 +246,7 @@ class Repair {
         ++j;
       }
       const double want = dx > 0 ? 0.0 : dy > 0 ? 90.0 : dx < 0 ? 180.0 : 270.0;
-      const double angle = turn_angle(heading, want);
+      const double angle = std::abs(turn_angle_deg(heading, want));
       if (angle > 0.0) {
         const double turn_s = m.turn_time_s * angle / 90.0;
         clock_ += turn_s > 0.0 ? std::max(turn_s, kMinPhaseS) : 0.0;

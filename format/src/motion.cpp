@@ -69,6 +69,13 @@ double turn_angle_deg(double from, double to) {
   return d;
 }
 
+double normalized_heading(double degrees) {
+  constexpr double kWholeTurnEps = 1e-9;
+  double h = std::fmod(degrees, 360.0);
+  if (h < 0.0) h += 360.0;
+  return h >= 360.0 - kWholeTurnEps ? 0.0 : h;
+}
+
 Pose pose_on(const MotionPiece& piece, double heading_from, double heading_to, double t) {
   const double t_on = std::min(t, piece.t_end);
   const double tau = t_on - piece.t_begin;

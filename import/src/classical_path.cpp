@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "mapfkc/format/model.hpp"
+#include "mapfkc/format/motion.hpp"
 
 namespace mapfkc::import {
 namespace {
@@ -14,28 +15,14 @@ bool same_point(const TickPose& a, const TickPose& b) {
   return std::abs(a.x - b.x) <= kEps && std::abs(a.y - b.y) <= kEps;
 }
 
-double normalized(double degrees) {
-  double h = std::fmod(degrees, 360.0);
-  if (h < 0.0) h += 360.0;
-  return h >= 360.0 - kEps ? 0.0 : h;
-}
-
-/// b − a as the smaller signed angle, in (−180, 180].
-double turn_between(double a, double b) {
-  double d = std::fmod(b - a, 360.0);
-  if (d > 180.0) d -= 360.0;
-  if (d <= -180.0) d += 360.0;
-  return d;
-}
-
-bool same_heading(double a, double b) { return std::abs(turn_between(a, b)) <= kEps; }
+bool same_heading(double a, double b) { return std::abs(turn_angle_deg(a, b)) <= kEps; }
 
 double direction_of(const TickPose& from, const TickPose& to) {
   const double dx = to.x - from.x;
   const double dy = to.y - from.y;
   if (std::abs(dy) <= kEps) return dx > 0 ? kHeadingEast : kHeadingWest;
   if (std::abs(dx) <= kEps) return dy > 0 ? kHeadingSouth : kHeadingNorth;
-  return normalized(std::atan2(dy, dx) * 180.0 / std::numbers::pi);
+  return normalized_heading(std::atan2(dy, dx) * 180.0 / std::numbers::pi);
 }
 
 bool at_cell_centre(const TickPose& p) {
@@ -76,7 +63,7 @@ class PoseWriter {
   }
 
  private:
-  double declared(std::size_t k) const { return normalized(*p_[k].heading_deg); }
+  double declared(std::size_t k) const { return normalized_heading(*p_[k].heading_deg); }
   bool still(std::size_t k) const { return same_point(p_[k], p_[k + 1]); }
   bool waits(std::size_t k) const {
     return still(k) && (!oriented_ || same_heading(declared(k), declared(k + 1)));
@@ -120,13 +107,13 @@ class PoseWriter {
   std::size_t turn_from(std::size_t k) {
     stop(k);
     const std::size_t last = p_.size() - 1;
-    const double step = turn_between(declared(k), declared(k + 1));
+    const double step = turn_angle_deg(declared(k), declared(k + 1));
     std::size_t end = k;
     do {
       heading_ = declared(end + 1);
       ++end;
     } while (end < last && !at_quarter_turn(heading_) && turns(end) &&
-             std::abs(turn_between(declared(end), declared(end + 1)) - step) <= kEps);
+             std::abs(turn_angle_deg(declared(end), declared(end + 1)) - step) <= kEps);
     push(end, 0.0);
     return end;
   }

@@ -5,22 +5,14 @@
 #include <numbers>
 
 #include "mapfkc/format/model.hpp"
+#include "mapfkc/format/motion.hpp"
 
 namespace mapfkc::import {
 namespace {
 
 constexpr double kSameEpsilon = 1e-9;
 
-double normalized(double degrees) {
-  double h = std::fmod(degrees, 360.0);
-  if (h < 0.0) h += 360.0;
-  return h >= 360.0 ? 0.0 : h;
-}
-
-bool same_heading(double a, double b) {
-  const double d = std::fabs(normalized(a - b));
-  return std::min(d, 360.0 - d) < kSameEpsilon;
-}
+bool same_heading(double a, double b) { return std::abs(turn_angle_deg(a, b)) < kSameEpsilon; }
 
 double length(const Section& s) { return std::hypot(s.to.x - s.from.x, s.to.y - s.from.y); }
 bool is_move(const Section& s) { return length(s) > kSameEpsilon; }
@@ -37,10 +29,10 @@ std::optional<double> heading_after(const std::vector<Section>& sections, std::s
 }  // namespace
 
 double travel_heading(Point a, Point b) {
-  return normalized(std::atan2(b.y - a.y, b.x - a.x) * 180.0 / std::numbers::pi);
+  return normalized_heading(std::atan2(b.y - a.y, b.x - a.x) * 180.0 / std::numbers::pi);
 }
 
-double heading_from_y_up(double degrees_ccw) { return normalized(-degrees_ccw); }
+double heading_from_y_up(double degrees_ccw) { return normalized_heading(-degrees_ccw); }
 
 std::vector<State> section_states(const std::vector<Section>& sections,
                                   std::optional<double> start_heading,
@@ -48,7 +40,7 @@ std::vector<State> section_states(const std::vector<Section>& sections,
   assert(!sections.empty());
   double heading = kHeadingEast;
   if (start_heading) {
-    heading = normalized(*start_heading);
+    heading = normalized_heading(*start_heading);
   } else if (const std::optional<double> first = heading_after(sections, 0, {})) {
     heading = *first;
   }
@@ -69,7 +61,7 @@ std::vector<State> section_states(const std::vector<Section>& sections,
       const double target = heading_after(sections, k + 1, final_heading).value_or(heading);
       if (s.duration_s <= 0.0 && same_heading(target, heading)) continue;
       t += s.duration_s;
-      heading = same_heading(target, heading) ? heading : normalized(target);
+      heading = same_heading(target, heading) ? heading : normalized_heading(target);
       push(0.0);
       continue;
     }

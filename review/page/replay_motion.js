@@ -1,6 +1,6 @@
 // The motion of a plan's agents, as the review page's replay (replay.js)
 // draws it: computed from the plan's states with the validator's own motion
-// model (formats.md "Plan"; validator/src/motion.cpp, segment_piece):
+// model (formats.md "Plan"; format/src/motion.cpp, segment_piece):
 // constant acceleration between states, a segment whose length does not
 // match its speeds stretched to join them, turns in place by the smaller
 // angle, parked after the last state, absent before the first. The

@@ -53,6 +53,11 @@ MotionPiece segment_piece(const State& a, const State& b);
 /// the way a turn in place goes.
 double turn_angle_deg(double from, double to);
 
+/// `degrees` as a heading in [0, 360); within 1e-9 of a whole turn it is 0,
+/// so that a heading summed from turns or computed by atan2 reads as the one
+/// it is.
+double normalized_heading(double degrees);
+
 /// Where an agent is at one time and how fast it goes.
 struct Pose {
   double x = 0.0;  // m
