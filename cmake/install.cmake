@@ -58,16 +58,22 @@ foreach(component ${MAPFKC_COMPONENTS})
   install(TARGETS ${target} EXPORT mapfkc-${component}-targets COMPONENT development
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   # Every public header, unless the part names those a user needs
-  # (MAPFKC_PUBLIC_HEADERS, relative to include/mapfkc/<part>/).
+  # (MAPFKC_PUBLIC_HEADERS, relative to include/mapfkc/<part>/) or those
+  # it shares only with other parts (MAPFKC_INTERNAL_HEADERS, left out).
   get_target_property(source_dir ${target} SOURCE_DIR)
   get_target_property(public_headers ${target} MAPFKC_PUBLIC_HEADERS)
+  get_target_property(internal_headers ${target} MAPFKC_INTERNAL_HEADERS)
   if(public_headers)
     list(TRANSFORM public_headers PREPEND ${source_dir}/include/mapfkc/${component}/)
     install(FILES ${public_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mapfkc/${component}
       COMPONENT development)
   else()
+    set(excluded "")
+    foreach(header IN LISTS internal_headers)
+      list(APPEND excluded PATTERN ${header} EXCLUDE)
+    endforeach()
     install(DIRECTORY ${source_dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-      COMPONENT development)
+      COMPONENT development ${excluded})
   endif()
   install(EXPORT mapfkc-${component}-targets NAMESPACE mapfkc::
     DESTINATION ${MAPFKC_CMAKE_DIR} COMPONENT development)

@@ -1,6 +1,7 @@
 add_library(mapfkc_format
   src/common_fields.cpp
   src/csv_text.cpp
+  src/disk_fit.cpp
   src/grid.cpp
   src/instance.cpp
   src/json_cursor.cpp
@@ -18,3 +19,6 @@ add_library(mapfkc::format ALIAS mapfkc_format)
 target_include_directories(mapfkc_format PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(mapfkc_format PUBLIC mapfkc::base nlohmann_json::nlohmann_json)
 mapfkc_warnings(mapfkc_format)
+# disk_fit.hpp is the clearance geometry generate and planner share, no
+# part of what a library user calls: built with the rest, not installed.
+set_target_properties(mapfkc_format PROPERTIES MAPFKC_INTERNAL_HEADERS disk_fit.hpp)

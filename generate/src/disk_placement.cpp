@@ -8,48 +8,6 @@
 #include "mapfkc/format/direction.hpp"
 
 namespace mapfkc::generate {
-namespace {
-
-// Distance from the axis-aligned segment (a point, or a unit move between
-// centres) to the closed square of cell (bx, by).
-double segment_to_square(Cell a, Cell b, int bx, int by) {
-  const double dx =
-      std::max({0.0, (bx - 0.5) - std::max(a.x, b.x), std::min(a.x, b.x) - (bx + 0.5)});
-  const double dy =
-      std::max({0.0, (by - 0.5) - std::max(a.y, b.y), std::min(a.y, b.y) - (by + 0.5)});
-  return std::hypot(dx, dy);
-}
-
-// The open disk swept along the segment overlaps no blocked cell and stays
-// in the map (cells outside it count as blocked).
-bool clear(const Grid& grid, double radius, Cell a, Cell b) {
-  const int k = static_cast<int>(std::ceil(radius + 0.5));
-  for (int by = std::min(a.y, b.y) - k; by <= std::max(a.y, b.y) + k; ++by) {
-    for (int bx = std::min(a.x, b.x) - k; bx <= std::max(a.x, b.x) + k; ++bx) {
-      if (grid.passable(bx, by)) continue;
-      if (segment_to_square(a, b, bx, by) < radius) return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
-DiskFit::DiskFit(const Grid& grid, double radius_m)
-    : bits_(static_cast<std::size_t>(grid.cell_count()), 0) {
-  for (int i = 0; i < grid.cell_count(); ++i) {
-    const Cell c = grid.cell(i);
-    if (!grid.passable(c) || !clear(grid, radius_m, c, c)) continue;
-    std::uint8_t b = 1U;
-    any_ = true;
-    for (int d = 0; d < 4; ++d) {
-      const Cell n = next_cell(c, kGridDirections[static_cast<std::size_t>(d)]);
-      if (grid.passable(n) && clear(grid, radius_m, c, n))
-        b = static_cast<std::uint8_t>(b | (2U << d));
-    }
-    bits_[static_cast<std::size_t>(i)] = b;
-  }
-}
 
 double widest_radius(const Grid& grid, double below) {
   double widest = 0.0;

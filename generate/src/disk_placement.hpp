@@ -9,33 +9,14 @@
 // both its cells are and the swept disk clears the map.
 #pragma once
 
-#include <cstdint>
 #include <vector>
 
+#include "mapfkc/format/disk_fit.hpp"
 #include "mapfkc/format/grid.hpp"
 #include "mapfkc/format/instance.hpp"
 #include "mapfkc/generate/instance_generator.hpp"
 
 namespace mapfkc::generate {
-
-/// Where a disk of this radius fits the static map (formats.md, "World
-/// conventions"): at rest on each cell, and moving to each neighbour.
-class DiskFit {
- public:
-  DiskFit(const Grid& grid, double radius_m);
-
-  bool rests(int cell) const { return (bits_[static_cast<std::size_t>(cell)] & 1U) != 0; }
-  /// The straight move to the neighbour in direction d (E, S, W, N) fits.
-  bool moves(int cell, int d) const {
-    return (bits_[static_cast<std::size_t>(cell)] & (2U << d)) != 0;
-  }
-  /// Any cell the disk fits at rest.
-  bool any() const { return any_; }
-
- private:
-  std::vector<std::uint8_t> bits_;
-  bool any_ = false;
-};
 
 /// The largest radius a disk resting on some cell centre of the map can
 /// have without overlapping a blocked cell or leaving the map, when it is

@@ -16,6 +16,9 @@ run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX} --component devel
 if(NOT EXISTS ${PREFIX}/include/mapfkc/planner/planner.hpp OR EXISTS ${PREFIX}/include/mapfkc/planner/sipp.hpp)
   message(FATAL_ERROR "the planner's installed headers should be planner.hpp alone")
 endif()
+if(NOT EXISTS ${PREFIX}/include/mapfkc/format/plan.hpp OR EXISTS ${PREFIX}/include/mapfkc/format/disk_fit.hpp)
+  message(FATAL_ERROR "format's installed headers should leave out disk_fit.hpp")
+endif()
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${CONSUMER_DIR} -DCMAKE_PREFIX_PATH=${PREFIX}
   -DCMAKE_BUILD_TYPE=${BUILD_TYPE} -DCMAKE_CXX_COMPILER=${CXX} "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
 run(${CMAKE_COMMAND} --build ${CONSUMER_DIR})
