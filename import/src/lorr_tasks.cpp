@@ -147,15 +147,22 @@ class Reader {
     }
   }
 
+  /// The array `field` holding one entry per agent (`what` names the
+  /// entries in the message when the count differs), or nullopt when absent.
+  std::optional<JsonCursor> per_agent(const char* field, const char* what) const {
+    auto list = root_.find(field);
+    if (list && list->array_size() != agents_) {
+      list->fail("teamSize says " + std::to_string(agents_) + " agents, the file has " +
+                 std::to_string(list->array_size()) + " " + what);
+    }
+    return list;
+  }
+
   /// 2023: per agent, [task, tick, "assigned" | "finished"]; the holdings
   /// are the assignments, each up to its finish or the agent's next one.
   void read_events_2023(RunTasks& run) const {
-    const auto list = root_.find("events");
+    const auto list = per_agent("events", "event lists");
     if (!list) return;
-    if (const std::size_t n = list->array_size(); n != agents_) {
-      list->fail("teamSize says " + std::to_string(agents_) + " agents, the file has " +
-                 std::to_string(n) + " event lists");
-    }
     for (std::size_t a = 0; a < agents_; ++a) {
       const JsonCursor mine = (*list)[a];
       const std::size_t n = mine.array_size();
@@ -196,12 +203,8 @@ class Reader {
 
   /// 2024 and 2026: per agent "tick:task,tick:task,…" (task −1: none).
   void read_schedules(RunTasks& run) const {
-    const auto list = root_.find("actualSchedule");
+    const auto list = per_agent("actualSchedule", "schedules");
     if (!list) return;
-    if (const std::size_t n = list->array_size(); n != agents_) {
-      list->fail("teamSize says " + std::to_string(agents_) + " agents, the file has " +
-                 std::to_string(n) + " schedules");
-    }
     for (std::size_t a = 0; a < agents_; ++a) {
       const JsonCursor item = (*list)[a];
       const std::string text = item.string();
