@@ -4,12 +4,10 @@
 #include <cstdlib>
 #include <vector>
 
-#include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/text_lines.hpp"
-#include "mapfkc/import/map_file.hpp"
 #include "xml_sections.hpp"
 
 namespace mapfkc {
@@ -140,9 +138,7 @@ Plan parse_aasipp_log(std::string_view text, const std::string& file,
 
 Plan read_aasipp_log(const std::filesystem::path& path,
                      const std::optional<std::filesystem::path>& map_file) {
-  std::optional<MapRef> map;
-  if (map_file) map = read_map_file(*map_file);
-  return parse_aasipp_log(read_text_file(path), path.string(), map);
+  return xml::read_log_file(path, map_file, parse_aasipp_log);
 }
 
 bool looks_like_aasipp_log(std::string_view head) {

@@ -2,10 +2,8 @@
 
 #include <vector>
 
-#include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
-#include "mapfkc/import/map_file.hpp"
 #include "xml_sections.hpp"
 
 namespace mapfkc {
@@ -152,9 +150,7 @@ Plan parse_ccbs_log(std::string_view text, const std::string& file,
 
 Plan read_ccbs_log(const std::filesystem::path& path,
                    const std::optional<std::filesystem::path>& map_file) {
-  std::optional<MapRef> map;
-  if (map_file) map = read_map_file(*map_file);
-  return parse_ccbs_log(read_text_file(path), path.string(), map);
+  return xml::read_log_file(path, map_file, parse_ccbs_log);
 }
 
 bool looks_like_ccbs_log(std::string_view head) {

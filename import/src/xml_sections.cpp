@@ -6,9 +6,11 @@
 #include <cstring>
 #include <filesystem>
 
+#include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/number_text.hpp"
+#include "mapfkc/import/map_file.hpp"
 
 namespace mapfkc::xml {
 namespace {
@@ -204,6 +206,13 @@ OpenedLog open_log(Document& document, std::string_view text, const std::string&
   opened.plan.planner =
       Json{{"imported", importer}, {"file", std::filesystem::path(file).filename().string()}};
   return opened;
+}
+
+Plan read_log_file(const std::filesystem::path& path,
+                   const std::optional<std::filesystem::path>& map_file, LogParser parse) {
+  std::optional<MapRef> map;
+  if (map_file) map = read_map_file(*map_file);
+  return parse(read_text_file(path), path.string(), map);
 }
 
 }  // namespace mapfkc::xml

@@ -5,6 +5,7 @@
 // `duration`. Private to mapfkc::format.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,15 @@ struct OpenedLog {
 OpenedLog open_log(Document& document, std::string_view text, const std::string& file,
                    const std::optional<MapRef>& map, std::string_view importer,
                    std::string_view what);
+
+/// A log reader's parse function: the text, the file it came from, the map.
+using LogParser = Plan (*)(std::string_view text, const std::string& file,
+                           const std::optional<MapRef>& map);
+
+/// Reads the log at `path` with `parse`, on the map in `map_file` when given
+/// (read first, so a bad map is refused before the log is read).
+Plan read_log_file(const std::filesystem::path& path,
+                   const std::optional<std::filesystem::path>& map_file, LogParser parse);
 
 struct ImportedAgent {
   PlanAgent agent;
