@@ -3,6 +3,7 @@
 find_package(Threads REQUIRED)
 
 add_library(mapfkc_render STATIC
+  src/bar_legend.cpp
   src/chart.cpp
   src/chart_axes.cpp
   src/chart_legend.cpp

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <opencv2/imgproc.hpp>
 
+#include "bar_legend.hpp"
 #include "mapfkc/format/number_text.hpp"
 #include "subpixel.hpp"
 #include "violation_timeline.hpp"
@@ -29,27 +30,14 @@ void draw_status_bar(cv::Mat& image, const FrameLayout& layout, double v_max) {
   const int pad = std::max(4, layout.bar_height / 2);
   const int baseline = layout.bar_top + (layout.bar_height + text_size("0", style).height) / 2;
   // Right to left: "speed 0 [ramp] v_max m/s", if it leaves room for the time.
-  const std::string low = "0";
-  const std::string high = short_number(v_max) + " m/s";
+  const BarLegend legend = bar_legend(layout, style, pad, short_number(v_max) + " m/s",
+                                      std::clamp(layout.width / 6, 40, 240));
   const std::string title = "speed";
-  const int ramp_width = std::clamp(layout.width / 6, 40, 240);
-  const int gap = std::max(3, text_size(" ", style).width);
-  const int high_x = layout.width - pad - text_size(high, style).width;
-  const int ramp_right = high_x - gap;
-  const int ramp_left = ramp_right - ramp_width;
-  const int low_x = ramp_left - gap - text_size(low, style).width;
-  const int title_x = low_x - 2 * gap - text_size(title, style).width;
+  const int title_x = legend.low_x - 2 * legend.gap - text_size(title, style).width;
   const int status_right = pad + text_size(status_text(9999.99, 10.25), style).width;
-  if (title_x < status_right + 2 * gap) return;
+  if (title_x < status_right + 2 * legend.gap) return;
   draw_text(image, title, title_x, baseline, style, palette::kBarText);
-  draw_text(image, low, low_x, baseline, style, palette::kBarText);
-  draw_text(image, high, high_x, baseline, style, palette::kBarText);
-  const int ramp_height = std::max(4, layout.bar_height / 3);
-  const int ramp_top = layout.bar_top + (layout.bar_height - ramp_height) / 2;
-  for (int x = ramp_left; x < ramp_right; ++x) {
-    const double f = (x + 0.5 - ramp_left) / ramp_width;
-    image(cv::Rect(x, ramp_top, 1, ramp_height)).setTo(bgr(speed_colour(f)));
-  }
+  draw_bar_legend(image, layout, style, baseline, legend, speed_colour);
 }
 
 void draw_status_text(cv::Mat& image, const FrameLayout& layout, double t, double speed) {

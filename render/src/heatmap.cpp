@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "bar_legend.hpp"
 #include "colour_map.hpp"
 #include "frame_layout.hpp"
 #include "mapfkc/base/file_io.hpp"
@@ -338,23 +339,10 @@ void draw_colour_bar(cv::Mat& image, const FrameLayout& l, HeatmapQuantity what,
                                 ? "seconds a cell is swept by an agent"
                                 : "seconds agents stand waiting in a cell";
   draw_text(image, title, pad, baseline, style, palette::kBarText);
-  const std::string low = "0";
-  const std::string high = short_number(top) + " s";
-  const int gap = std::max(3, text_size(" ", style).width);
-  const int ramp_width = std::clamp(l.width / 4, 40, 360);
-  const int high_x = l.width - pad - text_size(high, style).width;
-  const int ramp_right = high_x - gap;
-  const int ramp_left = ramp_right - ramp_width;
-  const int low_x = ramp_left - gap - text_size(low, style).width;
-  if (low_x < pad + text_size(title, style).width + 2 * gap) return;  // no room: title only
-  draw_text(image, low, low_x, baseline, style, palette::kBarText);
-  draw_text(image, high, high_x, baseline, style, palette::kBarText);
-  const int ramp_height = std::max(4, l.bar_height / 3);
-  const int ramp_top = l.bar_top + (l.bar_height - ramp_height) / 2;
-  for (int x = ramp_left; x < ramp_right; ++x) {
-    const double f = (x + 0.5 - ramp_left) / ramp_width;
-    image(cv::Rect(x, ramp_top, 1, ramp_height)).setTo(bgr(heat_colour(f)));
-  }
+  const BarLegend legend =
+      bar_legend(l, style, pad, short_number(top) + " s", std::clamp(l.width / 4, 40, 360));
+  if (legend.low_x < pad + text_size(title, style).width + 2 * legend.gap) return;  // title only
+  draw_bar_legend(image, l, style, baseline, legend, heat_colour);
 }
 
 }  // namespace
