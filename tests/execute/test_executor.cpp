@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <cstdint>
 #include <string>
 
 #include "execute_checks.hpp"
@@ -26,6 +27,15 @@ Plan planned(const Instance& instance, bool fixed_speed) {
   planner::PlanResult r = planner::plan_instance(instance, o);
   REQUIRE(r.unsolved_ids.empty());
   return std::move(r.plan);
+}
+
+// A fixed-speed plan of a random instance on the paper's first map, with
+// the paper's first model.
+Plan fixed_speed_on_map1(int agents, std::uint64_t seed) {
+  generate::InstanceSpec spec;
+  spec.agents = agents;
+  spec.seed = seed;
+  return planned(generate::generate_instance(preset_map("map1"), spec), true);
 }
 
 // Starts down the left, goals down the right in reverse order, three
@@ -57,6 +67,16 @@ State at(double t, double x, double y, double heading = 0.0, double v = 0.0) {
 // the importers write it (speed jumps, instant turns).
 Plan classical(const std::vector<std::vector<Cell>>& paths) {
   return grid_plan(std::vector<std::string>(4, "...."), paths);
+}
+
+// Agents 0-3 rotate round the 2 x 2 block at (1, 1), which no order of
+// moves can drive; agent 4 passes below them and arrives.
+Plan rotation_and_one() {
+  return classical({{{1, 1}, {2, 1}},
+                    {{2, 1}, {2, 2}},
+                    {{2, 2}, {1, 2}},
+                    {{1, 2}, {1, 1}},
+                    {{0, 3}, {1, 3}, {2, 3}}});
 }
 
 }  // namespace
@@ -147,11 +167,7 @@ TEST_CASE("execute: a swap and a rotation are deadlocks, with their agents and c
   CHECK(r.plan.agents.empty());
   CHECK(r.stats.stuck_ids == std::vector<int>{0, 1});
 
-  const Plan rotation = classical({{{1, 1}, {2, 1}},
-                                   {{2, 1}, {2, 2}},
-                                   {{2, 2}, {1, 2}},
-                                   {{1, 2}, {1, 1}},
-                                   {{0, 3}, {1, 3}, {2, 3}}});
+  const Plan rotation = rotation_and_one();
   execute::ExecuteOptions o = robot(0.5);
   o.partial = true;
   r = execute::execute_plan(rotation, o);
@@ -214,11 +230,7 @@ TEST_CASE("execute: bad input is one InputError naming agents and place") {
 }
 
 TEST_CASE("execute: the same input gives the same bytes, delays included") {
-  const MapRef map = preset_map("map1");
-  generate::InstanceSpec spec;
-  spec.agents = 30;
-  spec.seed = 3;
-  const Plan source = planned(generate::generate_instance(map, spec), true);
+  const Plan source = fixed_speed_on_map1(30, 3);
   execute::ExecuteOptions o = robot(0.5);
   o.delays = {0.5, 1.5, 99};
   const std::string a = format_plan(execute::execute_plan(source, o).plan, "out.json");
@@ -293,11 +305,7 @@ TEST_CASE("execute: the source is checked before it is driven") {
 }
 
 TEST_CASE("execute: limits at the bounds the executor accepts give plans that validate") {
-  const MapRef map = preset_map("map1");
-  generate::InstanceSpec spec;
-  spec.agents = 20;
-  spec.seed = 5;
-  const Plan source = planned(generate::generate_instance(map, spec), true);
+  const Plan source = fixed_speed_on_map1(20, 5);
   const Model models[] = {{0.5, 2.0, 100.0, 100.0, 1.0},
                           {0.5, 1000.0, 100.0, 100.0, 0.0},
                           {0.3, 0.05, 0.001, 0.001, 1000},
@@ -336,11 +344,7 @@ TEST_CASE("execute: executing an executed plan keeps the first planner as the so
 TEST_CASE("execute: the summary counts one population, the stuck ones apart") {
   // Agent 4 arrives; the rotation's four are stuck and their source costs
   // are counted apart, not in the sum before.
-  const Plan rotation = classical({{{1, 1}, {2, 1}},
-                                   {{2, 1}, {2, 2}},
-                                   {{2, 2}, {1, 2}},
-                                   {{1, 2}, {1, 1}},
-                                   {{0, 3}, {1, 3}, {2, 3}}});
+  const Plan rotation = rotation_and_one();
   execute::ExecuteOptions o = robot(0.5);
   o.partial = true;
   const execute::ExecuteResult r = execute::execute_plan(rotation, o);
