@@ -11,10 +11,7 @@
 #include "run_command.hpp"
 #include "test_support.hpp"
 
-using mapfkc::test::check_refused;
-using mapfkc::test::run_mapfkc;
-using mapfkc::test::ScratchDir;
-using mapfkc::test::slurp;
+using namespace mapfkc::test;
 namespace fs = std::filesystem;
 
 namespace {
