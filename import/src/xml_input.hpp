@@ -1,7 +1,7 @@
 // Reading the XML logs and maps of the Moscow PathPlanning group's planners
 // (Continuous-CBS, AA-SIPP-m) with pugixml: parse errors turned into
 // "line L, column C", attribute errors naming the element's path.
-// Private to mapfkc::format: no public header exposes pugixml.
+// Private to import/: no public header exposes pugixml.
 #pragma once
 
 #include <optional>

@@ -2,9 +2,10 @@
 // into sections: `start_i/start_j/goal_i/goal_j` (i the row, j the column) or
 // `start.x/start.y/goal.x/goal.y` (x the column, y the row) with optional
 // `start.heading/goal.heading` (counter-clockwise from +x, y up), and
-// `duration`. Private to mapfkc::format.
+// `duration`. Private to import/.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,6 +52,15 @@ struct OpenedLog {
 OpenedLog open_log(Document& document, std::string_view text, const std::string& file,
                    const std::optional<MapRef>& map, std::string_view importer,
                    std::string_view what);
+
+/// A log reader's parse function: the text, the file it came from, the map.
+using LogParser = Plan (*)(std::string_view text, const std::string& file,
+                           const std::optional<MapRef>& map);
+
+/// Reads the log at `path` with `parse`, on the map in `map_file` when given
+/// (read first, so a bad map is refused before the log is read).
+Plan read_log_file(const std::filesystem::path& path,
+                   const std::optional<std::filesystem::path>& map_file, LogParser parse);
 
 struct ImportedAgent {
   PlanAgent agent;
