@@ -2,11 +2,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string_view>
 
 #include "mapfkc/base/input_error.hpp"
+#include "mapfkc/base/message_text.hpp"
 #include "mapfkc/format/number_text.hpp"
 
 namespace mapfkc::cli {
@@ -42,6 +44,69 @@ CLI::Validator finite_number_check(bool zero_allowed) {
 
 CLI::Validator positive_number() { return finite_number_check(false); }
 
+CLI::Validator whole_number_in(std::int64_t lo, std::int64_t hi) {
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        const std::optional<std::int64_t> v = read_integer<std::int64_t>(text);
+        if (v && *v >= lo && *v <= hi) return {};
+        return "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) +
+               ", found " + quoted_for_message(text);
+      },
+      "INT in [" + std::to_string(lo) + " - " + std::to_string(hi) + "]");
+}
+
+CLI::Validator number_in(double lo, double hi) {
+  const std::string range = message_number(lo) + " to " + message_number(hi);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        const std::optional<double> v = read_number(text);
+        if (v && *v >= lo && *v <= hi) return {};
+        return "must be a number from " + range + ", found " + quoted_for_message(text);
+      },
+      "FLOAT in [" + range + "]");
+}
+
+namespace number_flag {
+
+double read_flag_number(std::string_view text, const std::string& flag) {
+  if (const std::optional<double> v = read_number(text)) return *v;
+  throw CLI::ValidationError(flag, "must be a decimal number, found " + quoted_for_message(text));
+}
+
+std::int64_t read_flag_integer(std::string_view text, const std::string& flag, std::int64_t lo,
+                               std::int64_t hi) {
+  IntegerError error = IntegerError::none;
+  const std::optional<std::int64_t> v = read_integer<std::int64_t>(text, &error);
+  if (v && *v >= lo && *v <= hi) return *v;
+  if (!v && error == IntegerError::not_an_integer)
+    throw CLI::ValidationError(flag, "must be a whole number, found " + quoted_for_message(text));
+  throw CLI::ValidationError(flag, "out of range: must be from " + std::to_string(lo) + " to " +
+                                       std::to_string(hi) + ", found " + quoted_for_message(text));
+}
+
+std::uint64_t read_flag_unsigned(std::string_view text, const std::string& flag) {
+  IntegerError error = IntegerError::none;
+  if (const std::optional<std::uint64_t> v = read_integer<std::uint64_t>(text, &error)) return *v;
+  if (error == IntegerError::not_an_integer)
+    throw CLI::ValidationError(flag, "must be a whole number, found " + quoted_for_message(text));
+  throw CLI::ValidationError(flag,
+                             "out of range: must be below 2^64, found " + quoted_for_message(text));
+}
+
+std::string long_name(const std::string& names) {
+  std::string best;
+  std::size_t begin = 0;
+  while (begin <= names.size()) {
+    const std::size_t comma = std::min(names.find(',', begin), names.size());
+    const std::string name = names.substr(begin, comma - begin);
+    if (best.empty() || name.starts_with("--")) best = name;
+    begin = comma + 1;
+  }
+  return best;
+}
+
+}  // namespace number_flag
+
 CLI::Validator seed_number() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
@@ -57,13 +122,15 @@ CLI::Validator non_negative_number() { return finite_number_check(true); }
 
 void ModelFlags::add_to(CLI::App& cmd) {
   const CLI::Validator positive = positive_number();
-  cmd.add_option("--v-max", v_max, "Maximum speed, m/s")->check(positive)->group("Model");
-  cmd.add_option("--a-max", a_max, "Maximum acceleration, m/s^2")->check(positive)->group("Model");
-  cmd.add_option("--d-max", d_max, "Maximum deceleration, m/s^2 (positive)")
+  add_number_option(cmd, "--v-max", v_max, "Maximum speed, m/s")->check(positive)->group("Model");
+  add_number_option(cmd, "--a-max", a_max, "Maximum acceleration, m/s^2")
       ->check(positive)
       ->group("Model");
-  cmd.add_option("--radius", radius, "Agent radius, m")->check(positive)->group("Model");
-  cmd.add_option("--turn-time", turn_time, "Seconds for a 90 degree turn in place")
+  add_number_option(cmd, "--d-max", d_max, "Maximum deceleration, m/s^2 (positive)")
+      ->check(positive)
+      ->group("Model");
+  add_number_option(cmd, "--radius", radius, "Agent radius, m")->check(positive)->group("Model");
+  add_number_option(cmd, "--turn-time", turn_time, "Seconds for a 90 degree turn in place")
       ->check(non_negative_number())
       ->group("Model");
 }
@@ -84,10 +151,10 @@ planner::Heuristic parse_heuristic(const std::string& name, const std::string& f
 }
 
 void add_arrival_resolution_option(CLI::App& cmd, double& seconds) {
-  cmd.add_option("--arrival-resolution", seconds,
-                 "Seconds: arrivals at a moving state this close to one already reached are\n"
-                 "not searched again (0 = exact search; it can take exponentially long at\n"
-                 "fine speed steps). Plans stay feasible; arrivals may be later by about this")
+  add_number_option(cmd, "--arrival-resolution", seconds,
+                    "Seconds: arrivals at a moving state this close to one already reached are\n"
+                    "not searched again (0 = exact search; it can take exponentially long at\n"
+                    "fine speed steps). Plans stay feasible; arrivals may be later by about this")
       ->check(non_negative_number())
       ->capture_default_str();
 }

@@ -15,6 +15,7 @@
 #include "mapfkc/bench/bench_csv.hpp"
 #include "mapfkc/bench/bench_runner.hpp"
 #include "mapfkc/bench/parallel_runs.hpp"
+#include "mapfkc/format/number_text.hpp"
 
 namespace mapfkc::cli {
 namespace {
@@ -129,8 +130,7 @@ bool write_outputs(const std::vector<bench::BenchRow>& rows, const bench::BenchC
   if (!f.csv.empty()) write_text_file_atomic(f.csv, bench::format_bench_csv(rows));
   if (!f.plot.empty()) write_bench_plot(rows, config, f.plot);
   std::cout << rows.size() << " runs: " << solved << " solved, " << invalid
-            << " infeasible, planner time " << std::fixed << std::setprecision(2) << runtime
-            << " s";
+            << " infeasible, planner time " << fixed_decimals(runtime, 2) << " s";
   if (!f.csv.empty()) std::cout << ", csv " << f.csv;
   if (!f.plot.empty()) std::cout << ", plot " << f.plot;
   std::cout << "\n";
@@ -172,39 +172,39 @@ void add_bench_command(CLI::App& app, int& exit_code) {
                                      "fixed-speed baselines and executed fixed-speed plans, as "
                                      "CSV and plots");
   CLI::Option* map = cmd->add_option("--map", f->maps, "A .map file (repeat for several)");
-  cmd->add_option("--agents", f->agents,
-                  "Agents per instance: one number, or one per --map (comma-separated)")
+  add_number_option(*cmd, "--agents", f->agents,
+                    "Agents per instance: one number, or one per --map (comma-separated)")
       ->delimiter(',');
-  cmd->add_option("--instances", f->instances,
-                  "Instances per map (seeds seed, seed+1, ...), at most 10000")
-      ->check(CLI::Range(1, 10000))
+  add_number_option(*cmd, "--instances", f->instances,
+                    "Instances per map (seeds seed, seed+1, ...), at most 10000")
+      ->check(whole_number_in(1, 10000))
       ->capture_default_str();
-  cmd->add_option("--seed", f->seed, "First instance seed")
+  add_number_option(*cmd, "--seed", f->seed, "First instance seed")
       ->check(seed_number())
       ->capture_default_str();
-  cmd->add_option("--speed-steps", f->speed_steps,
-                  "Speed steps for SIPP-MAPFKC, m/s (comma-separated)")
+  add_number_option(*cmd, "--speed-steps", f->speed_steps,
+                    "Speed steps for SIPP-MAPFKC, m/s (comma-separated)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--heuristics", f->heuristics, "Heuristics: h1,h2,h3")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--fixed-speeds", f->fixed_speeds,
-                  "Speeds for the fixed-speed baseline, m/s (comma-separated)")
+  add_number_option(*cmd, "--fixed-speeds", f->fixed_speeds,
+                    "Speeds for the fixed-speed baseline, m/s (comma-separated)")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--execute-speeds", f->execute_speeds,
-                  "Method execute: plan at each of these fixed speeds (m/s, comma-separated),\n"
-                  "then drive the plan with the model's limits (mapfkc execute); runtime is\n"
-                  "planning plus execution, costs are the executed plan's (default: none)")
+  add_number_option(*cmd, "--execute-speeds", f->execute_speeds,
+                    "Method execute: plan at each of these fixed speeds (m/s, comma-separated),\n"
+                    "then drive the plan with the model's limits (mapfkc execute); runtime is\n"
+                    "planning plus execution, costs are the executed plan's (default: none)")
       ->delimiter(',');
   f->model.add_to(*cmd);
-  cmd->add_option("--time-limit", f->time_limit_s, "Seconds per run (0: none)")
+  add_number_option(*cmd, "--time-limit", f->time_limit_s, "Seconds per run (0: none)")
       ->check(non_negative_number());
   add_arrival_resolution_option(*cmd, f->arrival_resolution_s);
-  cmd->add_option("-j,--jobs", f->jobs,
-                  "Runs at a time, one thread each (default: the cores this process may use)")
-      ->check(CLI::Range(1, 1024));
+  add_number_option(*cmd, "-j,--jobs", f->jobs,
+                    "Runs at a time, one thread each (default: the cores this process may use)")
+      ->check(whole_number_in(1, 1024));
   cmd->add_option("--shard", f->shard,
                   "Run only the K-th of N contiguous slices of the grid (K from 1); the shards' "
                   "CSVs in order K = 1..N are the grid's")

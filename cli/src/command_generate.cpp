@@ -1,6 +1,7 @@
 // `mapfkc generate map|instance`: the paper's warehouse maps and paper-style
 // instances (Setup section).
 #include <iostream>
+#include <limits>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -57,8 +58,8 @@ void add_map_command(CLI::App& generate, int& exit_code) {
                   "map1 (24x46), map2 (46x142) or map3 (66x352), as in the paper");
   cmd->add_option("--blocks", flags->blocks, "Blocks across x down, e.g. 5x5");
   cmd->add_option("--block-size", flags->block_size, "Block width x height in cells, e.g. 5x2");
-  cmd->add_option("--aisle", flags->aisle,
-                  "Aisle width in cells around every block (sets the size)");
+  add_number_option(*cmd, "--aisle", flags->aisle,
+                    "Aisle width in cells around every block (sets the size)");
   cmd->add_option("--size", flags->size, "Map width x height in cells (aisles spread evenly)");
   cmd->add_option("-o,--output", flags->out, "Output .map file")->required();
   cmd->callback([flags, &exit_code] {
@@ -105,10 +106,10 @@ void add_instance_command(CLI::App& generate, int& exit_code) {
       "Write a paper-style mapfkc.instance: each agent starts or ends at a pod or a station,\n"
       "random headings, distinct starts and goals, always well-formed");
   cmd->add_option("--map", flags->map, "The .map file")->required();
-  cmd->add_option("--agents", flags->agents, "Number of agents")
+  add_number_option(*cmd, "--agents", flags->agents, "Number of agents")
       ->required()
-      ->check(positive_number());
-  cmd->add_option("--seed", flags->seed, "Random seed; the same seed gives the same bytes")
+      ->check(whole_number_in(1, std::numeric_limits<int>::max()));
+  add_number_option(*cmd, "--seed", flags->seed, "Random seed; the same seed gives the same bytes")
       ->check(seed_number())
       ->capture_default_str();
   flags->model.add_to(*cmd);

@@ -70,9 +70,9 @@ void add_heatmap_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--size", flags->size,
                   "Picture size WxH in pixels, 16 to 8192 a side, exactly: the map fitted and\n"
                   "centred in it (default: the map's aspect within 1920x1080)");
-  cmd->add_option("--cell-px", flags->cell_px,
-                  "Pixels per cell instead of fitting (the picture takes the map's size)")
-      ->check(CLI::Range(1, 512));
+  add_number_option(*cmd, "--cell-px", flags->cell_px,
+                    "Pixels per cell instead of fitting (the picture takes the map's size)")
+      ->check(whole_number_in(1, 512));
   flags->import.add_to(*cmd);
   flags->model.add_to(*cmd);
   cmd->footer(import_formats_help());

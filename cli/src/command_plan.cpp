@@ -17,6 +17,7 @@
 #include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
 #include "mapfkc/format/instance.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/planner/planner.hpp"
 
@@ -75,7 +76,8 @@ class ProgressLine {
   void update(const planner::Progress& p) {
     if (!enabled_ || p.elapsed_s < 0.5 || p.elapsed_s - last_s_ < 0.2) return;
     last_s_ = p.elapsed_s;
-    std::fprintf(stderr, "\rplanning: %zu/%zu agents, %.1f s ", p.planned, p.total, p.elapsed_s);
+    std::fprintf(stderr, "\rplanning: %zu/%zu agents, %s s ", p.planned, p.total,
+                 fixed_decimals(p.elapsed_s, 1).c_str());
     std::fflush(stderr);
     shown_ = true;
   }
@@ -93,13 +95,10 @@ class ProgressLine {
 };
 
 std::string summary_line(const planner::PlanStats& s) {
-  std::ostringstream line;
-  line.setf(std::ios::fixed);
-  line.precision(3);
-  line << "solved " << s.solved << "/" << s.agents << " agents, sum of costs " << s.sum_of_costs
-       << " s, makespan " << s.makespan << " s, runtime " << s.runtime_s << " s, expansions "
-       << s.expansions;
-  return line.str();
+  return "solved " + std::to_string(s.solved) + "/" + std::to_string(s.agents) +
+         " agents, sum of costs " + fixed_decimals(s.sum_of_costs, 3) + " s, makespan " +
+         fixed_decimals(s.makespan, 3) + " s, runtime " + fixed_decimals(s.runtime_s, 3) +
+         " s, expansions " + std::to_string(s.expansions);
 }
 
 // Why the unsolved agents have no path: one line per reason (the agents
@@ -143,9 +142,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--output", flags->out,
                   "Where to write the mapfkc.plan (atomically); without it the plan goes to\n"
                   "stdout and the summary to stderr");
-  cmd->add_option("--speed-step", flags->speed_step,
-                  "Speed discretization stp in m/s: the speed levels are 0, stp, 2 stp, ...\n"
-                  "up to v_max (must be in (0, v_max])")
+  add_number_option(*cmd, "--speed-step", flags->speed_step,
+                    "Speed discretization stp in m/s: the speed levels are 0, stp, 2 stp, ...\n"
+                    "up to v_max (must be in (0, v_max])")
       ->capture_default_str();
   cmd->add_option("--heuristic", flags->heuristic,
                   "h1: time of each straight segment of a Manhattan path under the continuous\n"
@@ -153,19 +152,20 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                   "Dijkstra on the static map at v_max")
       ->check(CLI::IsMember({"h1", "h2", "h3"}))
       ->capture_default_str();
-  cmd->add_option("--fixed-speed", flags->fixed_speed,
-                  "The baseline: move at this speed (m/s, at most v_max) with instant starts and\n"
-                  "stops; the plan's a_max and d_max are null");
+  add_number_option(
+      *cmd, "--fixed-speed", flags->fixed_speed,
+      "The baseline: move at this speed (m/s, at most v_max) with instant starts and\n"
+      "stops; the plan's a_max and d_max are null");
   cmd->add_option("--order", flags->order,
                   "Priority order: given (the instance's, first is highest) or random")
       ->check(CLI::IsMember({"given", "random"}))
       ->capture_default_str();
-  cmd->add_option("--seed", flags->seed, "Seed of --order random")
+  add_number_option(*cmd, "--seed", flags->seed, "Seed of --order random")
       ->check(seed_number())
       ->capture_default_str();
-  cmd->add_option("--time-limit", flags->time_limit,
-                  "Seconds for the whole run; agents not planned by then are listed as\n"
-                  "unsolved (timed out) and kept in the plan at their starts (0 = no limit)")
+  add_number_option(*cmd, "--time-limit", flags->time_limit,
+                    "Seconds for the whole run; agents not planned by then are listed as\n"
+                    "unsolved (timed out) and kept in the plan at their starts (0 = no limit)")
       ->check(non_negative_number())
       ->capture_default_str();
   add_arrival_resolution_option(*cmd, flags->arrival_resolution);
@@ -174,14 +174,15 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                 "for agents not planned yet and charges each detour's stops and turns (a\n"
                 "reverse Dijkstra per agent). Each agent stays optimal; the search takes\n"
                 "other nodes first, so plans differ (recorded in the plan's \"planner\")");
-  cmd->add_option("--suboptimality", flags->suboptimality,
-                  "Not the paper's: W >= 1 runs each agent's search as weighted A* (f = g + W h);\n"
-                  "each agent arrives at most W times as late as it could against the agents\n"
-                  "planned before it, in far fewer expansions (1 = the paper's optimal search;\n"
-                  "recorded in the plan's \"planner\"). For large fleets: 1000 agents on Map3\n"
-                  "take 202 s at 1, 19.5 s at 3 (sum of costs +6 %), 9.8 s at 5 (+18 %); see\n"
-                  "docs/performance.md")
-      ->check(CLI::Range(1.0, planner::kMaxSuboptimality))
+  add_number_option(
+      *cmd, "--suboptimality", flags->suboptimality,
+      "Not the paper's: W >= 1 runs each agent's search as weighted A* (f = g + W h);\n"
+      "each agent arrives at most W times as late as it could against the agents\n"
+      "planned before it, in far fewer expansions (1 = the paper's optimal search;\n"
+      "recorded in the plan's \"planner\"). For large fleets: 1000 agents on Map3\n"
+      "take 202 s at 1, 19.5 s at 3 (sum of costs +6 %), 9.8 s at 5 (+18 %); see\n"
+      "docs/performance.md")
+      ->check(number_in(1.0, planner::kMaxSuboptimality))
       ->capture_default_str();
   cmd->add_flag("--stats", flags->stats,
                 "Also record runtime, expansions and the count of agents of each status\n"

@@ -177,23 +177,24 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--size", flags->size,
                   "Largest frame WxH in pixels (default 1280x720); the frame takes the map's "
                   "(or region's) aspect ratio, even sides");
-  cmd->add_option("--cell-px", flags->cell_px, "Pixels per cell instead of fitting the size")
-      ->check(CLI::Range(1, 512));
+  add_number_option(*cmd, "--cell-px", flags->cell_px,
+                    "Pixels per cell instead of fitting the size")
+      ->check(whole_number_in(1, 512));
   cmd->add_option("--region", flags->region, "Show only cells X0,Y0,X1,Y1 (corners included)");
-  cmd->add_option("--follow", flags->follow,
-                  "Keep agent ID centred (the view clamped to the map or region), marked with\n"
-                  "a white ring and labelled; the frame is --size");
+  add_number_option(*cmd, "--follow", flags->follow,
+                    "Keep agent ID centred (the view clamped to the map or region), marked with\n"
+                    "a white ring and labelled; the frame is --size");
   cmd->add_option("--agents", flags->agents,
                   "Select agents ID,ID,...: highlighted, labelled and trailed, the others dimmed");
-  cmd->add_option("--fps", flags->fps, "Video frames per second, 1 to 1000 (default 30)")
+  add_number_option(*cmd, "--fps", flags->fps, "Video frames per second, 1 to 1000 (default 30)")
       ->check(positive_number());
-  cmd->add_option("--speed", flags->speed, "Plan seconds per video second (default 1)")
+  add_number_option(*cmd, "--speed", flags->speed, "Plan seconds per video second (default 1)")
       ->check(positive_number());
   CLI::Option* from =
-      cmd->add_option("--from", flags->from, "First plan time shown, s (default 0)");
-  CLI::Option* to =
-      cmd->add_option("--to", flags->to, "Last plan time shown, s (default the plan's end)");
-  cmd->add_option("--at", flags->at, "Write only the frame at this plan time, s, as a PNG")
+      add_number_option(*cmd, "--from", flags->from, "First plan time shown, s (default 0)");
+  CLI::Option* to = add_number_option(*cmd, "--to", flags->to,
+                                      "Last plan time shown, s (default the plan's end)");
+  add_number_option(*cmd, "--at", flags->at, "Write only the frame at this plan time, s, as a PNG")
       ->excludes(from)
       ->excludes(to);
   cmd->add_option("--labels", flags->labels,
@@ -204,8 +205,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--goals", flags->goals,
                   "Goal marks: plain crosses (default) or labelled with their agent's id")
       ->check(CLI::IsMember({"plain", "labelled"}));
-  cmd->add_option("--trails", flags->trails,
-                  "Trail behind each agent, plan seconds (default 0: none)")
+  add_number_option(*cmd, "--trails", flags->trails,
+                    "Trail behind each agent, plan seconds (default 0: none)")
       ->check(non_negative_number());
   cmd->add_option(
       "--report", flags->report,

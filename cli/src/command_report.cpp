@@ -166,19 +166,19 @@ void add_report_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--report", flags->report,
                   "Its validation report (mapfkc.report); default: judge the plan here");
   cmd->add_option("--size", flags->size, "Video size WxH in pixels (default 1280x720)");
-  cmd->add_option("--fps", flags->fps, "Video frames per second (default 30)")
+  add_number_option(*cmd, "--fps", flags->fps, "Video frames per second (default 30)")
       ->check(positive_number());
-  cmd->add_option("--speed", flags->speed, "Plan seconds per video second (default 1)")
+  add_number_option(*cmd, "--speed", flags->speed, "Plan seconds per video second (default 1)")
       ->check(positive_number());
   cmd->add_option("--video", flags->video,
                   "Write replay.mp4 beside the page's own replay: on|off (default on up to " +
                       std::to_string(review::kVideoByDefaultMaxAgents) + " agents, off above)")
       ->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--lead", flags->lead,
-                  "Plan seconds shown before a violation when its row is clicked (default 3)")
+  add_number_option(*cmd, "--lead", flags->lead,
+                    "Plan seconds shown before a violation when its row is clicked (default 3)")
       ->check(non_negative_number());
-  cmd->add_option("--tolerance", flags->tolerance,
-                  "Validator tolerance in the unit of each quantity (without --report)")
+  add_number_option(*cmd, "--tolerance", flags->tolerance,
+                    "Validator tolerance in the unit of each quantity (without --report)")
       ->check(non_negative_number())
       ->capture_default_str();
   flags->import.add_to(*cmd);

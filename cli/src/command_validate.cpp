@@ -179,13 +179,13 @@ void add_validate_command(CLI::App& app, int& exit_code) {
                   "Default: every class")
       ->delimiter(',')
       ->check(CLI::IsMember({"contact", "limit", "consistency", "task"}));
-  cmd->add_option("--tolerance", flags->tolerance,
-                  "Tolerance in the unit of each quantity (m, s, m/s, m/s^2, degrees)")
+  add_number_option(*cmd, "--tolerance", flags->tolerance,
+                    "Tolerance in the unit of each quantity (m, s, m/s, m/s^2, degrees)")
       ->check(non_negative_number())
       ->capture_default_str();
-  cmd->add_option("--violations-per-type", flags->listed_per_type,
-                  "Violations of each type listed in full (the first ones in time); all are\n"
-                  "counted, the report's summary gives the count per type. 0 = list all")
+  add_number_option(*cmd, "--violations-per-type", flags->listed_per_type,
+                    "Violations of each type listed in full (the first ones in time); all are\n"
+                    "counted, the report's summary gives the count per type. 0 = list all")
       ->capture_default_str();
   flags->model.add_to(*cmd);
   cmd->footer(

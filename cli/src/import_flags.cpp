@@ -1,6 +1,7 @@
 #include "import_flags.hpp"
 
 #include <iostream>
+#include <limits>
 
 #include "mapfkc/base/input_error.hpp"
 #include "mapfkc/base/message_text.hpp"
@@ -51,9 +52,9 @@ void ImportFlags::add_to(CLI::App& cmd, bool required) {
           ->group("Import");
   if (required) import->required();
   cmd.add_option("--map", map, "The .map file an imported plan was made on")->group("Import");
-  cmd.add_option("--dt", dt,
-                 "Seconds per timestep (per action for LoRR) of an imported grid plan (default\n"
-                 "1; between 1e-6 and 1e6); ccbs and aasipp logs time their own sections")
+  add_number_option(cmd, "--dt", dt,
+                    "Seconds per timestep (per action for LoRR) of an imported grid plan (default\n"
+                    "1; between 1e-6 and 1e6); ccbs and aasipp logs time their own sections")
       ->check(positive_number())
       ->group("Import");
   cmd.add_option("--lorr-paths", lorr_paths,
@@ -63,10 +64,10 @@ void ImportFlags::add_to(CLI::App& cmd, bool required) {
       ->group("Import");
   cmd.add_option("--scen", scen, "MAPF Tracker: the MovingAI .scen with the starts and goals")
       ->group("Import");
-  cmd.add_option("--scen-agents", scen_agents,
-                 "MAPF Tracker: the number of agents (the first N of --scen); picks the row of\n"
-                 "a results CSV and must match the plan (default: as many as the plan has)")
-      ->check(CLI::PositiveNumber)
+  add_number_option(cmd, "--scen-agents", scen_agents,
+                    "MAPF Tracker: the number of agents (the first N of --scen); picks the row of\n"
+                    "a results CSV and must match the plan (default: as many as the plan has)")
+      ->check(whole_number_in(1, std::numeric_limits<int>::max()))
       ->group("Import");
 }
 

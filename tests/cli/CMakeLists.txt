@@ -31,7 +31,8 @@ mapfkc_test(test_cli
     "cli import: convert, render and chart take the same flags, model flags are recorded"
     "mapfkc report --video off writes no video, the count said is the count found"
     "mapfkc report stopped by SIGTERM leaves no hidden folder and the old page as it was"
-    "hardening 17.2: plan, bench and demo refuse too many speed levels with exit 2")
+    "hardening 17.2: plan, bench and demo refuse too many speed levels with exit 2"
+    "messages: render reads --follow and its times as decimal text")
 add_dependencies(test_cli mapfkc)
 # The JUnit schema check of test_ci_outputs.cpp: xmllint from Debian's
 # libxml2-utils (`make deps` installs it); without it those tests fail saying so.
