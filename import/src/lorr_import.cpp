@@ -3,6 +3,8 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <optional>
+#include <string_view>
 
 #include "lorr_tasks.hpp"
 #include "mapfkc/base/file_io.hpp"
@@ -11,6 +13,7 @@
 #include "mapfkc/format/json_cursor.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/model.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/import/classical_path.hpp"
 
 namespace mapfkc {
@@ -78,15 +81,13 @@ std::vector<Run> parse_action_list(const std::string& text, const JsonCursor& at
 long long read_count(const std::string& text, std::size_t& pos, const JsonCursor& at,
                      const char* what, long long max) {
   const std::size_t begin = pos;
-  long long value = 0;
-  while (pos < text.size() && std::isdigit(static_cast<unsigned char>(text[pos]))) {
-    value = value * 10 + (text[pos] - '0');
-    if (value > max)
-      fail_at(at, begin, std::string(what) + " is larger than " + std::to_string(max));
-    ++pos;
-  }
+  while (pos < text.size() && std::isdigit(static_cast<unsigned char>(text[pos]))) ++pos;
   if (pos == begin) fail_at(at, begin, std::string("expected ") + what);
-  return value;
+  const std::optional<long long> value =
+      read_integer<long long>(std::string_view(text).substr(begin, pos - begin));
+  if (!value || *value > max)  // only digits, so refused only when out of range
+    fail_at(at, begin, std::string(what) + " is larger than " + std::to_string(max));
+  return *value;
 }
 
 void expect_char(const std::string& text, std::size_t& pos, char c, const JsonCursor& at) {

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mapfkc/base/input_error.hpp"
+#include "mapfkc/format/number_text.hpp"
 
 namespace mapfkc::lorr {
 namespace {
@@ -209,20 +212,16 @@ class Reader {
       std::size_t pos = 0;
       auto number = [&](bool negative_ok) {
         const std::size_t begin = pos;
-        bool negative = false;
-        if (negative_ok && pos < text.size() && text[pos] == '-') {
-          negative = true;
-          ++pos;
-        }
-        long long v = 0;
-        while (pos < text.size() && text[pos] >= '0' && text[pos] <= '9') {
-          v = v * 10 + (text[pos] - '0');
-          if (v > kMaxTick) item.fail("character " + std::to_string(begin + 1) + ": too large");
-          ++pos;
-        }
-        if (pos == begin + (negative ? 1 : 0))
+        if (negative_ok && pos < text.size() && text[pos] == '-') ++pos;
+        const std::size_t digits = pos;
+        while (pos < text.size() && text[pos] >= '0' && text[pos] <= '9') ++pos;
+        if (pos == digits)
           item.fail("character " + std::to_string(begin + 1) + ": expected tick:task entries");
-        return negative ? -v : v;
+        const std::optional<long long> v =
+            read_integer<long long>(std::string_view(text).substr(begin, pos - begin));
+        if (!v || *v > kMaxTick || *v < -kMaxTick)  // a digit run: refused only as too large
+          item.fail("character " + std::to_string(begin + 1) + ": too large");
+        return *v;
       };
       while (pos < text.size()) {
         const std::size_t begin = pos;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <optional>
 
 #include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
@@ -67,11 +68,18 @@ Motions decode_plan(std::string_view text, std::size_t base, const Locator& wher
     }
     if (c == '\r' || c == ' ' || c == '\t') continue;
     if (std::isdigit(static_cast<unsigned char>(c))) {
-      if (count < 0) count_at = i;
-      count = std::max(count, 0LL) * 10 + (c - '0');
-      if (count > kMaxMoves)
+      // A count split by a space ("1 2u") is two counts, the first without its move.
+      if (count >= 0)
+        where.fail(base + count_at, "a count must be followed by a move u, d, l, r or w");
+      count_at = i;
+      std::size_t end = i;
+      while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+      const std::optional<long long> n = read_integer<long long>(text.substr(i, end - i));
+      if (!n || *n > kMaxMoves)  // a digit run: refused only when out of range
         where.fail(base + count_at,
                    "the count is larger than the limit of " + std::to_string(kMaxMoves) + " moves");
+      count = *n;
+      i = end - 1;
       continue;
     }
     const char move = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));

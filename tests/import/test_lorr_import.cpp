@@ -151,6 +151,8 @@ TEST_CASE("import lorr: malformed files name the JSON path and the character") {
   const std::string v26 = "\"version\":\"2026 LoRR\",\"agentMaxCounter\":2,";
   CHECK(error_of(minimal("MAPF_T", "[(0,0,0,0,0):(F 99999999)]", v26)).find("larger than") !=
         std::string::npos);
+  CHECK(error_of(minimal("MAPF_T", "[(0,0,0,0,0):(F 99999999999999999999)]", v26))
+            .find("larger than") != std::string::npos);
   CHECK(error_of(minimal("MAPF_T", "[(0,0,0,0,0):(F1)]", v26)).find("expected ' '") !=
         std::string::npos);
   CHECK(error_of(minimal("MAPF_T", "F", "\"version\":\"2026 LoRR\",\"agentMaxCounter\":0,"))

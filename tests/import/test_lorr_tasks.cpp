@@ -152,6 +152,19 @@ TEST_CASE("lorr tasks: what cannot be read as a run is refused with its JSON pat
   CHECK(error_of(edited(base, "\"actualSchedule\": [\"0:1\", \"0:0\"]",
                         "\"actualSchedule\": [\"0:1\", \"0:9\"]"))
             .find("/actualSchedule/1: character 1: names task 9") != std::string::npos);
+  // Ticks and task ids are runs of decimal digits, too large past an int,
+  // and past int64 as well (no wrap-around).
+  for (const char* schedule :
+       {"99999999999999999999:0", "0:-99999999999999999999", "2147483648:0"}) {
+    CAPTURE(schedule);
+    CHECK(error_of(edited(base, "\"actualSchedule\": [\"0:1\", \"0:0\"]",
+                          std::string("\"actualSchedule\": [\"0:1\", \"") + schedule + "\"]"))
+              .find("/actualSchedule/1: character ") != std::string::npos);
+  }
+  CHECK(error_of(edited(base, "\"actualSchedule\": [\"0:1\", \"0:0\"]",
+                        "\"actualSchedule\": [\"0:1\", \"0:+0\"]"))
+            .find("/actualSchedule/1: character 3: expected tick:task entries") !=
+        std::string::npos);
   CHECK(
       error_of(edited(base, "[[0, 0, [3, 2]], [1, 0, [2, 1]]]", "[[0, 0, [3, 2]], [0, 0, [2, 1]]]"))
           .find("task 0 is listed twice") != std::string::npos);

@@ -70,6 +70,12 @@ TEST_CASE("import tracker: malformed plans name the line and column") {
   CHECK(error_of("r\nr\nr\nr\n").find("the scenario only 3") != std::string::npos);
   CHECK(error_of("99999999999r\n").find(std::to_string(limits::kMaxImportStates / 4) + " moves") !=
         std::string::npos);
+  // A count is one run of decimal digits: one past the int64 range is too
+  // large as well, one split by a space is two counts.
+  CHECK(error_of("99999999999999999999r\n").find("line 1, column 1: the count is larger") !=
+        std::string::npos);
+  CHECK(error_of("1 2u\n").find("line 1, column 1: a count must be followed") != std::string::npos);
+  CHECK(error_of("ru\nur\nd02l\n").empty());  // a leading 0 is a digit like any
   CHECK(error_of("a,b\n1,2\n").find("no solution_plan") != std::string::npos);
   CHECK(error_of("agents,solution_plan\n3,\"rd\n").find("line 2, column 3: a quoted field") !=
         std::string::npos);
