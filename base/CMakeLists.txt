@@ -8,6 +8,7 @@ add_library(mapfkc_base
   src/message_text.cpp
   src/output_folder.cpp
   src/signal_cleanup.cpp
+  src/significant_digits.cpp
 )
 add_library(mapfkc::base ALIAS mapfkc_base)
 target_include_directories(mapfkc_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)

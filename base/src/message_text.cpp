@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "mapfkc/base/significant_digits.hpp"
+
 namespace mapfkc {
 namespace {
 
@@ -76,11 +78,7 @@ std::string quoted_for_message(std::string_view text, std::size_t max_bytes) {
   return "'" + printable(text, max_bytes) + "'";
 }
 
-std::string message_number(double value, int significant_digits) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.*g", significant_digits, value);
-  return text;
-}
+std::string message_number(double value, int digits) { return significant_digits(value, digits); }
 
 bool is_valid_utf8(std::string_view text) {
   for (std::size_t i = 0; i < text.size();) {

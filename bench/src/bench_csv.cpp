@@ -43,16 +43,17 @@ bool is_baseline(const std::string& mode) { return mode == "fixed" || mode == "e
 std::string format_bench_csv(const std::vector<BenchRow>& rows) {
   std::ostringstream out;
   out << kBenchCsvHeader << '\n';
-  out.precision(10);
+  // Ten significant digits: a setting such as 0.1234567 reads back as given.
+  auto number = [](double v) { return significant_digits(v, 10); };
   for (const BenchRow& r : rows) {
     out << csv_field(r.map) << ',' << r.agents << ',' << r.instance << ',' << r.seed << ','
         << r.mode << ',' << r.heuristic << ',';
-    if (r.mode == "kinematic") out << r.speed_step;
+    if (r.mode == "kinematic") out << number(r.speed_step);
     out << ',';
-    if (is_baseline(r.mode)) out << r.fixed_speed;
-    out << ',' << (r.solved ? 1 : 0) << ',' << r.runtime_s << ',' << r.sum_of_costs << ','
-        << r.makespan << ',' << r.expansions << ',' << (r.valid ? 1 : 0) << ',' << r.violations
-        << '\n';
+    if (is_baseline(r.mode)) out << number(r.fixed_speed);
+    out << ',' << (r.solved ? 1 : 0) << ',' << number(r.runtime_s) << ',' << number(r.sum_of_costs)
+        << ',' << number(r.makespan) << ',' << r.expansions << ',' << (r.valid ? 1 : 0) << ','
+        << r.violations << '\n';
   }
   return out.str();
 }

@@ -2,14 +2,15 @@
 // validate, then a replay video, a velocity chart, a report and the review
 // page (out/report/index.html) in one folder.
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
+#include "mapfkc/base/message_text.hpp"
 #include "mapfkc/format/instance.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/planner/planner.hpp"
@@ -67,9 +68,10 @@ int run_demo(const DemoFlags& flags) {
   write_plan(planned.plan, out / "plan.json");
   std::cout << "planned  " << planned.stats.solved << "/" << planned.stats.agents << " agents of "
             << instance_path.string() << " (SIPP-MAPFKC, " << flags.heuristic << ", speed step "
-            << flags.speed_step << "): sum of costs " << std::fixed << std::setprecision(2)
-            << planned.stats.sum_of_costs << " s, makespan " << planned.stats.makespan << " s, "
-            << std::setprecision(3) << planned.stats.runtime_s << " s\n";
+            << message_number(flags.speed_step) << "): sum of costs "
+            << fixed_decimals(planned.stats.sum_of_costs, 2) << " s, makespan "
+            << fixed_decimals(planned.stats.makespan, 2) << " s, "
+            << fixed_decimals(planned.stats.runtime_s, 3) << " s\n";
 
   const Report report = validator::validate(planned.plan);
   write_report(report, out / "report.json");
@@ -87,7 +89,7 @@ int run_demo(const DemoFlags& flags) {
       });
   for (const std::string& w : stats.warnings) std::cerr << "mapfkc demo: warning: " << w << "\n";
   std::cout << "rendered " << stats.video_frames << " frames (" << stats.video_codec << ") in "
-            << std::setprecision(1) << stats.video_wall_s << " s\n";
+            << fixed_decimals(stats.video_wall_s, 1) << " s\n";
   copy_atomic(out / "report" / "replay.mp4", out / "replay.mp4");
   copy_atomic(out / "report" / "chart.png", out / "chart.png");
 
@@ -112,7 +114,7 @@ void add_demo_command(CLI::App& app, int& exit_code) {
                   "Instance to use: a mapfkc.instance JSON or a MovingAI .scen\n"
                   "(default: samples/instances/demo.json)");
   cmd->add_option("--out", flags->out, "Output folder")->capture_default_str();
-  cmd->add_option("--speed-step", flags->speed_step, "Speed discretization step, m/s")
+  add_number_option(*cmd, "--speed-step", flags->speed_step, "Speed discretization step, m/s")
       ->check(positive_number())
       ->capture_default_str();
   cmd->add_option("--heuristic", flags->heuristic, "h1, h2 or h3")

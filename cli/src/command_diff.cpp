@@ -4,7 +4,6 @@
 // agents and time, and the change in counts, sum of costs and makespan is
 // printed. Exit 1 when a violation of a --fail-on class appeared.
 #include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -17,6 +16,7 @@
 #include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
 #include "mapfkc/base/message_text.hpp"
+#include "mapfkc/format/number_text.hpp"
 #include "mapfkc/format/plan.hpp"
 #include "mapfkc/format/report.hpp"
 #include "mapfkc/validator/report_text.hpp"
@@ -79,11 +79,7 @@ Changes compare(const Report& golden, const Report& fresh, double tolerance) {
   return changes;
 }
 
-std::string number(double value) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.3f", value);
-  return text;
-}
+std::string number(double value) { return fixed_decimals(value, 3); }
 
 std::string signed_change(double before, double after) {
   const double change = after - before;
@@ -165,8 +161,8 @@ void add_diff_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--junit", flags->junit,
                   "Also write JUnit XML: one testcase (NEW), a failure per class of the\n"
                   "violations that appeared");
-  cmd->add_option("--tolerance", flags->tolerance,
-                  "Judging plans, and matching times: the larger of this and the reports' own")
+  add_number_option(*cmd, "--tolerance", flags->tolerance,
+                    "Judging plans, and matching times: the larger of this and the reports' own")
       ->check(non_negative_number())
       ->capture_default_str();
   flags->model.add_to(*cmd);

@@ -4,7 +4,6 @@
 // judges with no flags. Exit 0 executed, 1 deadlock, 2 bad input.
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <ctime>
 #include <iostream>
 #include <memory>
@@ -93,11 +92,7 @@ execute::Delays parse_delay(const std::string& text, std::uint64_t seed) {
   return d;
 }
 
-std::string fixed(double v, int digits = 3) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
-  return buffer;
-}
+std::string fixed(double v, int digits = 3) { return fixed_decimals(v, digits); }
 
 std::string deadlock_line(const execute::Deadlock& d) {
   std::string line = "deadlock: agents";
@@ -258,7 +253,7 @@ void add_execute_command(CLI::App& app, int& exit_code) {
                   "P,SECONDS: at each cell but the goal an agent stops and holds for a uniform\n"
                   "random time below SECONDS with probability P (the order still holds, so the\n"
                   "plan stays collision-free)");
-  cmd->add_option("--seed", flags->seed, "Seed of --delay (the same seed, the same holds)")
+  add_number_option(*cmd, "--seed", flags->seed, "Seed of --delay (the same seed, the same holds)")
       ->check(seed_number())
       ->capture_default_str();
   cmd->add_flag("--partial", flags->partial,

@@ -9,6 +9,7 @@
 
 #include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
+#include "mapfkc/base/message_text.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/number_text.hpp"
 #include "mapfkc/import/classical_path.hpp"
@@ -262,7 +263,7 @@ Plan parse_lmrp_schedule(std::string_view text, const std::string& file, const M
         const SparsePath path = fill_timesteps(yaml, entries, name);
         const double end_s = static_cast<double>(entries.back().t) * dt_s;
         if (end_s > limits::kMaxStateMagnitude) {
-          yaml.fail(entries.back().node, name + " ends at " + std::to_string(end_s) +
+          yaml.fail(entries.back().node, name + " ends at " + message_number(end_s, 10) +
                                              " s, beyond a plan's limit of 1e9 s");
         }
         agent.goal = input ? point_of(input->goal) : point_of(path.cells.back());

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "mapfkc/base/input_error.hpp"
+#include "mapfkc/base/message_text.hpp"
 #include "mapfkc/format/limits.hpp"
 #include "mapfkc/format/number_text.hpp"
 
@@ -87,8 +88,8 @@ SectionList read_sections(const Document& document, const pugi::xml_node& path) 
     if (moves && duration <= 0.0) fail(document, section, "a move needs a positive duration");
     if (moves && !(distance / duration <= limits::kMaxStateMagnitude)) {
       fail(document, section,
-           "the move is faster than a plan can hold (" + std::to_string(distance) + " m in " +
-               std::to_string(duration) + " s)");
+           "the move is faster than a plan can hold (" + message_number(distance) + " m in " +
+               message_number(duration) + " s)");
     }
     if (!list.sections.empty()) {
       const Point end = list.sections.back().to;

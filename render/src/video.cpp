@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 
 #include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
+#include "mapfkc/base/message_text.hpp"
+#include "mapfkc/base/significant_digits.hpp"
 #include "motion_sampler.hpp"
 #include "output_file.hpp"
 #include "replay_frames.hpp"
@@ -77,10 +77,10 @@ VideoStats render_video(const Plan& plan, const Report* report, const VideoOptio
   if (count > kMaxFrames) {
     // Three significant digits: a tiny speed asks for 1e+300 frames, which
     // std::to_string writes out in 300 digits.
-    char frames_text[32] = "too many";
-    if (std::isfinite(count)) std::snprintf(frames_text, sizeof frames_text, "%.3g", count);
+    const std::string frames_text =
+        std::isfinite(count) ? significant_digits(count, 3) : "too many";
     throw InputError(kOptions, "speed",
-                     std::string("the video would have ") + frames_text +
+                     "the video would have " + frames_text +
                          " frames, more than the limit of 1000000: raise the "
                          "speed or shorten the time range");
   }
@@ -113,10 +113,8 @@ FrameSize render_frame_png(const Plan& plan, const Report* report, const VideoOp
                            double t, const std::filesystem::path& out) {
   check_options(options);
   if (!std::isfinite(t) || t < 0.0) {
-    std::ostringstream found;
-    found << t;
     throw InputError(kOptions, "at",
-                     "must be a time from 0 s on (plans start at 0), found " + found.str());
+                     "must be a time from 0 s on (plans start at 0), found " + message_number(t));
   }
   if (!has_extension(out, ".png"))
     throw InputError(out.string(), "", "a frame must be a .png file");

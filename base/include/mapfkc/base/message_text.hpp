@@ -18,8 +18,9 @@ std::string quoted_for_message(std::string_view text, std::size_t max_bytes = 12
 
 /// `value` for a message: six significant digits unless asked for more
 /// (options and bench settings show ten, so that 0.1234567 reads back as
-/// given), short whatever its magnitude ("2.5", "1e+300", never 300 digits).
-std::string message_number(double value, int significant_digits = 6);
+/// given), short whatever its magnitude ("2.5", "1e+300", never 300 digits):
+/// significant_digits(value, digits).
+std::string message_number(double value, int digits = 6);
 
 /// True when `text` is valid UTF-8 (JSON text must be).
 bool is_valid_utf8(std::string_view text);

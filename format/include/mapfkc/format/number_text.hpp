@@ -1,7 +1,8 @@
 // Numbers as text, read and written one way everywhere: every reader of a
 // text format and every flag reads numbers through read_number and
-// read_integer, and every fixed-decimals figure is written by
-// fixed_decimals. Both are independent of the C locale (a Python host may
+// read_integer, every fixed-decimals figure is written by fixed_decimals and
+// every figure with a count of significant digits by significant_digits
+// (from base, which messages need). All are independent of the C locale (a Python host may
 // set LC_NUMERIC) and give the same bytes on every machine (docs/formats.md,
 // "Numbers in text").
 #pragma once
@@ -12,6 +13,8 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+
+#include "mapfkc/base/significant_digits.hpp"
 
 namespace mapfkc {
 
