@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <sstream>
 
 #include "mapfkc/base/file_io.hpp"
 #include "mapfkc/base/input_error.hpp"
@@ -51,11 +50,11 @@ Plan within_bounds(Plan plan, const std::filesystem::path& file) {
       for (const auto& [value, what] : {std::pair{s.t, "time"}, std::pair{s.x, "x"},
                                         std::pair{s.y, "y"}, std::pair{s.v, "speed"}}) {
         if (std::isfinite(value) && std::abs(value) <= limits::kMaxStateMagnitude) continue;
-        std::ostringstream text;
-        text << "agent " << agent.id << " reaches a " << what << " of " << value
-             << ", beyond a plan's limit of " << limits::kMaxStateMagnitude;
-        if (std::string_view(what) == "time") text << " s (a smaller --dt may fit)";
-        throw InputError(file.string(), "", text.str());
+        std::string text = "agent " + std::to_string(agent.id) + " reaches a " + what + " of " +
+                           message_number(value) + ", beyond a plan's limit of " +
+                           message_number(limits::kMaxStateMagnitude);
+        if (std::string_view(what) == "time") text += " s (a smaller --dt may fit)";
+        throw InputError(file.string(), "", text);
       }
     }
   }
@@ -201,10 +200,10 @@ std::span<const Importer> importers() { return kImporters; }
 void check_timestep(double dt_s, const std::string& where) {
   if (std::isfinite(dt_s) && dt_s >= import_defaults::kMinDt && dt_s <= import_defaults::kMaxDt)
     return;
-  std::ostringstream text;
-  text << "the timestep dt must be between " << import_defaults::kMinDt << " and "
-       << import_defaults::kMaxDt << " seconds, found " << dt_s;
-  throw InputError(where, "", text.str());
+  throw InputError(where, "",
+                   "the timestep dt must be between " + message_number(import_defaults::kMinDt) +
+                       " and " + message_number(import_defaults::kMaxDt) + " seconds, found " +
+                       message_number(dt_s));
 }
 
 const Importer& find_importer(std::string_view name, const std::string& flag) {

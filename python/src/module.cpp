@@ -3,10 +3,10 @@
 // mapfkc.InputError (a ValueError) with the CLI's one-line message.
 #include <cmath>
 #include <optional>
-#include <sstream>
 
 #include "bindings.hpp"
 #include "mapfkc/base/input_error.hpp"
+#include "mapfkc/base/message_text.hpp"
 
 #ifndef MAPFKC_VERSION
 #define MAPFKC_VERSION "unknown"
@@ -61,12 +61,10 @@ std::optional<double> checked(const char* name, std::optional<double> value, boo
   if (!value) return value;
   const double v = *value;
   if (std::isfinite(v) && (v > 0.0 || (zero_allowed && v == 0.0))) return value;
-  std::ostringstream found;
-  found << v;
   throw InputError(name, "",
                    std::string("must be ") +
                        (zero_allowed ? "zero or a positive number" : "a positive number") +
-                       ", found '" + found.str() + "'");
+                       ", found '" + message_number(v) + "'");
 }
 
 }  // namespace
