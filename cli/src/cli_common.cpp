@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -56,14 +57,29 @@ CLI::Validator whole_number_in(std::int64_t lo, std::int64_t hi) {
 }
 
 CLI::Validator number_in(double lo, double hi) {
-  const std::string range = message_number(lo) + " to " + message_number(hi);
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         const std::optional<double> v = read_number(text);
         if (v && *v >= lo && *v <= hi) return {};
-        return "must be a number from " + range + ", found " + quoted_for_message(text);
+        return "must be a number from " + message_number(lo) + " to " + message_number(hi) +
+               ", found " + quoted_for_message(text);
       },
-      "FLOAT in [" + range + "]");
+      "FLOAT in [" + message_number(lo) + " - " + message_number(hi) + "]");
+}
+
+CLI::Validator positive_whole_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        IntegerError error = IntegerError::none;
+        const std::optional<int> v = read_integer<int>(text, &error);
+        if (v && *v > 0) return {};
+        if (error == IntegerError::out_of_range)
+          return "out of range: must be at most " +
+                 std::to_string(std::numeric_limits<int>::max()) + ", found " +
+                 quoted_for_message(text);
+        return "must be a positive whole number, found " + quoted_for_message(text);
+      },
+      "POSITIVE");
 }
 
 namespace number_flag {

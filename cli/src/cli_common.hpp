@@ -50,6 +50,9 @@ CLI::Option* add_number_option(CLI::App& cmd, const std::string& names, T& targe
 /// add_number_option reads it.
 CLI::Validator whole_number_in(std::int64_t lo, std::int64_t hi);
 
+/// A whole number from 1 to the largest int (a count of agents).
+CLI::Validator positive_whole_number();
+
 /// A number in [lo, hi] (e.g. --suboptimality).
 CLI::Validator number_in(double lo, double hi);
 

@@ -1,7 +1,6 @@
 // `mapfkc generate map|instance`: the paper's warehouse maps and paper-style
 // instances (Setup section).
 #include <iostream>
-#include <limits>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -108,7 +107,7 @@ void add_instance_command(CLI::App& generate, int& exit_code) {
   cmd->add_option("--map", flags->map, "The .map file")->required();
   add_number_option(*cmd, "--agents", flags->agents, "Number of agents")
       ->required()
-      ->check(whole_number_in(1, std::numeric_limits<int>::max()));
+      ->check(positive_whole_number());
   add_number_option(*cmd, "--seed", flags->seed, "Random seed; the same seed gives the same bytes")
       ->check(seed_number())
       ->capture_default_str();

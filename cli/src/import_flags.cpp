@@ -1,7 +1,6 @@
 #include "import_flags.hpp"
 
 #include <iostream>
-#include <limits>
 
 #include "mapfkc/base/input_error.hpp"
 #include "mapfkc/base/message_text.hpp"
@@ -67,7 +66,7 @@ void ImportFlags::add_to(CLI::App& cmd, bool required) {
   add_number_option(cmd, "--scen-agents", scen_agents,
                     "MAPF Tracker: the number of agents (the first N of --scen); picks the row of\n"
                     "a results CSV and must match the plan (default: as many as the plan has)")
-      ->check(whole_number_in(1, std::numeric_limits<int>::max()))
+      ->check(positive_whole_number())
       ->group("Import");
 }
 

@@ -131,7 +131,7 @@ TEST_CASE("messages: numeric flags read decimal text only, as the files' numbers
       {"validate p.json --violations-per-type 0x1",
        "--violations-per-type: must be a whole number, found '0x1'"},
       {"validate p.json --import lacam --map line.map --scen-agents 010.0",
-       "--scen-agents: must be a whole number from 1 to 2147483647, found '010.0'"},
+       "--scen-agents: must be a positive whole number, found '010.0'"},
   };
   for (const auto& [args, message] : cases) {
     CAPTURE(args);
