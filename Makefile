@@ -12,10 +12,11 @@ FUZZ_SECONDS ?= 60
 DEMO_DEPS := g++ cmake pkg-config make libopencv-dev libosmesa6-dev nlohmann-json3-dev \
         libcli11-dev libyaml-cpp-dev libpugixml-dev
 # What only the tests add: doctest, ffprobe (ffmpeg), the browser test's
-# chromium, xmllint (libxml2-utils) for the JUnit check, and the Python
-# module with its pytest suite.
+# chromium, xmllint (libxml2-utils) for the JUnit check, the Python module
+# with its pytest suite, and ccache, which lets the test runs' several builds
+# (and every later run) share what they compile.
 TEST_DEPS := doctest-dev ffmpeg chromium libxml2-utils python3-dev pybind11-dev python3-numpy \
-             python3-pytest
+             python3-pytest ccache
 FUZZ_DEPS := clang libclang-rt-14-dev
 LINT_DEPS := clang-format clang-tidy
 # `pip install .` offline: Debian's pip, setuptools and wheel, in a venv.
@@ -27,8 +28,10 @@ BROWSER_TESTS := tests/browser
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # ccache, where installed, makes rebuilding unchanged sources nearly free
 # (CI's Release, Debug, sanitizer and fuzz builds share most translation units).
-CCACHE := $(shell command -v ccache 2>/dev/null)
-LAUNCHER := $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
+# Looked up when a build starts, not when make starts, so that the build
+# right after `make deps` installed it already uses it.
+CCACHE = $(shell command -v ccache 2>/dev/null)
+LAUNCHER = $(if $(CCACHE),-DCMAKE_CXX_COMPILER_LAUNCHER=$(CCACHE))
 # Paths relative to the checkout, and the build folder left out of the hash,
 # so that a fresh clone elsewhere (as CI makes one per run) reuses what an
 # earlier clone compiled; sources whose flags name the checkout (the test
