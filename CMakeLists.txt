@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(mapfkc VERSION 0.2.0 LANGUAGES CXX)
+project(mapfkc VERSION 0.3.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,6 +39,16 @@ function(mapfkc_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion-null
     # GCC 12 reports false -Wrestrict positives on std::string concatenation (GCC PR 105651).
     $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+endfunction()
+
+# A part of the tree (ARCHITECTURE.md): the static library mapfkc_<name> of
+# the sources given, known as mapfkc::<name>, whose public headers are under
+# <name>/include/mapfkc/<name>/, built with the project's warnings.
+function(mapfkc_part name)
+  add_library(mapfkc_${name} STATIC ${ARGN})
+  add_library(mapfkc::${name} ALIAS mapfkc_${name})
+  target_include_directories(mapfkc_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  mapfkc_warnings(mapfkc_${name})
 endfunction()
 
 if(MAPFKC_SANITIZE_THREAD)

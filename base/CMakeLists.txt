@@ -2,7 +2,7 @@
 # reads with a size bound, atomic writes and output folders, the removal of
 # half-written outputs on a signal, input errors and their message text, and
 # the seeded random stream. Uses nothing of mapfkc.
-add_library(mapfkc_base
+mapfkc_part(base
   src/file_io.cpp
   src/input_error.cpp
   src/message_text.cpp
@@ -10,6 +10,3 @@ add_library(mapfkc_base
   src/signal_cleanup.cpp
   src/significant_digits.cpp
 )
-add_library(mapfkc::base ALIAS mapfkc_base)
-target_include_directories(mapfkc_base PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-mapfkc_warnings(mapfkc_base)

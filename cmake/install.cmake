@@ -1,7 +1,7 @@
 # Installing mapfkc: the libraries mapfkc::base, ::format, ::import, ::generate,
 # ::planner, ::execute, ::validator, ::review and ::render (without it when MAPFKC_RENDER is OFF)
 # with their public headers, and a CMake package
-# (find_package(mapfkc 0.2 REQUIRED COMPONENTS validator)) whose components
+# (find_package(mapfkc 0.3 REQUIRED COMPONENTS validator)) whose components
 # are those libraries. Each component's find_dependency() calls are derived
 # from what its target links, so a dependency added to a component's
 # CMakeLists.txt reaches the package without an edit here. Installs without
@@ -99,7 +99,7 @@ endforeach()
 
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mapfkcConfig.cmake.in
   ${PROJECT_BINARY_DIR}/mapfkcConfig.cmake INSTALL_DESTINATION ${MAPFKC_CMAKE_DIR})
-# 0.x: a minor version may break the API, so 0.2 accepts 0.2.* only.
+# 0.x: a minor version may break the API, so 0.3 accepts 0.3.* only.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/mapfkcConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/mapfkcConfig.cmake

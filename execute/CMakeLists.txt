@@ -1,4 +1,4 @@
-add_library(mapfkc_execute STATIC
+mapfkc_part(execute
   src/cell_order.cpp
   src/executor.cpp
   src/footprint.cpp
@@ -7,11 +7,8 @@ add_library(mapfkc_execute STATIC
   src/repair.cpp
   src/source_path.cpp
 )
-add_library(mapfkc::execute ALIAS mapfkc_execute)
-target_include_directories(mapfkc_execute PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # The swept-cell geometry and the free space come from the planner.
 target_link_libraries(mapfkc_execute PUBLIC mapfkc::format PRIVATE mapfkc::planner)
-mapfkc_warnings(mapfkc_execute)
 # A user drives plans through these; the cell orders, the source's timing
 # and the stop profiles are the executor's own (cmake/install.cmake).
 set_target_properties(mapfkc_execute PROPERTIES

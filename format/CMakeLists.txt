@@ -1,4 +1,4 @@
-add_library(mapfkc_format
+mapfkc_part(format
   src/common_fields.cpp
   src/csv_text.cpp
   src/disk_fit.cpp
@@ -16,10 +16,7 @@ add_library(mapfkc_format
   src/text_lines.cpp
   src/violation_type.cpp
 )
-add_library(mapfkc::format ALIAS mapfkc_format)
-target_include_directories(mapfkc_format PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(mapfkc_format PUBLIC mapfkc::base nlohmann_json::nlohmann_json)
-mapfkc_warnings(mapfkc_format)
 # disk_fit.hpp is the clearance geometry generate and planner share, no
 # part of what a library user calls: built with the rest, not installed.
 set_target_properties(mapfkc_format PROPERTIES MAPFKC_INTERNAL_HEADERS disk_fit.hpp)

@@ -1,7 +1,7 @@
 # The readers of other planners' outputs (mapfkc::import): each turns one
 # tool's file into a mapfkc Plan, which the validator then judges like any
 # other. The project's own formats stay in mapfkc::format.
-add_library(mapfkc_import
+mapfkc_part(import
   src/aasipp_import.cpp
   src/ccbs_import.cpp
   src/classical_path.cpp
@@ -17,12 +17,9 @@ add_library(mapfkc_import
   src/xml_input.cpp
   src/xml_sections.cpp
 )
-add_library(mapfkc::import ALIAS mapfkc_import)
-target_include_directories(mapfkc_import PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(mapfkc_import PUBLIC mapfkc::format)
 # The foreign-format parsers stay private: no public header includes them.
 target_link_libraries(mapfkc_import PRIVATE yaml-cpp pugixml::pugixml)
-mapfkc_warnings(mapfkc_import)
 # Every importer and the grid-path writer are public; the section timing
 # the XML importers share is their own.
 set_target_properties(mapfkc_import PROPERTIES MAPFKC_PUBLIC_HEADERS

@@ -1,4 +1,4 @@
-add_library(mapfkc_planner STATIC
+mapfkc_part(planner
   src/free_space.cpp
   src/goal_heuristic.cpp
   src/grid_domain.cpp
@@ -13,10 +13,7 @@ add_library(mapfkc_planner STATIC
   src/sweep.cpp
   src/trajectory.cpp
 )
-add_library(mapfkc::planner ALIAS mapfkc_planner)
-target_include_directories(mapfkc_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(mapfkc_planner PUBLIC mapfkc::format)
-mapfkc_warnings(mapfkc_planner)
 # A library user needs plan_instance and its options and results; the search
 # (Sipp, its open list, the reservation lists, the domains) is the planner's
 # own, so only this header is installed (cmake/install.cmake).

@@ -2,7 +2,7 @@
 # velocity-profile charts (OpenCV drawing).
 find_package(Threads REQUIRED)
 
-add_library(mapfkc_render STATIC
+mapfkc_part(render
   src/bar_legend.cpp
   src/chart.cpp
   src/chart_axes.cpp
@@ -26,10 +26,7 @@ add_library(mapfkc_render STATIC
   src/video_encoder.cpp
   src/violation_timeline.cpp
 )
-add_library(mapfkc::render ALIAS mapfkc_render)
-
-target_include_directories(mapfkc_render PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(mapfkc_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # libOSMesa carries the whole GL API itself; linking libGL beside it would
 # bring in the GLVND dispatcher, which needs a display.
 target_compile_definitions(mapfkc_render PRIVATE GL_GLEXT_PROTOTYPES)
@@ -38,4 +35,3 @@ target_compile_definitions(mapfkc_render PRIVATE GL_GLEXT_PROTOTYPES)
 target_link_libraries(mapfkc_render PUBLIC mapfkc::format
   PRIVATE mapfkc::validator ${OpenCV_LIBS} PkgConfig::OSMESA Threads::Threads)
 target_include_directories(mapfkc_render SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-mapfkc_warnings(mapfkc_render)

@@ -2,7 +2,7 @@
 # its canvas replay, tables, script and style. Needs only format/: the
 # pictures beside the page come from whoever can draw them (cli's drawing
 # module), so a build without OpenGL or OpenCV still writes the page.
-add_library(mapfkc_review STATIC
+mapfkc_part(review
   src/html_text.cpp
   src/review.cpp
   src/review_execution.cpp
@@ -13,7 +13,6 @@ add_library(mapfkc_review STATIC
   src/review_table.cpp
   src/review_tasks.cpp
 )
-add_library(mapfkc::review ALIAS mapfkc_review)
 
 # The page's CSS and script live as files in page/ and are compiled in as
 # string constants (mapfkc_review_page/page_assets.hpp).
@@ -29,8 +28,6 @@ add_custom_command(OUTPUT ${page_header}
   COMMENT "Embedding the review page's CSS and script"
   VERBATIM)
 target_sources(mapfkc_review PRIVATE ${page_header})
-target_include_directories(mapfkc_review PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_include_directories(mapfkc_review PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(mapfkc_review PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated
+  ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mapfkc_review PUBLIC mapfkc::format)
-mapfkc_warnings(mapfkc_review)

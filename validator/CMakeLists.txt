@@ -1,5 +1,5 @@
 # The independent judge: it links the format layer only, never the planner.
-add_library(mapfkc_validator STATIC
+mapfkc_part(validator
   src/collisions.cpp
   src/contact.cpp
   src/kinematics.cpp
@@ -11,10 +11,7 @@ add_library(mapfkc_validator STATIC
   src/task_checks.cpp
   src/validator.cpp
 )
-add_library(mapfkc::validator ALIAS mapfkc_validator)
-target_include_directories(mapfkc_validator PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(mapfkc_validator PUBLIC mapfkc::format)
-mapfkc_warnings(mapfkc_validator)
 # A user judges and samples plans through these; the sweep's pieces and
 # the contact, collision and obstacle tests are the judge's own.
 set_target_properties(mapfkc_validator PROPERTIES
