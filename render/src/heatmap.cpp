@@ -201,9 +201,13 @@ struct Stretch {
       a = -a;
     }
     if (gain <= 0.0) return 0.0;
-    const double root = std::sqrt(std::max(0.0, v * v + 2.0 * a * gain));
-    const double tau = v + root > 0.0 ? 2.0 * gain / (v + root) : duration;
-    return std::clamp(tau, 0.0, duration);
+    // The law's own inverse, on this stretch restarted at τ = 0.
+    MotionPiece law;
+    law.t_end = duration;
+    law.dir_x = 1.0;
+    law.c1 = v;
+    law.c2 = 0.5 * a;
+    return law.time_at_arc(gain);
   }
 };
 
